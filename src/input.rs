@@ -1,0 +1,251 @@
+//! Reading TOML input files with precise diagnostics.
+//!
+//! A [`Source`] keeps the text of a file and a span-preserving parse of it, so
+//! that a problem found after deserialisation (a value out of its physical range,
+//! say) can still be reported at the line and column of the offending key.
+
+use crate::error::{Error, InputError};
+use serde::de::DeserializeOwned;
+use std::path::{Path, PathBuf};
+
+/// One input file: its name for messages, its text, and a span-preserving parse.
+pub struct Source {
+    /// The file name as shown in messages.
+    pub name: String,
+    /// The resolved path on disk.
+    pub path: PathBuf,
+    text: String,
+    doc: Option<toml_edit::Document<String>>,
+}
+
+impl Source {
+    /// Read a file from disk. A missing or unreadable file is an input error that
+    /// shows the path as resolved.
+    pub fn read(path: &Path) -> Result<Source, Error> {
+        let name = display_path(path);
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            Error::input(
+                name.clone(),
+                "",
+                format!("cannot read file ({e}); resolved path: {}", path.display()),
+            )
+        })?;
+        Ok(Source::from_text(name, path.to_path_buf(), text))
+    }
+
+    /// Build a source from text already in memory (used by tests and tools).
+    pub fn from_text(name: impl Into<String>, path: PathBuf, text: String) -> Source {
+        let doc = toml_edit::Document::parse(text.clone()).ok();
+        Source {
+            name: name.into(),
+            path,
+            text,
+            doc,
+        }
+    }
+
+    /// The file's text.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
+    /// Deserialise the whole file, turning TOML and serde errors into located
+    /// input errors (with a "did you mean" for unknown keys and variants).
+    pub fn parse<T: DeserializeOwned>(&self) -> Result<T, Error> {
+        toml::from_str::<T>(&self.text).map_err(|e| {
+            let (line, column) = match e.span() {
+                Some(span) => {
+                    let (l, c) = self.line_col(span.start);
+                    (Some(l), Some(c))
+                }
+                None => (None, None),
+            };
+            let field = e.span().map(|s| self.field_at(s.start)).unwrap_or_default();
+            Error::Input(vec![InputError {
+                file: self.name.clone(),
+                line,
+                column,
+                field,
+                message: improve_message(e.message()),
+            }])
+        })
+    }
+
+    /// 1-based line and column (in characters) of a byte offset.
+    pub fn line_col(&self, offset: usize) -> (usize, usize) {
+        let offset = offset.min(self.text.len());
+        let before = &self.text[..floor_char_boundary(&self.text, offset)];
+        let line = before.matches('\n').count() + 1;
+        let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        (line, col)
+    }
+
+    /// An input error located at the given field path (`particulars.beam_m`,
+    /// `rudder[0].area_m2`, `trial[1].side`). When the field is absent from the
+    /// file the innermost existing table is used.
+    pub fn error_at(&self, field: &str, message: impl Into<String>) -> InputError {
+        let (line, column) = match self.span_of(field) {
+            Some(off) => {
+                let (l, c) = self.line_col(off);
+                (Some(l), Some(c))
+            }
+            None => (None, None),
+        };
+        InputError {
+            file: self.name.clone(),
+            line,
+            column,
+            field: field.to_string(),
+            message: message.into(),
+        }
+    }
+
+    /// Byte offset of the value of a field path, or of its nearest existing parent.
+    fn span_of(&self, field: &str) -> Option<usize> {
+        let doc = self.doc.as_ref()?;
+        let mut item: &toml_edit::Item = doc.as_item();
+        let mut best: Option<usize> = None;
+        'walk: for part in field.split('.') {
+            let (key, index) = match part.find('[') {
+                Some(i) => (&part[..i], part[i + 1..].trim_end_matches(']').parse::<usize>().ok()),
+                None => (part, None),
+            };
+            match item.get(key) {
+                Some(next) => {
+                    item = next;
+                    best = next.span().map(|s| s.start).or(best);
+                }
+                None => break 'walk,
+            }
+            if let Some(i) = index {
+                match item.get(i) {
+                    Some(next) => {
+                        item = next;
+                        best = next.span().map(|s| s.start).or(best);
+                    }
+                    None => break 'walk,
+                }
+            }
+        }
+        best
+    }
+
+    /// Best-effort dotted field path of the key whose value covers `offset`.
+    fn field_at(&self, offset: usize) -> String {
+        let Some(doc) = self.doc.as_ref() else {
+            return String::new();
+        };
+        let mut path = Vec::new();
+        walk_field(doc.as_table(), offset, &mut path);
+        path.join(".")
+    }
+}
+
+fn walk_field(table: &toml_edit::Table, offset: usize, path: &mut Vec<String>) -> bool {
+    for (key, item) in table.iter() {
+        let key_span = table.key(key).and_then(|k| k.span());
+        let covers = |s: Option<std::ops::Range<usize>>| s.is_some_and(|s| s.start <= offset && offset <= s.end);
+        match item {
+            toml_edit::Item::Table(t) => {
+                if covers(t.span()) || covers(key_span.clone()) {
+                    path.push(key.to_string());
+                    walk_field(t, offset, path);
+                    return true;
+                }
+                // A table's own span may cover only its header: search its entries too.
+                let mut sub = vec![key.to_string()];
+                if walk_field(t, offset, &mut sub) {
+                    path.extend(sub);
+                    return true;
+                }
+            }
+            toml_edit::Item::ArrayOfTables(a) => {
+                for (i, t) in a.iter().enumerate() {
+                    let mut sub = vec![format!("{key}[{i}]")];
+                    if covers(t.span()) || walk_field(t, offset, &mut sub) {
+                        path.extend(sub);
+                        return true;
+                    }
+                }
+            }
+            other => {
+                if covers(other.span()) || covers(key_span) {
+                    path.push(key.to_string());
+                    return true;
+                }
+            }
+        }
+    }
+    false
+}
+
+fn floor_char_boundary(s: &str, mut i: usize) -> usize {
+    while i > 0 && !s.is_char_boundary(i) {
+        i -= 1;
+    }
+    i
+}
+
+/// Show a path the way the user would recognise it: relative to the current
+/// directory when it lies below it, otherwise as given.
+pub fn display_path(path: &Path) -> String {
+    if let Ok(cwd) = std::env::current_dir()
+        && let Ok(rel) = path.strip_prefix(&cwd)
+    {
+        return rel.display().to_string();
+    }
+    path.display().to_string()
+}
+
+/// Add a "did you mean" to serde's unknown-field and unknown-variant messages.
+fn improve_message(msg: &str) -> String {
+    let msg = msg.trim_end();
+    for kind in ["unknown field `", "unknown variant `"] {
+        if let Some(rest) = msg.strip_prefix(kind) {
+            let Some(end) = rest.find('`') else { break };
+            let found = &rest[..end];
+            let expected: Vec<&str> = rest[end..]
+                .split('`')
+                .enumerate()
+                .filter(|(i, _)| i % 2 == 1)
+                .map(|(_, s)| s)
+                .collect();
+            if let Some(best) = suggest(found, &expected) {
+                return format!("{msg}; did you mean `{best}`?");
+            }
+        }
+    }
+    msg.to_string()
+}
+
+/// The closest candidate to `found`, if any is close enough to be a likely typo.
+pub fn suggest<'a>(found: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    let found_l = found.to_ascii_lowercase();
+    candidates
+        .iter()
+        .map(|c| (strsim::damerau_levenshtein(&found_l, &c.to_ascii_lowercase()), *c))
+        .filter(|(d, c)| *d <= 3.max(c.len() / 3))
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn suggestion_for_typo() {
+        assert_eq!(suggest("lenght_pp_m", &["beam_m", "length_pp_m"]), Some("length_pp_m"));
+        assert_eq!(suggest("zzzzzzzz", &["beam_m", "length_pp_m"]), None);
+    }
+
+    #[test]
+    fn locates_nested_fields() {
+        let text = "[a]\nx = 1\n\n[[r]]\ny = 2\n[[r]]\ny = 3\n".to_string();
+        let s = Source::from_text("f.toml", PathBuf::from("f.toml"), text);
+        let e = s.error_at("a.x", "bad");
+        assert_eq!((e.line, e.column), (Some(2), Some(5)));
+        let e = s.error_at("r[1].y", "bad");
+        assert_eq!((e.line, e.column), (Some(7), Some(5)));
+    }
+}

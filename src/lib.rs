@@ -1,0 +1,23 @@
+//! `seatrial` predicts a ship's standard manoeuvring trials with the MMG
+//! standard method and judges them against the IMO manoeuvrability standards.
+//!
+//! Data flow (one direction): [`vessel`] and [`trial`] files are loaded and
+//! validated; each trial is planned as a [`sim::program::Program`] that the one
+//! simulator loop ([`sim::run`]) runs on a [`physics::ShipModel`]; the trial
+//! module measures the figures; [`criteria`] judges them; [`report`] writes them.
+
+#![warn(missing_docs)]
+
+pub mod cli;
+pub mod criteria;
+pub mod error;
+pub mod evaluate;
+pub mod input;
+pub mod physics;
+pub mod report;
+pub mod sim;
+pub mod trial;
+pub mod units;
+pub mod vessel;
+
+pub use error::{Error, InputError};

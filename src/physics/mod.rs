@@ -1,0 +1,254 @@
+//! Forces and equations of motion: the 3-DOF MMG model about midship.
+//!
+//! [`ShipModel`] precomputes every dimensional constant of a [`Vessel`] once, so
+//! that one evaluation of the right-hand side is a handful of multiplications,
+//! one `exp`, two square roots, one `atan2` and a `sin`/`cos` pair.
+
+pub mod hull;
+pub mod propeller;
+pub mod rudder;
+
+use crate::vessel::Vessel;
+use nalgebra::{Matrix2, Vector2};
+
+/// Rigid-body state at midship in the earth frame (x north, y east, ψ from north).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct State {
+    /// Surge velocity u [m/s].
+    pub u: f64,
+    /// Sway velocity at midship v_m [m/s], positive to starboard.
+    pub v: f64,
+    /// Yaw rate r [rad/s], positive to starboard.
+    pub r: f64,
+    /// North position of midship [m].
+    pub x: f64,
+    /// East position of midship [m].
+    pub y: f64,
+    /// Heading ψ [rad], clockwise from north, unwrapped.
+    pub psi: f64,
+}
+
+impl State {
+    /// `self + h·d`, used by the integrator.
+    #[inline]
+    pub fn add_scaled(&self, d: &State, h: f64) -> State {
+        State {
+            u: self.u + h * d.u,
+            v: self.v + h * d.v,
+            r: self.r + h * d.r,
+            x: self.x + h * d.x,
+            y: self.y + h * d.y,
+            psi: self.psi + h * d.psi,
+        }
+    }
+
+    /// Speed through the water U = √(u² + v²).
+    #[inline]
+    pub fn speed(&self) -> f64 {
+        self.u.hypot(self.v)
+    }
+
+    /// Drift angle β = atan2(−v, u) [rad].
+    #[inline]
+    pub fn drift(&self) -> f64 {
+        (-self.v).atan2(self.u)
+    }
+
+    /// Whether every component is finite.
+    pub fn is_finite(&self) -> bool {
+        [self.u, self.v, self.r, self.x, self.y, self.psi].iter().all(|c| c.is_finite())
+    }
+}
+
+/// The controls acting at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Controls {
+    /// Rudder angle δ [rad], positive turns to starboard.
+    pub rudder_rad: f64,
+    /// Propeller revolutions n [1/s].
+    pub propeller_rps: f64,
+}
+
+/// Force breakdown [N, N·m] about midship.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Forces {
+    /// Total surge force.
+    pub x: f64,
+    /// Total sway force.
+    pub y: f64,
+    /// Total yaw moment about midship.
+    pub n: f64,
+    /// Propeller thrust T (before thrust deduction).
+    pub thrust: f64,
+    /// Rudder normal force F_N.
+    pub rudder_normal: f64,
+}
+
+/// A vessel prepared for fast evaluation of the equations of motion.
+#[derive(Debug, Clone)]
+pub struct ShipModel {
+    vessel: Vessel,
+    l: f64,
+    half_rho_l_d: f64,
+    half_rho_l2_d: f64,
+    mass: f64,
+    m_plus_mx: f64,
+    m_plus_my: f64,
+    xg_m: f64,
+    inv_sway_yaw: Matrix2<f64>,
+    rho_d4: f64,
+    diameter: f64,
+    eta: f64,
+    half_rho_ar_fa: f64,
+    rudder_lever: f64,
+}
+
+impl ShipModel {
+    /// Precompute the dimensional constants of a vessel.
+    pub fn new(vessel: &Vessel) -> ShipModel {
+        let rho = vessel.water_density_kg_m3;
+        let l = vessel.length_pp_m;
+        let d = vessel.draught_m;
+        let half_rho_l2_d = 0.5 * rho * l * l * d;
+        let mass = rho * vessel.displacement_m3;
+        let m_x = vessel.hull.m_x * half_rho_l2_d;
+        let m_y = vessel.hull.m_y * half_rho_l2_d;
+        let j_z = vessel.hull.j_z * half_rho_l2_d * l * l;
+        let k_zz = vessel.yaw_radius_of_gyration_l * l;
+        let i_zg = mass * k_zz * k_zz;
+        let xg = vessel.lcg_m;
+        // Sway–yaw coupling through v̇_m and ṙ (MMG eq. 4): constant, so inverted once.
+        let m2 = Matrix2::new(mass + m_y, xg * mass, xg * mass, i_zg + xg * xg * mass + j_z);
+        let inv = m2.try_inverse().expect("positive-definite sway-yaw mass matrix");
+        let p = &vessel.propeller;
+        let r = &vessel.rudder;
+        ShipModel {
+            vessel: vessel.clone(),
+            l,
+            half_rho_l_d: 0.5 * rho * l * d,
+            half_rho_l2_d,
+            mass,
+            m_plus_mx: mass + m_x,
+            m_plus_my: mass + m_y,
+            xg_m: xg * mass,
+            inv_sway_yaw: inv,
+            rho_d4: rho * p.diameter_m.powi(4),
+            diameter: p.diameter_m,
+            // Fraction of the rudder span inside the propeller race; cannot exceed 1.
+            eta: (p.diameter_m / r.span_m).min(1.0),
+            half_rho_ar_fa: 0.5 * rho * r.area_m2 * r.lift_slope,
+            rudder_lever: r.x_l * l + r.a_h * r.x_h_l * l,
+        }
+    }
+
+    /// The vessel this model was built from.
+    pub fn vessel(&self) -> &Vessel {
+        &self.vessel
+    }
+
+    /// L_pp [m].
+    pub fn length_m(&self) -> f64 {
+        self.l
+    }
+
+    /// Total forces at a state and controls (first-quadrant MMG: u > 0, n > 0).
+    #[inline]
+    pub fn forces(&self, s: &State, c: &Controls) -> Forces {
+        let v = &self.vessel;
+        let speed = s.speed();
+        let inv_u = 1.0 / speed;
+        let v_nd = s.v * inv_u;
+        let r_nd = s.r * self.l * inv_u;
+        let (xh, yh, nh) = hull::forces_nd(&v.hull, v_nd, r_nd);
+        let q = speed * speed;
+
+        let beta = s.drift();
+        let beta_p = beta - v.propeller.x_l * r_nd;
+        let omw = propeller::one_minus_wake(&v.propeller, beta_p);
+        let n = c.propeller_rps;
+        let j = s.u * omw / (n * self.diameter);
+        let kt = propeller::kt(&v.propeller, j);
+        let thrust = self.rho_d4 * n * n * kt;
+
+        let inflow = rudder::RudderInflow {
+            u: s.u,
+            speed,
+            beta,
+            r_nd,
+            one_minus_wp: omw,
+            kt,
+            j,
+            eta: self.eta,
+        };
+        let f_n = self.half_rho_ar_fa * rudder::normal_force_per_half_rho_a_f(&v.rudder, &inflow, c.rudder_rad);
+        let (sd, cd) = c.rudder_rad.sin_cos();
+        let r = &v.rudder;
+        Forces {
+            x: self.half_rho_l_d * q * xh - (1.0 - r.t_r) * f_n * sd + (1.0 - v.propeller.thrust_deduction) * thrust,
+            y: self.half_rho_l_d * q * yh - (1.0 + r.a_h) * f_n * cd,
+            n: self.half_rho_l2_d * q * nh - self.rudder_lever * f_n * cd,
+            thrust,
+            rudder_normal: f_n,
+        }
+    }
+
+    /// Time derivative of the state (MMG eq. 4 and the kinematics).
+    #[inline]
+    pub fn derivative(&self, s: &State, c: &Controls) -> State {
+        let f = self.forces(s, c);
+        let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) / self.m_plus_mx;
+        let rhs = Vector2::new(f.y - self.m_plus_mx * s.u * s.r, f.n - self.xg_m * s.u * s.r);
+        let acc = self.inv_sway_yaw * rhs;
+        let (sp, cp) = s.psi.sin_cos();
+        State {
+            u: u_dot,
+            v: acc[0],
+            r: acc[1],
+            x: s.u * cp - s.v * sp,
+            y: s.u * sp + s.v * cp,
+            psi: s.r,
+        }
+    }
+
+    /// Nondimensional mass m' = m / (½ρL²d).
+    pub fn mass_nd(&self) -> f64 {
+        self.mass / self.half_rho_l2_d
+    }
+
+    /// Propeller revolutions [1/s] at which the ship runs straight at `speed_m_s`
+    /// with the rudder amidships (X = 0): the self-propulsion point, found by a
+    /// bracketed root solve of the surge force.
+    pub fn self_propulsion_rps(&self, speed_m_s: f64) -> Option<f64> {
+        let s = State {
+            u: speed_m_s,
+            ..State::default()
+        };
+        let x = |n: f64| {
+            self.forces(
+                &s,
+                &Controls {
+                    rudder_rad: 0.0,
+                    propeller_rps: n,
+                },
+            )
+            .x
+        };
+        // Bracket: from a very light loading upwards until the surge force is positive.
+        let mut lo = speed_m_s / self.diameter * 1e-3;
+        let mut hi = speed_m_s / self.diameter;
+        let mut tries = 0;
+        while x(hi) <= 0.0 {
+            lo = hi;
+            hi *= 2.0;
+            tries += 1;
+            if tries > 60 || !hi.is_finite() {
+                return None;
+            }
+        }
+        if x(lo) > 0.0 {
+            // Thrust is positive even at very light loading: the resistance is ~0.
+            return None;
+        }
+        crate::sim::roots::bisect_secant(x, lo, hi, 1e-13)
+    }
+}

@@ -1,0 +1,53 @@
+//! Propeller thrust in the first quadrant (n > 0, u > 0), MMG 2015 eq. 10–14.
+
+use crate::vessel::Propeller;
+
+/// Effective wake factor 1 − w_P at propeller inflow angle β_P = β − x'_P r'.
+#[inline]
+pub fn one_minus_wake(p: &Propeller, beta_p: f64) -> f64 {
+    let c2 = if beta_p > 0.0 { p.wake_c2_plus } else { p.wake_c2_minus };
+    (1.0 - p.wake_fraction) * (1.0 + (1.0 - (-p.wake_c1 * beta_p.abs()).exp()) * (c2 - 1.0))
+}
+
+/// Open-water thrust coefficient K_T(J).
+#[inline]
+pub fn kt(p: &Propeller, j: f64) -> f64 {
+    p.kt[0] + j * (p.kt[1] + j * p.kt[2])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn prop() -> Propeller {
+        Propeller {
+            diameter_m: 0.216,
+            x_l: -0.48,
+            thrust_deduction: 0.22,
+            wake_fraction: 0.40,
+            wake_c1: 2.0,
+            wake_c2_plus: 1.6,
+            wake_c2_minus: 1.1,
+            kt: [0.2931, -0.2753, -0.1385],
+        }
+    }
+
+    #[test]
+    fn wake_in_straight_running() {
+        assert!((one_minus_wake(&prop(), 0.0) - 0.6).abs() < 1e-15);
+    }
+
+    #[test]
+    fn wake_in_oblique_flow_follows_c2() {
+        let p = prop();
+        let b = 0.2_f64;
+        let f = 1.0 - (-2.0 * b).exp();
+        assert!((one_minus_wake(&p, b) - 0.6 * (1.0 + f * 0.6)).abs() < 1e-15);
+        assert!((one_minus_wake(&p, -b) - 0.6 * (1.0 + f * 0.1)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn kt_polynomial() {
+        assert!((kt(&prop(), 0.5) - (0.2931 - 0.5 * 0.2753 - 0.25 * 0.1385)).abs() < 1e-15);
+    }
+}

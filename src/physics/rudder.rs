@@ -1,0 +1,93 @@
+//! Rudder normal force behind a propeller (MMG 2015 eq. 15–25).
+
+use crate::vessel::Rudder;
+use std::f64::consts::PI;
+
+/// Inputs of the rudder model at one instant.
+#[derive(Debug, Clone, Copy)]
+pub struct RudderInflow {
+    /// Surge velocity u [m/s].
+    pub u: f64,
+    /// Total speed U [m/s].
+    pub speed: f64,
+    /// Drift angle β [rad].
+    pub beta: f64,
+    /// Nondimensional yaw rate r' = rL/U.
+    pub r_nd: f64,
+    /// 1 − w_P at the propeller.
+    pub one_minus_wp: f64,
+    /// Propeller K_T at its advance ratio.
+    pub kt: f64,
+    /// Propeller advance ratio J_P (> 0).
+    pub j: f64,
+    /// η = D_P / H_R, at most 1.
+    pub eta: f64,
+}
+
+/// Effective inflow speed u_R [m/s] (eq. 22–23).
+#[inline]
+pub fn u_r(r: &Rudder, f: &RudderInflow) -> f64 {
+    let race = 1.0 + r.kappa * ((1.0 + 8.0 * f.kt / (PI * f.j * f.j)).sqrt() - 1.0);
+    r.epsilon * f.u * f.one_minus_wp * (f.eta * race * race + (1.0 - f.eta)).sqrt()
+}
+
+/// Lateral inflow v_R [m/s] (eq. 24–25), flow straightening chosen by the sign of β_R.
+#[inline]
+pub fn v_r(r: &Rudder, f: &RudderInflow) -> f64 {
+    let beta_r = f.beta - r.l_r_l * f.r_nd;
+    let gamma = if beta_r < 0.0 { r.gamma_minus } else { r.gamma_plus };
+    f.speed * gamma * beta_r
+}
+
+/// Rudder normal force F_N [N] divided by ½ρ A_R f_α, i.e. U_R² sin α_R, at angle δ.
+#[inline]
+pub fn normal_force_per_half_rho_a_f(r: &Rudder, f: &RudderInflow, delta: f64) -> f64 {
+    let ur = u_r(r, f);
+    let vr = v_r(r, f);
+    let alpha = delta - vr.atan2(ur);
+    (ur * ur + vr * vr) * alpha.sin()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rudder() -> Rudder {
+        Rudder {
+            area_m2: 0.0539,
+            span_m: 0.345,
+            lift_slope: 2.747,
+            x_l: -0.5,
+            t_r: 0.387,
+            a_h: 0.312,
+            x_h_l: -0.464,
+            gamma_minus: 0.395,
+            gamma_plus: 0.640,
+            l_r_l: -0.710,
+            epsilon: 1.09,
+            kappa: 0.5,
+            max_rad: 35f64.to_radians(),
+            rate_rad_s: 15.8f64.to_radians(),
+        }
+    }
+
+    #[test]
+    fn straight_running_inflow() {
+        // u_R for u = 1, 1 − w = 0.6, K_T = 0.2, J = 0.3, η = 0.626, by hand.
+        let f = RudderInflow {
+            u: 1.0,
+            speed: 1.0,
+            beta: 0.0,
+            r_nd: 0.0,
+            one_minus_wp: 0.6,
+            kt: 0.2,
+            j: 0.3,
+            eta: 0.626,
+        };
+        let race = 1.0 + 0.5 * ((1.0 + 8.0 * 0.2 / (PI * 0.09)).sqrt() - 1.0);
+        let expect = 1.09 * 0.6 * (0.626 * race * race + 0.374_f64).sqrt();
+        assert!((u_r(&rudder(), &f) - expect).abs() < 1e-14);
+        assert_eq!(v_r(&rudder(), &f), 0.0);
+        assert_eq!(normal_force_per_half_rho_a_f(&rudder(), &f, 0.0), 0.0);
+    }
+}

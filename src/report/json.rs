@@ -1,0 +1,106 @@
+//! The JSON report: the stable machine interface (field names are public API,
+//! documented in the README). No timestamps, host names or absolute paths.
+
+use crate::criteria::Verdict;
+use crate::error::InputError;
+use crate::evaluate::VesselResult;
+use crate::units::to_kn;
+use indexmap::IndexMap;
+use serde::Serialize;
+
+#[derive(Serialize)]
+struct Report<'a> {
+    vessels: Vec<VesselJson<'a>>,
+    pass: bool,
+}
+
+#[derive(Serialize)]
+struct VesselJson<'a> {
+    index: usize,
+    vessel: Option<&'a str>,
+    file: &'a str,
+    scale_ratio: Option<f64>,
+    length_pp_m: Option<f64>,
+    test_speed_kn: Option<f64>,
+    l_over_v_s: Option<f64>,
+    error: Option<&'a InputError>,
+    trials: Vec<TrialJson<'a>>,
+    criteria: &'a [Verdict],
+    pass: bool,
+}
+
+#[derive(Serialize)]
+struct TrialJson<'a> {
+    name: &'a str,
+    kind: &'static str,
+    side: &'static str,
+    rudder_deg: f64,
+    approach_speed_kn: f64,
+    propeller_rps: f64,
+    propeller_rps_source: &'static str,
+    time_step_s: f64,
+    time_limit_s: f64,
+    metrics: IndexMap<&'static str, Option<f64>>,
+    undetermined: IndexMap<&'static str, &'a str>,
+    track_csv: Option<&'a str>,
+}
+
+/// The JSON document for a set of vessel results (pretty-printed, newline-terminated).
+pub fn report(vessels: &[VesselResult]) -> String {
+    let doc = Report {
+        vessels: vessels.iter().map(vessel).collect(),
+        pass: vessels.iter().all(|v| v.pass()),
+    };
+    let mut s = serde_json::to_string_pretty(&doc).expect("serialisable report");
+    s.push('\n');
+    s
+}
+
+fn vessel(v: &VesselResult) -> VesselJson<'_> {
+    let ves = v.vessel.as_ref();
+    VesselJson {
+        index: v.index,
+        vessel: ves.map(|x| x.name.as_str()),
+        file: &v.file,
+        scale_ratio: ves.map(|x| x.scale_ratio),
+        length_pp_m: ves.map(|x| x.length_pp_m),
+        test_speed_kn: ves.map(|x| to_kn(x.test_speed_m_s)),
+        l_over_v_s: ves.map(|x| x.ship_l_over_v_s(x.test_speed_m_s)),
+        error: v.error.as_ref(),
+        trials: v
+            .trials
+            .iter()
+            .map(|t| {
+                let mut metrics = IndexMap::new();
+                let mut undetermined = IndexMap::new();
+                for (k, m) in t.metrics.iter() {
+                    match m {
+                        Ok(x) => {
+                            metrics.insert(k, Some(*x));
+                        }
+                        Err(why) => {
+                            metrics.insert(k, None);
+                            undetermined.insert(k, why.as_str());
+                        }
+                    }
+                }
+                TrialJson {
+                    name: &t.spec.name,
+                    kind: t.spec.manoeuvre.kind(),
+                    side: t.spec.side.as_str(),
+                    rudder_deg: t.spec.manoeuvre.rudder_rad().to_degrees(),
+                    approach_speed_kn: to_kn(t.approach_speed_m_s),
+                    propeller_rps: t.propeller_rps,
+                    propeller_rps_source: if t.rps_solved { "self-propulsion" } else { "given" },
+                    time_step_s: t.dt_s,
+                    time_limit_s: t.time_limit_s,
+                    metrics,
+                    undetermined,
+                    track_csv: t.track_csv.as_deref(),
+                }
+            })
+            .collect(),
+        criteria: &v.criteria,
+        pass: v.pass(),
+    }
+}

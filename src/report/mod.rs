@@ -1,0 +1,76 @@
+//! Output: one exporter per format, and atomic file writing.
+
+pub mod csv;
+pub mod json;
+pub mod text;
+
+use crate::error::Error;
+use std::io::Write;
+use std::path::Path;
+
+/// Write a file atomically: a temporary file in the same folder, then a rename,
+/// so a reader never sees a half-written file and a failure leaves the old one.
+pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
+    let err = |source| Error::Output {
+        path: path.display().to_string(),
+        source,
+    };
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    std::fs::create_dir_all(dir).map_err(err)?;
+    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(err)?;
+    tmp.write_all(bytes).map_err(err)?;
+    tmp.as_file().sync_all().map_err(err)?;
+    tmp.persist(path).map_err(|e| err(e.error))?;
+    Ok(())
+}
+
+/// Split a metric name into a readable label and its unit (`advance_L` → ("advance", "L")).
+pub fn label_and_unit(name: &str) -> (String, &'static str) {
+    const SUFFIXES: [(&str, &str); 7] = [
+        ("_deg_s", "deg/s"),
+        ("_deg", "deg"),
+        ("_kn", "kn"),
+        ("_L", "L"),
+        ("_m", "m"),
+        ("_s", "s"),
+        ("_rps", "1/s"),
+    ];
+    for (suffix, unit) in SUFFIXES {
+        if let Some(base) = name.strip_suffix(suffix) {
+            return (base.replace('_', " "), unit);
+        }
+    }
+    (name.replace('_', " "), "-")
+}
+
+/// The trial name without its side suffix (`turning-35-starboard` → `turning-35`).
+pub fn base_name(name: &str) -> &str {
+    name.strip_suffix("-starboard")
+        .or_else(|| name.strip_suffix("-port"))
+        .unwrap_or(name)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels() {
+        assert_eq!(label_and_unit("advance_L"), ("advance".into(), "L"));
+        assert_eq!(label_and_unit("steady_yaw_rate_deg_s"), ("steady yaw rate".into(), "deg/s"));
+        assert_eq!(label_and_unit("speed_ratio"), ("speed ratio".into(), "-"));
+    }
+
+    #[test]
+    fn atomic_write_replaces() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("a/b.txt");
+        write_atomic(&p, b"one").unwrap();
+        write_atomic(&p, b"two").unwrap();
+        assert_eq!(std::fs::read(&p).unwrap(), b"two");
+        assert_eq!(std::fs::read_dir(p.parent().unwrap()).unwrap().count(), 1);
+    }
+}

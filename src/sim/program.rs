@@ -1,0 +1,68 @@
+//! Programs: sequences of orders, each waiting for its trigger.
+//!
+//! Every manoeuvre is a program for the same simulator loop. A turning circle is
+//! "rudder 35° at t = 0"; a 10°/10° zig-zag is "rudder 10° at t = 0; at Δψ = +10°
+//! rudder −10°; at Δψ = −10° rudder +10°; …". Orders fire in sequence: order k is
+//! armed only after order k − 1 has fired.
+
+/// When an order is given.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Trigger {
+    /// At a time [s] from the start of the program.
+    AtTime {
+        /// Time from the start [s].
+        t_s: f64,
+    },
+    /// When the heading change ψ − ψ0 reaches `change_rad` (signed: a positive
+    /// value fires when the heading has changed that much to starboard, a negative
+    /// one when it has changed that much to port).
+    HeadingChange {
+        /// Signed heading change from the initial heading [rad].
+        change_rad: f64,
+    },
+}
+
+/// What an order does.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Action {
+    /// Order the rudder to an angle [rad] (positive to starboard); the steering
+    /// gear moves it there at its rate.
+    Rudder {
+        /// Ordered angle [rad].
+        angle_rad: f64,
+    },
+    /// Set the propeller revolutions [1/s].
+    Propeller {
+        /// Revolutions [1/s].
+        rps: f64,
+    },
+}
+
+/// One order of a program.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Order {
+    /// When.
+    pub trigger: Trigger,
+    /// What.
+    pub action: Action,
+}
+
+/// A sequence of orders.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Program {
+    /// Orders in the sequence they fire.
+    pub orders: Vec<Order>,
+}
+
+impl Program {
+    /// An empty program.
+    pub fn new() -> Program {
+        Program::default()
+    }
+
+    /// Append an order (builder style).
+    pub fn then(mut self, trigger: Trigger, action: Action) -> Program {
+        self.orders.push(Order { trigger, action });
+        self
+    }
+}

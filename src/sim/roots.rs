@@ -1,0 +1,128 @@
+//! Small numerical helpers: bracketed root finding and cubic Hermite interpolation.
+
+/// Root of `f` in `[a, b]` where `f(a)` and `f(b)` have opposite signs, by the
+/// Illinois variant of regula falsi (superlinear, never leaves the bracket).
+pub fn bisect_secant(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64, x_tol: f64) -> Option<f64> {
+    let mut fa = f(a);
+    let mut fb = f(b);
+    if !(fa.is_finite() && fb.is_finite()) || fa * fb > 0.0 {
+        return None;
+    }
+    if fa == 0.0 {
+        return Some(a);
+    }
+    if fb == 0.0 {
+        return Some(b);
+    }
+    let mut side = 0i8;
+    for _ in 0..200 {
+        let c = (a * fb - b * fa) / (fb - fa);
+        let c = if c.is_finite() && c > a.min(b) && c < a.max(b) { c } else { 0.5 * (a + b) };
+        let fc = f(c);
+        if fc == 0.0 || (b - a).abs() < x_tol {
+            return Some(c);
+        }
+        if fc * fb < 0.0 {
+            a = b;
+            fa = fb;
+            b = c;
+            fb = fc;
+            side = 0;
+        } else {
+            b = c;
+            fb = fc;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+        if (b - a).abs() < x_tol {
+            return Some(b);
+        }
+    }
+    Some(b)
+}
+
+/// A cubic Hermite segment on `[0, h]` through (y0, y0') and (y1, y1').
+#[derive(Debug, Clone, Copy)]
+pub struct Hermite {
+    y0: f64,
+    d0: f64,
+    y1: f64,
+    d1: f64,
+    h: f64,
+}
+
+impl Hermite {
+    /// Segment of length `h` with end values and end derivatives.
+    pub fn new(y0: f64, d0: f64, y1: f64, d1: f64, h: f64) -> Hermite {
+        Hermite { y0, d0, y1, d1, h }
+    }
+
+    /// Value at local time `t` ∈ [0, h].
+    pub fn value(&self, t: f64) -> f64 {
+        if self.h <= 0.0 {
+            return self.y0;
+        }
+        let s = t / self.h;
+        let s2 = s * s;
+        let s3 = s2 * s;
+        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+        let h10 = s3 - 2.0 * s2 + s;
+        let h01 = -2.0 * s3 + 3.0 * s2;
+        let h11 = s3 - s2;
+        h00 * self.y0 + h10 * self.h * self.d0 + h01 * self.y1 + h11 * self.h * self.d1
+    }
+
+    /// Derivative at local time `t` ∈ [0, h].
+    pub fn slope(&self, t: f64) -> f64 {
+        if self.h <= 0.0 {
+            return self.d0;
+        }
+        let s = t / self.h;
+        let s2 = s * s;
+        let dh00 = (6.0 * s2 - 6.0 * s) / self.h;
+        let dh10 = 3.0 * s2 - 4.0 * s + 1.0;
+        let dh01 = (-6.0 * s2 + 6.0 * s) / self.h;
+        let dh11 = 3.0 * s2 - 2.0 * s;
+        dh00 * self.y0 + dh10 * self.d0 + dh01 * self.y1 + dh11 * self.d1
+    }
+
+    /// First local time at which the segment reaches `level`, when the end
+    /// values bracket it; found on the cubic (not the chord).
+    pub fn crossing(&self, level: f64) -> Option<f64> {
+        let g0 = self.y0 - level;
+        let g1 = self.y1 - level;
+        if g0 == 0.0 {
+            return Some(0.0);
+        }
+        if g0 * g1 > 0.0 || self.h <= 0.0 {
+            return None;
+        }
+        bisect_secant(|t| self.value(t) - level, 0.0, self.h, self.h * 1e-12)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn root_of_cubic() {
+        let r = bisect_secant(|x| x * x * x - 2.0, 0.0, 2.0, 1e-14).unwrap();
+        assert!((r - 2f64.cbrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn hermite_is_exact_for_cubics() {
+        let f = |t: f64| 1.0 + 2.0 * t - t * t + 0.5 * t * t * t;
+        let df = |t: f64| 2.0 - 2.0 * t + 1.5 * t * t;
+        let h = Hermite::new(f(0.0), df(0.0), f(1.5), df(1.5), 1.5);
+        for t in [0.0, 0.3, 0.77, 1.5] {
+            assert!((h.value(t) - f(t)).abs() < 1e-13);
+            assert!((h.slope(t) - df(t)).abs() < 1e-13);
+        }
+        let c = h.crossing(f(0.9)).unwrap();
+        assert!((c - 0.9).abs() < 1e-10);
+    }
+}

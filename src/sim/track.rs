@@ -1,0 +1,154 @@
+//! Time histories produced by the simulator, and interpolation inside a step.
+
+use super::roots::Hermite;
+use crate::physics::State;
+
+/// The state of the ship at one instant, with its time derivative (so that
+/// values between samples can be interpolated by cubic Hermite segments).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time from the start of the program [s].
+    pub t: f64,
+    /// State at midship.
+    pub state: State,
+    /// Time derivative of the state.
+    pub deriv: State,
+    /// Rudder angle [rad].
+    pub rudder_rad: f64,
+    /// Ordered rudder angle [rad].
+    pub rudder_order_rad: f64,
+    /// Propeller revolutions [1/s].
+    pub propeller_rps: f64,
+}
+
+/// An order that fired.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fired {
+    /// Index of the order in its program.
+    pub order: usize,
+    /// Time it fired [s].
+    pub t: f64,
+    /// Index of the sample taken at that instant.
+    pub sample: usize,
+}
+
+/// Why a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum End {
+    /// The stop rule said the manoeuvre is complete.
+    Complete,
+    /// The time limit was reached first.
+    TimeLimit,
+}
+
+/// A whole run.
+#[derive(Debug, Clone)]
+pub struct Track {
+    /// Samples, one per integration step (and one at every fired order).
+    pub samples: Vec<Sample>,
+    /// Orders that fired, in sequence.
+    pub fired: Vec<Fired>,
+    /// Why the run ended.
+    pub end: End,
+}
+
+/// Which state component to interpolate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Component {
+    /// Surge velocity.
+    U,
+    /// Sway velocity.
+    V,
+    /// Yaw rate.
+    R,
+    /// North position.
+    X,
+    /// East position.
+    Y,
+    /// Heading.
+    Psi,
+}
+
+fn pick(s: &State, c: Component) -> f64 {
+    match c {
+        Component::U => s.u,
+        Component::V => s.v,
+        Component::R => s.r,
+        Component::X => s.x,
+        Component::Y => s.y,
+        Component::Psi => s.psi,
+    }
+}
+
+impl Track {
+    /// The cubic Hermite segment of one component between samples `i` and `i + 1`.
+    pub fn segment(&self, i: usize, c: Component) -> Hermite {
+        let a = &self.samples[i];
+        let b = &self.samples[i + 1];
+        Hermite::new(pick(&a.state, c), pick(&a.deriv, c), pick(&b.state, c), pick(&b.deriv, c), b.t - a.t)
+    }
+
+    /// The first time (from sample `from` on) at which `f(component)` reaches
+    /// `level` going up, where `sign` = +1 for the component itself and −1 for
+    /// its negative; located on the cubic Hermite segment inside the step.
+    /// Returns the segment index and the local time in it.
+    pub fn first_crossing(&self, from: usize, c: Component, sign: f64, level: f64) -> Option<(usize, f64)> {
+        for i in from..self.samples.len().saturating_sub(1) {
+            let y0 = sign * pick(&self.samples[i].state, c);
+            let y1 = sign * pick(&self.samples[i + 1].state, c);
+            if y0 < level && y1 >= level || (i == from && y0 == level) {
+                let seg = self.segment(i, c);
+                let tau = seg.crossing(sign * level)?;
+                return Some((i, tau));
+            }
+        }
+        None
+    }
+
+    /// Interpolated state at local time `tau` in segment `i`.
+    pub fn state_at(&self, i: usize, tau: f64) -> State {
+        let v = |c| self.segment(i, c).value(tau);
+        State {
+            u: v(Component::U),
+            v: v(Component::V),
+            r: v(Component::R),
+            x: v(Component::X),
+            y: v(Component::Y),
+            psi: v(Component::Psi),
+        }
+    }
+
+    /// Path length of the midship point from sample `a` (local time 0) to
+    /// segment `i` at local time `tau`, by Gauss–Legendre quadrature of the speed
+    /// over ground on each Hermite segment.
+    pub fn path_length(&self, a: usize, i: usize, tau: f64) -> f64 {
+        let mut s = 0.0;
+        for k in a..=i.min(self.samples.len().saturating_sub(2)) {
+            let h = if k == i { tau } else { self.samples[k + 1].t - self.samples[k].t };
+            s += self.segment_path(k, h);
+        }
+        s
+    }
+
+    fn segment_path(&self, k: usize, h: f64) -> f64 {
+        if h <= 0.0 {
+            return 0.0;
+        }
+        // Speed over ground at local time t: |d/dt (x, y)| of the Hermite position,
+        // i.e. the interpolated velocity; 3-point Gauss–Legendre is exact to degree 5.
+        let xs = self.segment(k, Component::X);
+        let ys = self.segment(k, Component::Y);
+        let nodes = [(-0.774_596_669_241_483_4, 5.0 / 9.0), (0.0, 8.0 / 9.0), (0.774_596_669_241_483_4, 5.0 / 9.0)];
+        let mut s = 0.0;
+        for (xi, w) in nodes {
+            let t = 0.5 * h * (xi + 1.0);
+            s += w * xs.slope(t).hypot(ys.slope(t));
+        }
+        0.5 * h * s
+    }
+
+    /// The last sample.
+    pub fn last(&self) -> &Sample {
+        self.samples.last().expect("a track has at least its initial sample")
+    }
+}

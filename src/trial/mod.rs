@@ -1,0 +1,202 @@
+//! Trial scripts: the file format, validation, and one module per manoeuvre
+//! with its `plan` (a [`Program`](crate::sim::program::Program) and a stop rule)
+//! and its `measure` (trial figures from the track, as IMO/ITTC define them).
+
+pub mod metrics;
+mod schema;
+pub mod turning;
+
+use crate::error::Error;
+use crate::input::Source;
+use crate::units::KNOT_M_S;
+use crate::vessel::{Checker, Vessel};
+use crate::vessel::Bound::{Closed, None as Free, Open};
+use schema::{SideSpec, TrialFileRaw, TrialKindName};
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+pub use metrics::Metrics;
+
+/// The side to which the rudder is first put.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, PartialOrd, Ord)]
+#[serde(rename_all = "lowercase")]
+pub enum Side {
+    /// To port (ψ decreasing).
+    Port,
+    /// To starboard (ψ increasing).
+    Starboard,
+}
+
+impl Side {
+    /// +1 for starboard, −1 for port.
+    pub fn sign(self) -> f64 {
+        match self {
+            Side::Port => -1.0,
+            Side::Starboard => 1.0,
+        }
+    }
+
+    /// `"port"` or `"starboard"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Side::Port => "port",
+            Side::Starboard => "starboard",
+        }
+    }
+}
+
+/// A standard manoeuvre with its parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Manoeuvre {
+    /// Turning circle with the rudder held at `rudder_rad`.
+    Turning {
+        /// Rudder angle [rad], positive.
+        rudder_rad: f64,
+    },
+}
+
+impl Manoeuvre {
+    /// The `kind` string of the trial file.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Manoeuvre::Turning { .. } => "turning",
+        }
+    }
+
+    /// The rudder angle [rad].
+    pub fn rudder_rad(&self) -> f64 {
+        match *self {
+            Manoeuvre::Turning { rudder_rad } => rudder_rad,
+        }
+    }
+}
+
+/// One trial to run on one side.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrialSpec {
+    /// Stable name, such as `turning-35-starboard`.
+    pub name: String,
+    /// What to do.
+    pub manoeuvre: Manoeuvre,
+    /// First rudder side.
+    pub side: Side,
+    /// Explicit time limit [s]; `None` takes the manoeuvre's default multiple of L/U.
+    pub time_limit_s: Option<f64>,
+}
+
+/// Conditions of a trial file.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Conditions {
+    /// Approach speed [m/s]; `None` takes the vessel's test speed.
+    pub approach_speed_m_s: Option<f64>,
+    /// Propeller revolutions [1/s]; `None` solves the self-propulsion point.
+    pub propeller_rps: Option<f64>,
+}
+
+/// A validated trial file with its vessel.
+#[derive(Debug, Clone)]
+pub struct TrialFile {
+    /// The trial file as shown to the user.
+    pub file: String,
+    /// The vessel file path, resolved against the trial file's folder.
+    pub vessel_path: PathBuf,
+    /// The vessel.
+    pub vessel: Vessel,
+    /// Conditions.
+    pub conditions: Conditions,
+    /// Trials, one per side.
+    pub trials: Vec<TrialSpec>,
+}
+
+fn fmt_deg(d: f64) -> String {
+    if (d - d.round()).abs() < 1e-9 { format!("{}", d.round() as i64) } else { format!("{d}") }
+}
+
+/// Load a trial file and the vessel it names.
+pub fn load(path: &Path) -> Result<TrialFile, Error> {
+    let src = Source::read(path)?;
+    let raw: TrialFileRaw = src.parse()?;
+    let dir = path.parent().unwrap_or_else(|| Path::new("."));
+    let vessel_path = dir.join(&raw.vessel);
+    let vessel = match Vessel::load(&vessel_path) {
+        Ok(v) => v,
+        Err(Error::Input(mut errs)) => {
+            // A missing vessel file is reported at the `vessel` key of the trial file.
+            if errs.len() == 1 && errs[0].line.is_none() {
+                let e = src.error_at("vessel", errs.remove(0).message);
+                return Err(Error::Input(vec![e]));
+            }
+            return Err(Error::Input(errs));
+        }
+        Err(e) => return Err(e),
+    };
+    let mut c = Checker::new(&src);
+    let mut conditions = Conditions::default();
+    if let Some(kn) = raw.conditions.approach_speed_kn
+        && c.range("conditions.approach_speed_kn", kn, Open(0.0), Closed(60.0), "kn")
+    {
+        conditions.approach_speed_m_s = Some(kn * KNOT_M_S);
+    }
+    if let Some(n) = raw.conditions.propeller_rps
+        && c.range("conditions.propeller_rps", n, Open(0.0), Closed(1000.0), "1/s")
+    {
+        conditions.propeller_rps = Some(n);
+    }
+    if raw.trial.is_empty() {
+        c.error("trial", "expected at least one [[trial]], found none");
+    }
+    let max_deg = vessel.rudder.max_rad.to_degrees();
+    let mut trials = Vec::new();
+    for (i, t) in raw.trial.iter().enumerate() {
+        let k = format!("trial[{i}]");
+        if let Some(tl) = t.time_limit_s {
+            c.range(&format!("{k}.time_limit_s"), tl, Open(0.0), Closed(1e6), "s");
+        }
+        let manoeuvre = match t.kind {
+            TrialKindName::Turning => {
+                let deg = t.rudder_deg.unwrap_or(35f64.min(max_deg));
+                if !c.range(&format!("{k}.rudder_deg"), deg, Open(0.0), Free, "deg") {
+                    continue;
+                }
+                if deg > max_deg + 1e-9 {
+                    c.error(
+                        &format!("{k}.rudder_deg"),
+                        format!("expected at most the rudder's max_deg = {} deg, found {deg}", fmt_deg(max_deg)),
+                    );
+                    continue;
+                }
+                Manoeuvre::Turning {
+                    rudder_rad: deg.to_radians(),
+                }
+            }
+        };
+        let sides: &[Side] = match t.side.unwrap_or(SideSpec::Both) {
+            SideSpec::Both => &[Side::Starboard, Side::Port],
+            SideSpec::Starboard => &[Side::Starboard],
+            SideSpec::Port => &[Side::Port],
+        };
+        for &side in sides {
+            let base = t.name.clone().unwrap_or_else(|| {
+                format!("{}-{}", manoeuvre.kind(), fmt_deg(manoeuvre.rudder_rad().to_degrees()))
+            });
+            let name = format!("{base}-{}", side.as_str());
+            if trials.iter().any(|x: &TrialSpec| x.name == name) {
+                c.error(&format!("{k}.kind"), format!("expected unique trial names, found `{name}` twice (give one a `name`)"));
+            }
+            trials.push(TrialSpec {
+                name,
+                manoeuvre,
+                side,
+                time_limit_s: t.time_limit_s,
+            });
+        }
+    }
+    c.finish()?;
+    Ok(TrialFile {
+        file: src.name.clone(),
+        vessel_path,
+        vessel,
+        conditions,
+        trials,
+    })
+}

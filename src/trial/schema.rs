@@ -1,0 +1,63 @@
+//! The trial script file as written on disk.
+
+use serde::Deserialize;
+
+/// A whole trial file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrialFileRaw {
+    /// Vessel file, relative to the trial file's folder.
+    pub vessel: String,
+    /// Conditions.
+    #[serde(default)]
+    pub conditions: ConditionsRaw,
+    /// Trials.
+    #[serde(default)]
+    pub trial: Vec<TrialRaw>,
+}
+
+/// `[conditions]`
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConditionsRaw {
+    /// Approach speed [kn]; default the vessel's test speed.
+    pub approach_speed_kn: Option<f64>,
+    /// Propeller revolutions [1/s]; default the self-propulsion point.
+    pub propeller_rps: Option<f64>,
+}
+
+/// Kinds of trial.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TrialKindName {
+    /// Turning circle.
+    Turning,
+}
+
+/// `side = "port" | "starboard" | "both"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SideSpec {
+    /// Port.
+    Port,
+    /// Starboard.
+    Starboard,
+    /// Both, starboard first.
+    Both,
+}
+
+/// `[[trial]]`
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrialRaw {
+    /// Kind of manoeuvre.
+    pub kind: TrialKindName,
+    /// Optional base name (the side is appended).
+    pub name: Option<String>,
+    /// Rudder angle [deg].
+    pub rudder_deg: Option<f64>,
+    /// Side.
+    pub side: Option<SideSpec>,
+    /// Time limit [s].
+    pub time_limit_s: Option<f64>,
+}

@@ -1,0 +1,168 @@
+//! Turning circle (MSC.137(76) §5.3.1; MSC/Circ.1053; ITTC 7.5-04-02-01).
+//!
+//! Program: rudder to δ on the chosen side at t = 0, held. The run ends once the
+//! heading has changed 360° and the turn has settled: the nondimensional yaw and
+//! surge accelerations |ṙ|·L²/U² and |u̇|·L/U² both stay below
+//! [`SETTLED_ACCELERATION`] for one L/U of time. Figures are of the midship
+//! point, in the frame of the original heading, from the position at the order.
+
+use super::{Metrics, Side};
+use crate::physics::State;
+use crate::sim::program::{Action, Program, Trigger};
+use crate::sim::track::{Component, End, Track};
+use crate::units::{KNOT_M_S, to_deg};
+use std::f64::consts::PI;
+
+/// Default time limit as a multiple of L/U (the KVLCC2 needs about 20 L/U for
+/// 360° and about 35 L/U to settle; slow-turning ships get twice that).
+pub const DEFAULT_TIME_LIMIT_L_OVER_U: f64 = 80.0;
+
+/// Bound on the nondimensional accelerations for a settled turn.
+pub const SETTLED_ACCELERATION: f64 = 2e-4;
+
+/// The program: rudder to `rudder_rad` to the given side at t = 0.
+pub fn plan(rudder_rad: f64, side: Side) -> Program {
+    Program::new().then(
+        Trigger::AtTime { t_s: 0.0 },
+        Action::Rudder {
+            angle_rad: side.sign() * rudder_rad,
+        },
+    )
+}
+
+/// The stop rule: 360° of heading change, then settled for one L/U.
+pub fn stop_rule(side: Side, length_m: f64, speed0_m_s: f64) -> impl FnMut(&Track) -> bool {
+    let window = length_m / speed0_m_s;
+    let mut since: Option<f64> = None;
+    move |track: &Track| {
+        let s = track.last();
+        let psi0 = track.samples[0].state.psi;
+        if side.sign() * (s.state.psi - psi0) < 2.0 * PI {
+            return false;
+        }
+        let u = s.state.speed();
+        let r_acc = s.deriv.r.abs() * length_m * length_m / (u * u);
+        let u_acc = s.deriv.u.abs() * length_m / (u * u);
+        if r_acc < SETTLED_ACCELERATION && u_acc < SETTLED_ACCELERATION {
+            let t0 = *since.get_or_insert(s.t);
+            s.t - t0 >= window
+        } else {
+            since = None;
+            false
+        }
+    }
+}
+
+/// Position of the midship point relative to the start, in the original-heading
+/// frame: (ξ along the original heading, η to starboard of it).
+pub fn original_frame(start: &State, s: &State) -> (f64, f64) {
+    let (sp, cp) = start.psi.sin_cos();
+    let dx = s.x - start.x;
+    let dy = s.y - start.y;
+    (dx * cp + dy * sp, -dx * sp + dy * cp)
+}
+
+/// Measure the turning-circle figures from a track.
+pub fn measure(track: &Track, side: Side, length_m: f64, time_limit_s: f64) -> Metrics {
+    let mut m = Metrics::new();
+    let start = track.samples[0].state;
+    let u0 = start.speed();
+    let sign = side.sign();
+    let l = length_m;
+    let reached = track
+        .samples
+        .iter()
+        .map(|s| sign * (s.state.psi - start.psi))
+        .fold(f64::NEG_INFINITY, f64::max);
+    let why = |deg: f64| {
+        format!(
+            "heading change never reached {deg}° within the time limit of {time_limit_s:.1} s (largest change {:.1}°)",
+            to_deg(reached)
+        )
+    };
+    let at = |deg: f64| -> Option<(f64, State)> {
+        let (i, tau) = track.first_crossing(0, Component::Psi, sign, sign * start.psi + deg.to_radians())?;
+        Some((track.samples[i].t + tau, track.state_at(i, tau)))
+    };
+    let c90 = at(90.0);
+    let c180 = at(180.0);
+    let c270 = at(270.0);
+    let c360 = at(360.0);
+    match c90 {
+        Some((t, s)) => {
+            let (xi, eta) = original_frame(&start, &s);
+            m.set("advance_m", xi);
+            m.set("advance_L", xi / l);
+            m.set("transfer_m", eta.abs());
+            m.set("transfer_L", eta.abs() / l);
+            m.set("time_to_90_s", t);
+        }
+        None => {
+            for k in ["advance_m", "advance_L", "transfer_m", "transfer_L", "time_to_90_s"] {
+                m.undetermined(k, why(90.0));
+            }
+        }
+    }
+    match c180 {
+        Some((t, s)) => {
+            let (_, eta) = original_frame(&start, &s);
+            m.set("tactical_diameter_m", eta.abs());
+            m.set("tactical_diameter_L", eta.abs() / l);
+            m.set("time_to_180_s", t);
+        }
+        None => {
+            for k in ["tactical_diameter_m", "tactical_diameter_L", "time_to_180_s"] {
+                m.undetermined(k, why(180.0));
+            }
+        }
+    }
+    match &c270 {
+        Some((t, _)) => m.set("time_to_270_s", *t),
+        None => m.undetermined("time_to_270_s", why(270.0)),
+    }
+    match &c360 {
+        Some((t, _)) => m.set("time_to_360_s", *t),
+        None => m.undetermined("time_to_360_s", why(360.0)),
+    }
+    for (name, c, deg) in [
+        ("speed_at_90_kn", &c90, 90.0),
+        ("speed_at_180_kn", &c180, 180.0),
+        ("speed_at_270_kn", &c270, 270.0),
+        ("speed_at_360_kn", &c360, 360.0),
+    ] {
+        match c {
+            Some((_, s)) => m.set(name, s.speed() / KNOT_M_S),
+            None => m.undetermined(name, why(deg)),
+        }
+    }
+    let steady_names = [
+        "steady_turning_diameter_m",
+        "steady_turning_diameter_L",
+        "speed_ratio",
+        "steady_speed_kn",
+        "steady_drift_deg",
+        "steady_yaw_rate_deg_s",
+    ];
+    if track.end == End::Complete {
+        let s = track.last().state;
+        let u = s.speed();
+        let d = 2.0 * u / s.r.abs();
+        m.set("steady_turning_diameter_m", d);
+        m.set("steady_turning_diameter_L", d / l);
+        m.set("speed_ratio", u / u0);
+        m.set("steady_speed_kn", u / KNOT_M_S);
+        // Drift and yaw rate signed by the turn: positive in a turn to either side.
+        m.set("steady_drift_deg", sign * to_deg(s.drift()));
+        m.set("steady_yaw_rate_deg_s", sign * to_deg(s.r));
+    } else {
+        let reason = if reached < 2.0 * PI {
+            why(360.0)
+        } else {
+            format!("the turn had not settled within the time limit of {time_limit_s:.1} s")
+        };
+        for k in steady_names {
+            m.undetermined(k, reason.clone());
+        }
+    }
+    m
+}

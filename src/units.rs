@@ -1,0 +1,19 @@
+//! Unit conversions, done once at the boundary.
+
+/// One international knot in m/s.
+pub const KNOT_M_S: f64 = 1852.0 / 3600.0;
+
+/// Degrees to radians.
+pub fn deg(d: f64) -> f64 {
+    d.to_radians()
+}
+
+/// Radians to degrees.
+pub fn to_deg(r: f64) -> f64 {
+    r.to_degrees()
+}
+
+/// m/s to knots.
+pub fn to_kn(v_m_s: f64) -> f64 {
+    v_m_s / KNOT_M_S
+}

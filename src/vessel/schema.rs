@@ -1,0 +1,175 @@
+//! The vessel file as written on disk (schema v1). Field names are a public
+//! contract: they carry their units and keep their meaning across versions.
+
+use serde::{Deserialize, Serialize};
+
+/// A whole vessel file.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct VesselFile {
+    /// Identification.
+    pub vessel: VesselSection,
+    /// Main particulars.
+    pub particulars: Particulars,
+    /// Hull force model.
+    pub hull: HullSection,
+    /// Propellers (exactly one for now).
+    #[serde(default)]
+    pub propeller: Vec<PropellerSection>,
+    /// Rudders (exactly one for now).
+    #[serde(default)]
+    pub rudder: Vec<RudderSection>,
+}
+
+/// `[vessel]`
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct VesselSection {
+    /// Display name.
+    pub name: String,
+    /// Free text: where the data come from.
+    #[serde(default)]
+    pub source: String,
+    /// Model scale λ (1 for a full-scale description).
+    #[serde(default = "one")]
+    pub scale_ratio: f64,
+}
+
+/// `[particulars]`
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct Particulars {
+    /// Length between perpendiculars L [m].
+    pub length_pp_m: f64,
+    /// Moulded beam B [m].
+    pub beam_m: f64,
+    /// Mean draught d [m].
+    pub draught_m: f64,
+    /// Displacement volume ∇ [m³]; give this or `block_coefficient`.
+    pub displacement_m3: Option<f64>,
+    /// Block coefficient C_b = ∇/(L B d); give this or `displacement_m3`.
+    pub block_coefficient: Option<f64>,
+    /// Longitudinal centre of gravity x_G [m], positive forward of midship.
+    pub lcg_m: f64,
+    /// Yaw radius of gyration k_zz / L.
+    #[serde(default = "quarter", rename = "yaw_radius_of_gyration_L")]
+    pub yaw_radius_of_gyration_l: f64,
+    /// Water density ρ [kg/m³].
+    #[serde(default = "sea_water")]
+    pub water_density_kg_m3: f64,
+    /// Test (approach) speed [kn] at the scale of this file.
+    pub test_speed_kn: f64,
+}
+
+/// Which hull force model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum HullModelName {
+    /// MMG standard method polynomials (Yasukawa & Yoshimura 2015).
+    Mmg,
+}
+
+/// `[hull]`: nondimensional MMG coefficients (Yasukawa & Yoshimura 2015 names).
+#[allow(non_snake_case, missing_docs)]
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct HullSection {
+    /// Hull model; only `"mmg"` for now.
+    pub model: HullModelName,
+    /// m'_x, surge added mass / (½ρL²d).
+    pub added_mass_x: f64,
+    /// m'_y, sway added mass / (½ρL²d).
+    pub added_mass_y: f64,
+    /// J'_z, yaw added moment of inertia / (½ρL⁴d).
+    pub added_inertia_z: f64,
+    /// R'_0, straight-running resistance coefficient / (½ρLdU²).
+    pub resistance: f64,
+    pub X_vv: f64,
+    pub X_vr: f64,
+    pub X_rr: f64,
+    pub X_vvvv: f64,
+    pub Y_v: f64,
+    pub Y_r: f64,
+    pub Y_vvv: f64,
+    pub Y_vvr: f64,
+    pub Y_vrr: f64,
+    pub Y_rrr: f64,
+    pub N_v: f64,
+    pub N_r: f64,
+    pub N_vvv: f64,
+    pub N_vvr: f64,
+    pub N_vrr: f64,
+    pub N_rrr: f64,
+}
+
+/// `[[propeller]]`
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct PropellerSection {
+    /// Propeller diameter D_P [m].
+    pub diameter_m: f64,
+    /// x'_P, longitudinal position / L (negative aft of midship).
+    #[serde(rename = "x_L")]
+    pub x_l: f64,
+    /// Thrust deduction factor t_P.
+    pub thrust_deduction: f64,
+    /// Wake fraction in straight running w_P0.
+    pub wake_fraction: f64,
+    /// Wake correction C1 for oblique flow.
+    pub wake_C1: f64,
+    /// Wake correction C2 for β_P > 0.
+    pub wake_C2_plus: f64,
+    /// Wake correction C2 for β_P < 0.
+    pub wake_C2_minus: f64,
+    /// Open-water thrust coefficient K_T = k0 + k1 J + k2 J².
+    pub kt: [f64; 3],
+}
+
+/// `[[rudder]]`
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct RudderSection {
+    /// Movable rudder area A_R [m²].
+    pub area_m2: f64,
+    /// Rudder span H_R [m].
+    pub span_m: f64,
+    /// Rudder lift gradient coefficient f_α.
+    pub lift_slope: f64,
+    /// x'_R, rudder position / L (−0.5 at the aft perpendicular).
+    #[serde(rename = "x_L")]
+    pub x_l: f64,
+    /// Steering resistance deduction t_R.
+    pub t_R: f64,
+    /// Rudder-force increase factor a_H.
+    pub a_H: f64,
+    /// x'_H, position of the additional lateral force / L.
+    #[serde(rename = "x_H_L")]
+    pub x_h_l: f64,
+    /// Flow-straightening coefficient γ_R for β_R < 0.
+    pub gamma_R_minus: f64,
+    /// Flow-straightening coefficient γ_R for β_R > 0.
+    pub gamma_R_plus: f64,
+    /// l'_R, effective longitudinal coordinate of the rudder / L.
+    #[serde(rename = "l_R_L")]
+    pub l_r_l: f64,
+    /// ε = (1 − w_R)/(1 − w_P).
+    pub epsilon: f64,
+    /// κ, propeller-race acceleration factor.
+    pub kappa: f64,
+    /// Maximum rudder angle [deg].
+    pub max_deg: f64,
+    /// Steering gear rate [deg/s] at the scale of this file.
+    pub rate_deg_s: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+fn quarter() -> f64 {
+    0.25
+}
+fn sea_water() -> f64 {
+    1025.0
+}

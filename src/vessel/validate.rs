@@ -1,0 +1,320 @@
+//! Physical-range validation of vessel files. The ranges are documented in the
+//! README ("Vessel file"); a value outside them is refused, never clamped.
+
+use super::schema::VesselFile;
+use super::{MmgHull, Propeller, Rudder, Vessel};
+use crate::error::{Error, InputError};
+use crate::input::Source;
+use crate::units::{KNOT_M_S, deg};
+
+/// Collects located errors while checking values against their ranges.
+pub struct Checker<'a> {
+    src: &'a Source,
+    errors: Vec<InputError>,
+}
+
+/// Lower or upper bound of a range.
+#[derive(Clone, Copy)]
+pub enum Bound {
+    /// Value must be strictly beyond this.
+    Open(f64),
+    /// Value may equal this.
+    Closed(f64),
+    /// No bound.
+    None,
+}
+
+impl<'a> Checker<'a> {
+    /// A checker reporting against `src`.
+    pub fn new(src: &'a Source) -> Self {
+        Checker {
+            src,
+            errors: Vec::new(),
+        }
+    }
+
+    /// The source being checked.
+    pub fn source(&self) -> &Source {
+        self.src
+    }
+
+    /// Record an error at a field.
+    pub fn error(&mut self, field: &str, message: impl Into<String>) {
+        self.errors.push(self.src.error_at(field, message));
+    }
+
+    /// Check a number is finite and within `lo`..`hi`; returns whether it is.
+    pub fn range(&mut self, field: &str, v: f64, lo: Bound, hi: Bound, unit: &str) -> bool {
+        if !v.is_finite() {
+            self.error(field, format!("expected a finite number, found {v}"));
+            return false;
+        }
+        let lo_ok = match lo {
+            Bound::Open(l) => v > l,
+            Bound::Closed(l) => v >= l,
+            Bound::None => true,
+        };
+        let hi_ok = match hi {
+            Bound::Open(h) => v < h,
+            Bound::Closed(h) => v <= h,
+            Bound::None => true,
+        };
+        if !(lo_ok && hi_ok) {
+            let l = match lo {
+                Bound::Open(l) => format!("> {l}"),
+                Bound::Closed(l) => format!("≥ {l}"),
+                Bound::None => String::new(),
+            };
+            let h = match hi {
+                Bound::Open(h) => format!("< {h}"),
+                Bound::Closed(h) => format!("≤ {h}"),
+                Bound::None => String::new(),
+            };
+            let both = match (l.is_empty(), h.is_empty()) {
+                (false, false) => format!("{l} and {h}"),
+                (false, true) => l,
+                (true, false) => h,
+                (true, true) => String::new(),
+            };
+            let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+            self.error(field, format!("expected a value {both}{unit}, found {v}"));
+            return false;
+        }
+        true
+    }
+
+    /// Check a coefficient is finite (any sign).
+    pub fn finite(&mut self, field: &str, v: f64) -> bool {
+        self.range(field, v, Bound::None, Bound::None, "")
+    }
+
+    /// Whether no error has been recorded.
+    pub fn ok(&self) -> bool {
+        self.errors.is_empty()
+    }
+
+    /// The errors collected so far.
+    pub fn into_errors(self) -> Vec<InputError> {
+        self.errors
+    }
+
+    /// `Ok(())` when nothing was wrong, else every error.
+    pub fn finish(self) -> Result<(), Error> {
+        if self.errors.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::Input(self.errors))
+        }
+    }
+}
+
+use Bound::{Closed, None as Free, Open};
+
+/// Validate a parsed vessel file; `Some` when every check passed.
+pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
+    let p = &f.particulars;
+    c.range("vessel.scale_ratio", f.vessel.scale_ratio, Closed(1.0), Closed(1000.0), "");
+    if f.vessel.name.trim().is_empty() {
+        c.error("vessel.name", "expected a non-empty name, found an empty string");
+    }
+    let scale = f.vessel.scale_ratio.max(1.0);
+    // Ranges at ship scale: a model file's lengths are scaled up before the check.
+    let l_ok = c.range("particulars.length_pp_m", p.length_pp_m, Open(0.0), Open(1000.0 / scale), "m");
+    let l = if l_ok { p.length_pp_m } else { f64::INFINITY };
+    c.range("particulars.beam_m", p.beam_m, Open(0.0), Open(l), "m (less than L)");
+    c.range("particulars.draught_m", p.draught_m, Open(0.0), Open(l), "m (less than L)");
+    c.range("particulars.lcg_m", p.lcg_m, Open(-l / 2.0), Open(l / 2.0), "m (within ±L/2)");
+    c.range("particulars.yaw_radius_of_gyration_L", p.yaw_radius_of_gyration_l, Open(0.0), Open(0.5), "");
+    c.range("particulars.water_density_kg_m3", p.water_density_kg_m3, Closed(900.0), Closed(1100.0), "kg/m³");
+    let ship_speed_kn = p.test_speed_kn * scale.sqrt();
+    if c.range("particulars.test_speed_kn", p.test_speed_kn, Open(0.0), Closed(60.0), "kn") && ship_speed_kn > 60.0 {
+        c.error(
+            "particulars.test_speed_kn",
+            format!("expected at most 60 kn at ship scale, found {ship_speed_kn:.1} kn (× √λ)"),
+        );
+    }
+    let lbd = p.length_pp_m * p.beam_m * p.draught_m;
+    let displacement = match (p.displacement_m3, p.block_coefficient) {
+        (Some(_), Some(_)) => {
+            c.error(
+                "particulars.block_coefficient",
+                "expected either `displacement_m3` or `block_coefficient`, found both",
+            );
+            None
+        }
+        (None, None) => {
+            c.error(
+                "particulars",
+                "expected `displacement_m3` or `block_coefficient`, found neither",
+            );
+            None
+        }
+        (Some(vol), None) => {
+            if c.range("particulars.displacement_m3", vol, Open(0.0), Free, "m³") && lbd.is_finite() && lbd > 0.0 {
+                let cb = vol / lbd;
+                if !(cb > 0.0 && cb <= 1.0) {
+                    c.error(
+                        "particulars.displacement_m3",
+                        format!("implies a block coefficient ∇/(L·B·d) = {cb:.3}; expected > 0 and ≤ 1"),
+                    );
+                }
+            }
+            Some(vol)
+        }
+        (None, Some(cb)) => {
+            c.range("particulars.block_coefficient", cb, Open(0.0), Closed(1.0), "");
+            Some(cb * lbd)
+        }
+    };
+
+    let h = &f.hull;
+    for (name, v) in [
+        ("added_mass_x", h.added_mass_x),
+        ("added_mass_y", h.added_mass_y),
+        ("added_inertia_z", h.added_inertia_z),
+    ] {
+        c.range(&format!("hull.{name}"), v, Closed(0.0), Open(10.0), "");
+    }
+    c.range("hull.resistance", h.resistance, Open(0.0), Open(1.0), "");
+    let coeffs = [
+        ("X_vv", h.X_vv),
+        ("X_vr", h.X_vr),
+        ("X_rr", h.X_rr),
+        ("X_vvvv", h.X_vvvv),
+        ("Y_v", h.Y_v),
+        ("Y_r", h.Y_r),
+        ("Y_vvv", h.Y_vvv),
+        ("Y_vvr", h.Y_vvr),
+        ("Y_vrr", h.Y_vrr),
+        ("Y_rrr", h.Y_rrr),
+        ("N_v", h.N_v),
+        ("N_r", h.N_r),
+        ("N_vvv", h.N_vvv),
+        ("N_vvr", h.N_vvr),
+        ("N_vrr", h.N_vrr),
+        ("N_rrr", h.N_rrr),
+    ];
+    for (name, v) in coeffs {
+        c.range(&format!("hull.{name}"), v, Open(-100.0), Open(100.0), "");
+    }
+
+    if f.propeller.len() != 1 {
+        c.error(
+            "propeller",
+            format!(
+                "expected exactly one [[propeller]] (twin screw is not supported yet), found {}",
+                f.propeller.len()
+            ),
+        );
+    }
+    if f.rudder.len() != 1 {
+        c.error(
+            "rudder",
+            format!(
+                "expected exactly one [[rudder]] (twin rudders are not supported yet), found {}",
+                f.rudder.len()
+            ),
+        );
+    }
+    let pr = f.propeller.first();
+    if let Some(pr) = pr {
+        let k = "propeller[0]";
+        c.range(&format!("{k}.diameter_m"), pr.diameter_m, Open(0.0), Open(p.draught_m.max(0.0) * 2.0), "m (less than twice the draught)");
+        c.range(&format!("{k}.x_L"), pr.x_l, Closed(-0.6), Closed(0.6), "");
+        c.range(&format!("{k}.thrust_deduction"), pr.thrust_deduction, Closed(0.0), Open(1.0), "");
+        c.range(&format!("{k}.wake_fraction"), pr.wake_fraction, Closed(0.0), Open(1.0), "");
+        c.range(&format!("{k}.wake_C1"), pr.wake_C1, Closed(0.0), Open(100.0), "");
+        c.range(&format!("{k}.wake_C2_plus"), pr.wake_C2_plus, Open(0.0), Open(10.0), "");
+        c.range(&format!("{k}.wake_C2_minus"), pr.wake_C2_minus, Open(0.0), Open(10.0), "");
+        for kv in pr.kt {
+            c.finite(&format!("{k}.kt"), kv);
+        }
+        if pr.kt[0].is_finite() && pr.kt[0] <= 0.0 {
+            c.error(&format!("{k}.kt"), format!("expected K_T(0) = k0 > 0 (a propeller that pushes at the bollard), found {}", pr.kt[0]));
+        }
+    }
+    let ru = f.rudder.first();
+    if let Some(ru) = ru {
+        let k = "rudder[0]";
+        c.range(&format!("{k}.area_m2"), ru.area_m2, Open(0.0), Open(p.length_pp_m.max(0.0) * p.draught_m.max(0.0)), "m² (less than L·d)");
+        c.range(&format!("{k}.span_m"), ru.span_m, Open(0.0), Open(p.draught_m.max(0.0) * 2.0), "m (less than twice the draught)");
+        c.range(&format!("{k}.lift_slope"), ru.lift_slope, Open(0.0), Open(10.0), "");
+        c.range(&format!("{k}.x_L"), ru.x_l, Closed(-0.6), Closed(0.6), "");
+        c.range(&format!("{k}.t_R"), ru.t_R, Closed(0.0), Open(1.0), "");
+        c.range(&format!("{k}.a_H"), ru.a_H, Closed(0.0), Open(2.0), "");
+        c.range(&format!("{k}.x_H_L"), ru.x_h_l, Closed(-0.6), Closed(0.6), "");
+        c.range(&format!("{k}.gamma_R_minus"), ru.gamma_R_minus, Open(0.0), Open(5.0), "");
+        c.range(&format!("{k}.gamma_R_plus"), ru.gamma_R_plus, Open(0.0), Open(5.0), "");
+        c.range(&format!("{k}.l_R_L"), ru.l_r_l, Closed(-2.0), Closed(2.0), "");
+        c.range(&format!("{k}.epsilon"), ru.epsilon, Open(0.0), Open(5.0), "");
+        c.range(&format!("{k}.kappa"), ru.kappa, Closed(0.0), Open(5.0), "");
+        c.range(&format!("{k}.max_deg"), ru.max_deg, Open(0.0), Closed(90.0), "deg");
+        c.range(&format!("{k}.rate_deg_s"), ru.rate_deg_s, Open(0.0), Closed(100.0), "deg/s");
+    }
+    if !c.ok() {
+        return None;
+    }
+    let (pr, ru) = (pr?, ru?);
+    Some(Vessel {
+        name: f.vessel.name.clone(),
+        source: f.vessel.source.clone(),
+        file: c.source().name.clone(),
+        scale_ratio: f.vessel.scale_ratio,
+        length_pp_m: p.length_pp_m,
+        beam_m: p.beam_m,
+        draught_m: p.draught_m,
+        displacement_m3: displacement?,
+        lcg_m: p.lcg_m,
+        yaw_radius_of_gyration_l: p.yaw_radius_of_gyration_l,
+        water_density_kg_m3: p.water_density_kg_m3,
+        test_speed_m_s: p.test_speed_kn * KNOT_M_S,
+        hull: MmgHull {
+            m_x: h.added_mass_x,
+            m_y: h.added_mass_y,
+            j_z: h.added_inertia_z,
+            r0: h.resistance,
+            X_vv: h.X_vv,
+            X_vr: h.X_vr,
+            X_rr: h.X_rr,
+            X_vvvv: h.X_vvvv,
+            Y_v: h.Y_v,
+            Y_r: h.Y_r,
+            Y_vvv: h.Y_vvv,
+            Y_vvr: h.Y_vvr,
+            Y_vrr: h.Y_vrr,
+            Y_rrr: h.Y_rrr,
+            N_v: h.N_v,
+            N_r: h.N_r,
+            N_vvv: h.N_vvv,
+            N_vvr: h.N_vvr,
+            N_vrr: h.N_vrr,
+            N_rrr: h.N_rrr,
+        },
+        propeller: Propeller {
+            diameter_m: pr.diameter_m,
+            x_l: pr.x_l,
+            thrust_deduction: pr.thrust_deduction,
+            wake_fraction: pr.wake_fraction,
+            wake_c1: pr.wake_C1,
+            wake_c2_plus: pr.wake_C2_plus,
+            wake_c2_minus: pr.wake_C2_minus,
+            kt: pr.kt,
+        },
+        rudder: Rudder {
+            area_m2: ru.area_m2,
+            span_m: ru.span_m,
+            lift_slope: ru.lift_slope,
+            x_l: ru.x_l,
+            t_r: ru.t_R,
+            a_h: ru.a_H,
+            x_h_l: ru.x_h_l,
+            gamma_minus: ru.gamma_R_minus,
+            gamma_plus: ru.gamma_R_plus,
+            l_r_l: ru.l_r_l,
+            epsilon: ru.epsilon,
+            kappa: ru.kappa,
+            max_rad: deg(ru.max_deg),
+            rate_rad_s: deg(ru.rate_deg_s),
+        },
+    })
+}
