@@ -109,7 +109,11 @@ where
     let cli = match Cli::try_parse_from(args) {
         Ok(c) => c,
         Err(e) => {
-            let code = if e.use_stderr() { EXIT_ERROR } else { EXIT_PASS };
+            let code = if e.use_stderr() {
+                EXIT_ERROR
+            } else {
+                EXIT_PASS
+            };
             let _ = e.print();
             return code;
         }
@@ -126,7 +130,9 @@ where
             quiet,
         } => {
             if !(step_l_over_u.is_finite() && step_l_over_u > 0.0 && step_l_over_u <= 1.0) {
-                eprintln!("error: --step-l-over-u: expected a value > 0 and ≤ 1, found {step_l_over_u}");
+                eprintln!(
+                    "error: --step-l-over-u: expected a value > 0 and ≤ 1, found {step_l_over_u}"
+                );
                 return EXIT_ERROR;
             }
             let standards = match standard {
@@ -139,13 +145,29 @@ where
                 standards,
                 keep_tracks: !no_tracks,
             };
-            run(&trials, format, &out, !no_tracks, json.as_deref(), &opts, quiet)
+            run(
+                &trials,
+                format,
+                &out,
+                !no_tracks,
+                json.as_deref(),
+                &opts,
+                quiet,
+            )
         }
         Command::Validate { file } => validate(&file),
     }
 }
 
-fn run(trials: &Path, format: Format, out: &Path, tracks: bool, json: Option<&Path>, opts: &Options, quiet: bool) -> u8 {
+fn run(
+    trials: &Path,
+    format: Format,
+    out: &Path,
+    tracks: bool,
+    json: Option<&Path>,
+    opts: &Options,
+    quiet: bool,
+) -> u8 {
     let tf = match trial::load(trials) {
         Ok(t) => t,
         Err(e) => {
@@ -154,7 +176,10 @@ fn run(trials: &Path, format: Format, out: &Path, tracks: bool, json: Option<&Pa
         }
     };
     let mut result = evaluate::run_file(&tf, 0, opts);
-    let stem = trials.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "run".into());
+    let stem = trials
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "run".into());
     if tracks {
         for t in &mut result.trials {
             if let Some(track) = &t.track {

@@ -109,10 +109,12 @@ pub fn run_trial(
         u: approach_speed_m_s,
         ..State::default()
     };
-    let (program, time_limit, track) = match spec.manoeuvre {
+    let (time_limit, track) = match spec.manoeuvre {
         Manoeuvre::Turning { rudder_rad } => {
             let program = turning::plan(rudder_rad, spec.side);
-            let limit = spec.time_limit_s.unwrap_or(turning::DEFAULT_TIME_LIMIT_L_OVER_U * l_over_u);
+            let limit = spec
+                .time_limit_s
+                .unwrap_or(turning::DEFAULT_TIME_LIMIT_L_OVER_U * l_over_u);
             let settings = Settings {
                 dt_s: dt,
                 time_limit_s: limit,
@@ -120,12 +122,11 @@ pub fn run_trial(
             };
             let mut stop = turning::stop_rule(spec.side, l, approach_speed_m_s);
             let track = sim::run(model, initial, rps, &program, &settings, &mut stop)?;
-            (program, limit, track)
+            (limit, track)
         }
     };
-    let _ = program;
     let metrics = match spec.manoeuvre {
-        Manoeuvre::Turning { .. } => turning::measure(&track, spec.side, l, time_limit),
+        Manoeuvre::Turning { .. } => turning::measure(&track, spec.side, model, time_limit),
     };
     Ok(TrialResult {
         spec: spec.clone(),
@@ -143,7 +144,10 @@ pub fn run_trial(
 /// Run every trial of a trial file and judge the criteria.
 pub fn run_file(tf: &TrialFile, index: usize, opts: &Options) -> VesselResult {
     let model = ShipModel::new(&tf.vessel);
-    let speed = tf.conditions.approach_speed_m_s.unwrap_or(tf.vessel.test_speed_m_s);
+    let speed = tf
+        .conditions
+        .approach_speed_m_s
+        .unwrap_or(tf.vessel.test_speed_m_s);
     let mut out = VesselResult {
         index,
         file: tf.vessel.file.clone(),
@@ -161,8 +165,13 @@ pub fn run_file(tf: &TrialFile, index: usize, opts: &Options) -> VesselResult {
             }
         }
     }
-    let pairs: Vec<(&TrialSpec, &Metrics)> = out.trials.iter().map(|t| (&t.spec, &t.metrics)).collect();
-    out.criteria = criteria::evaluate(&pairs, tf.vessel.rudder.max_rad.to_degrees(), opts.standards);
+    let pairs: Vec<(&TrialSpec, &Metrics)> =
+        out.trials.iter().map(|t| (&t.spec, &t.metrics)).collect();
+    out.criteria = criteria::evaluate(
+        &pairs,
+        tf.vessel.rudder.max_rad.to_degrees(),
+        opts.standards,
+    );
     out
 }
 

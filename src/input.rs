@@ -107,7 +107,10 @@ impl Source {
         let mut best: Option<usize> = None;
         'walk: for part in field.split('.') {
             let (key, index) = match part.find('[') {
-                Some(i) => (&part[..i], part[i + 1..].trim_end_matches(']').parse::<usize>().ok()),
+                Some(i) => (
+                    &part[..i],
+                    part[i + 1..].trim_end_matches(']').parse::<usize>().ok(),
+                ),
                 None => (part, None),
             };
             match item.get(key) {
@@ -144,7 +147,9 @@ impl Source {
 fn walk_field(table: &toml_edit::Table, offset: usize, path: &mut Vec<String>) -> bool {
     for (key, item) in table.iter() {
         let key_span = table.key(key).and_then(|k| k.span());
-        let covers = |s: Option<std::ops::Range<usize>>| s.is_some_and(|s| s.start <= offset && offset <= s.end);
+        let covers = |s: Option<std::ops::Range<usize>>| {
+            s.is_some_and(|s| s.start <= offset && offset <= s.end)
+        };
         match item {
             toml_edit::Item::Table(t) => {
                 if covers(t.span()) || covers(key_span.clone()) {
@@ -204,7 +209,7 @@ fn improve_message(msg: &str) -> String {
         if let Some(rest) = msg.strip_prefix(kind) {
             let Some(end) = rest.find('`') else { break };
             let found = &rest[..end];
-            let expected: Vec<&str> = rest[end..]
+            let expected: Vec<&str> = rest[end + 1..]
                 .split('`')
                 .enumerate()
                 .filter(|(i, _)| i % 2 == 1)
@@ -218,14 +223,16 @@ fn improve_message(msg: &str) -> String {
     msg.to_string()
 }
 
-/// The closest candidate to `found`, if any is close enough to be a likely typo.
+/// The closest candidate to `found`, if any is close enough to be a likely typo
+/// (Jaro–Winkler similarity above 0.7, as clap uses for its suggestions).
 pub fn suggest<'a>(found: &str, candidates: &[&'a str]) -> Option<&'a str> {
     let found_l = found.to_ascii_lowercase();
     candidates
         .iter()
-        .map(|c| (strsim::damerau_levenshtein(&found_l, &c.to_ascii_lowercase()), *c))
-        .filter(|(d, c)| *d <= 3.max(c.len() / 3))
-        .min_by_key(|(d, _)| *d)
+        .filter(|c| !c.is_empty())
+        .map(|c| (strsim::jaro_winkler(&found_l, &c.to_ascii_lowercase()), *c))
+        .filter(|(score, _)| *score > 0.7)
+        .max_by(|a, b| a.0.total_cmp(&b.0))
         .map(|(_, c)| c)
 }
 
@@ -235,8 +242,13 @@ mod tests {
 
     #[test]
     fn suggestion_for_typo() {
-        assert_eq!(suggest("lenght_pp_m", &["beam_m", "length_pp_m"]), Some("length_pp_m"));
+        assert_eq!(
+            suggest("lenght_pp_m", &["beam_m", "length_pp_m"]),
+            Some("length_pp_m")
+        );
         assert_eq!(suggest("zzzzzzzz", &["beam_m", "length_pp_m"]), None);
+        assert_eq!(suggest("left", &["port", "starboard", "both"]), None);
+        assert_eq!(suggest("turnin", &["turning"]), Some("turning"));
     }
 
     #[test]

@@ -132,9 +132,21 @@ fn judge(
     unit: &'static str,
 ) -> Verdict {
     let (value, status, reason) = match metrics.get(quantity) {
-        Some(Ok(v)) => (Some(*v), if *v <= limit { Status::Pass } else { Status::Fail }, None),
+        Some(Ok(v)) => (
+            Some(*v),
+            if *v <= limit {
+                Status::Pass
+            } else {
+                Status::Fail
+            },
+            None,
+        ),
         Some(Err(why)) => (None, Status::NotDetermined, Some(why.clone())),
-        None => (None, Status::NotDetermined, Some(format!("{quantity} was not measured"))),
+        None => (
+            None,
+            Status::NotDetermined,
+            Some(format!("{quantity} was not measured")),
+        ),
     };
     let short = quantity.trim_end_matches("_L").trim_end_matches("_deg");
     Verdict {
@@ -154,7 +166,11 @@ fn judge(
 }
 
 /// Judge every criterion whose defining trial is among `results`.
-pub fn evaluate(results: &[(&TrialSpec, &Metrics)], max_rudder_deg: f64, selection: Selection) -> Vec<Verdict> {
+pub fn evaluate(
+    results: &[(&TrialSpec, &Metrics)],
+    max_rudder_deg: f64,
+    selection: Selection,
+) -> Vec<Verdict> {
     let mut out = Vec::new();
     for &standard in selection.standards() {
         for (trial, metrics) in results {
@@ -164,7 +180,15 @@ pub fn evaluate(results: &[(&TrialSpec, &Metrics)], max_rudder_deg: f64, selecti
                     if (rudder_rad.to_degrees() - std_deg).abs() > 1e-6 {
                         continue;
                     }
-                    out.push(judge(standard, "5.3.1", trial, "advance_L", metrics, limits::ADVANCE_L, "L"));
+                    out.push(judge(
+                        standard,
+                        "5.3.1",
+                        trial,
+                        "advance_L",
+                        metrics,
+                        limits::ADVANCE_L,
+                        "L",
+                    ));
                     out.push(judge(
                         standard,
                         "5.3.1",

@@ -2,14 +2,14 @@
 //!
 //! [`ShipModel`] precomputes every dimensional constant of a [`Vessel`] once, so
 //! that one evaluation of the right-hand side is a handful of multiplications,
-//! one `exp`, two square roots, one `atan2` and a `sin`/`cos` pair.
+//! one `exp`, four square roots, one `atan2` and two `sin`/`cos` pairs.
 
 pub mod hull;
 pub mod propeller;
 pub mod rudder;
 
 use crate::vessel::Vessel;
-use nalgebra::{Matrix2, Vector2};
+use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 
 /// Rigid-body state at midship in the earth frame (x north, y east, ψ from north).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -45,7 +45,7 @@ impl State {
     /// Speed through the water U = √(u² + v²).
     #[inline]
     pub fn speed(&self) -> f64 {
-        self.u.hypot(self.v)
+        (self.u * self.u + self.v * self.v).sqrt()
     }
 
     /// Drift angle β = atan2(−v, u) [rad].
@@ -56,7 +56,9 @@ impl State {
 
     /// Whether every component is finite.
     pub fn is_finite(&self) -> bool {
-        [self.u, self.v, self.r, self.x, self.y, self.psi].iter().all(|c| c.is_finite())
+        [self.u, self.v, self.r, self.x, self.y, self.psi]
+            .iter()
+            .all(|c| c.is_finite())
     }
 }
 
@@ -118,8 +120,15 @@ impl ShipModel {
         let i_zg = mass * k_zz * k_zz;
         let xg = vessel.lcg_m;
         // Sway–yaw coupling through v̇_m and ṙ (MMG eq. 4): constant, so inverted once.
-        let m2 = Matrix2::new(mass + m_y, xg * mass, xg * mass, i_zg + xg * xg * mass + j_z);
-        let inv = m2.try_inverse().expect("positive-definite sway-yaw mass matrix");
+        let m2 = Matrix2::new(
+            mass + m_y,
+            xg * mass,
+            xg * mass,
+            i_zg + xg * xg * mass + j_z,
+        );
+        let inv = m2
+            .try_inverse()
+            .expect("positive-definite sway-yaw mass matrix");
         let p = &vessel.propeller;
         let r = &vessel.rudder;
         ShipModel {
@@ -180,11 +189,13 @@ impl ShipModel {
             j,
             eta: self.eta,
         };
-        let f_n = self.half_rho_ar_fa * rudder::normal_force_per_half_rho_a_f(&v.rudder, &inflow, c.rudder_rad);
         let (sd, cd) = c.rudder_rad.sin_cos();
+        let f_n =
+            self.half_rho_ar_fa * rudder::normal_force_per_half_rho_a_f(&v.rudder, &inflow, sd, cd);
         let r = &v.rudder;
         Forces {
-            x: self.half_rho_l_d * q * xh - (1.0 - r.t_r) * f_n * sd + (1.0 - v.propeller.thrust_deduction) * thrust,
+            x: self.half_rho_l_d * q * xh - (1.0 - r.t_r) * f_n * sd
+                + (1.0 - v.propeller.thrust_deduction) * thrust,
             y: self.half_rho_l_d * q * yh - (1.0 + r.a_h) * f_n * cd,
             n: self.half_rho_l2_d * q * nh - self.rudder_lever * f_n * cd,
             thrust,
@@ -197,7 +208,10 @@ impl ShipModel {
     pub fn derivative(&self, s: &State, c: &Controls) -> State {
         let f = self.forces(s, c);
         let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) / self.m_plus_mx;
-        let rhs = Vector2::new(f.y - self.m_plus_mx * s.u * s.r, f.n - self.xg_m * s.u * s.r);
+        let rhs = Vector2::new(
+            f.y - self.m_plus_mx * s.u * s.r,
+            f.n - self.xg_m * s.u * s.r,
+        );
         let acc = self.inv_sway_yaw * rhs;
         let (sp, cp) = s.psi.sin_cos();
         State {
@@ -250,5 +264,52 @@ impl ShipModel {
             return None;
         }
         crate::sim::roots::bisect_secant(x, lo, hi, 1e-13)
+    }
+
+    /// The steady turn at fixed controls: the (u, v, r) at which u̇ = v̇ = ṙ = 0,
+    /// found by Newton's method from `guess` (a settled sample of a simulated
+    /// turn). Returns `None` when Newton does not converge.
+    pub fn steady_turn(&self, guess: &State, controls: &Controls) -> Option<State> {
+        let acc = |s: &State| {
+            let d = self.derivative(s, controls);
+            Vector3::new(d.u, d.v, d.r)
+        };
+        let mut s = *guess;
+        let scale = Vector3::new(guess.speed(), guess.speed(), guess.speed() / self.l);
+        for _ in 0..30 {
+            let f = acc(&s);
+            let mut jac = Matrix3::zeros();
+            for k in 0..3 {
+                let h = 1e-7 * scale[k];
+                let mut p = s;
+                let mut m = s;
+                match k {
+                    0 => {
+                        p.u += h;
+                        m.u -= h
+                    }
+                    1 => {
+                        p.v += h;
+                        m.v -= h
+                    }
+                    _ => {
+                        p.r += h;
+                        m.r -= h
+                    }
+                }
+                jac.set_column(k, &((acc(&p) - acc(&m)) / (2.0 * h)));
+            }
+            let step = jac.lu().solve(&(-f))?;
+            s.u += step[0];
+            s.v += step[1];
+            s.r += step[2];
+            if !s.is_finite() || s.u <= 0.0 {
+                return None;
+            }
+            if (0..3).all(|k| step[k].abs() <= 1e-13 * scale[k]) {
+                return Some(s);
+            }
+        }
+        None
     }
 }

@@ -35,17 +35,29 @@ pub fn u_r(r: &Rudder, f: &RudderInflow) -> f64 {
 #[inline]
 pub fn v_r(r: &Rudder, f: &RudderInflow) -> f64 {
     let beta_r = f.beta - r.l_r_l * f.r_nd;
-    let gamma = if beta_r < 0.0 { r.gamma_minus } else { r.gamma_plus };
+    let gamma = if beta_r < 0.0 {
+        r.gamma_minus
+    } else {
+        r.gamma_plus
+    };
     f.speed * gamma * beta_r
 }
 
-/// Rudder normal force F_N [N] divided by ½ρ A_R f_α, i.e. U_R² sin α_R, at angle δ.
+/// Rudder normal force F_N [N] divided by ½ρ A_R f_α, i.e. U_R² sin α_R, at the
+/// angle δ given by its sine and cosine.
+///
+/// With α_R = δ − θ and tan θ = v_R/u_R, U_R² sin α_R = U_R (u_R sin δ − v_R cos δ):
+/// the same quantity without an `atan2` and a `sin` (u_R > 0 ahead).
 #[inline]
-pub fn normal_force_per_half_rho_a_f(r: &Rudder, f: &RudderInflow, delta: f64) -> f64 {
+pub fn normal_force_per_half_rho_a_f(
+    r: &Rudder,
+    f: &RudderInflow,
+    sin_delta: f64,
+    cos_delta: f64,
+) -> f64 {
     let ur = u_r(r, f);
     let vr = v_r(r, f);
-    let alpha = delta - vr.atan2(ur);
-    (ur * ur + vr * vr) * alpha.sin()
+    (ur * ur + vr * vr).sqrt() * (ur * sin_delta - vr * cos_delta)
 }
 
 #[cfg(test)]
@@ -88,6 +100,28 @@ mod tests {
         let expect = 1.09 * 0.6 * (0.626 * race * race + 0.374_f64).sqrt();
         assert!((u_r(&rudder(), &f) - expect).abs() < 1e-14);
         assert_eq!(v_r(&rudder(), &f), 0.0);
-        assert_eq!(normal_force_per_half_rho_a_f(&rudder(), &f, 0.0), 0.0);
+        assert_eq!(normal_force_per_half_rho_a_f(&rudder(), &f, 0.0, 1.0), 0.0);
+    }
+
+    #[test]
+    fn normal_force_matches_the_angle_form() {
+        // U_R² sin(δ − atan(v_R/u_R)), the paper's form, at a few oblique inflows.
+        for (beta, r_nd, delta) in [(0.1, 0.3, 0.6), (-0.2, -0.5, -0.3), (0.05, -0.1, 0.61)] {
+            let f = RudderInflow {
+                u: 0.9,
+                speed: 1.0,
+                beta,
+                r_nd,
+                one_minus_wp: 0.6,
+                kt: 0.2,
+                j: 0.3,
+                eta: 0.626,
+            };
+            let r = rudder();
+            let (ur, vr) = (u_r(&r, &f), v_r(&r, &f));
+            let paper = (ur * ur + vr * vr) * (delta - (vr / ur).atan()).sin();
+            let (s, c) = f64::sin_cos(delta);
+            assert!((normal_force_per_half_rho_a_f(&r, &f, s, c) - paper).abs() < 1e-14);
+        }
     }
 }

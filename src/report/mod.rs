@@ -60,7 +60,10 @@ mod tests {
     #[test]
     fn labels() {
         assert_eq!(label_and_unit("advance_L"), ("advance".into(), "L"));
-        assert_eq!(label_and_unit("steady_yaw_rate_deg_s"), ("steady yaw rate".into(), "deg/s"));
+        assert_eq!(
+            label_and_unit("steady_yaw_rate_deg_s"),
+            ("steady yaw rate".into(), "deg/s")
+        );
         assert_eq!(label_and_unit("speed_ratio"), ("speed ratio".into(), "-"));
     }
 

@@ -62,24 +62,35 @@ pub fn vessel(v: &VesselResult) -> String {
             first.spec.manoeuvre.kind(),
             to_kn(first.approach_speed_m_s),
             first.propeller_rps,
-            if first.rps_solved { "self-propulsion" } else { "given" },
+            if first.rps_solved {
+                "self-propulsion"
+            } else {
+                "given"
+            },
             first.dt_s
         );
         let port = trials.iter().find(|t| t.spec.side == Side::Port);
         let stbd = trials.iter().find(|t| t.spec.side == Side::Starboard);
-        let _ = writeln!(o, "  {:<34} {:>7} {:>12} {:>12}", "", "unit", "port", "starboard");
+        let _ = writeln!(
+            o,
+            "  {:<34} {:>7} {:>12} {:>12}",
+            "", "unit", "port", "starboard"
+        );
         let mut notes: Vec<String> = Vec::new();
         for (key, _) in first.metrics.iter() {
             let (label, unit) = label_and_unit(key);
-            let cell = |t: Option<&&TrialResult>, notes: &mut Vec<String>| match t.and_then(|t| t.metrics.get(key)) {
-                Some(Ok(x)) => num(*x),
-                Some(Err(why)) => {
-                    if !notes.contains(why) {
-                        notes.push(why.clone());
+            let cell = |t: Option<&&TrialResult>, notes: &mut Vec<String>| match t
+                .map(|t| (t.spec.side, t.metrics.get(key)))
+            {
+                Some((_, Some(Ok(x)))) => num(*x),
+                Some((side, Some(Err(why)))) => {
+                    let note = format!("{}: {why}", side.as_str());
+                    if !notes.contains(&note) {
+                        notes.push(note);
                     }
                     "n/d".to_string()
                 }
-                None => "-".to_string(),
+                _ => "-".to_string(),
             };
             let p = cell(port, &mut notes);
             let s = cell(stbd, &mut notes);
@@ -107,7 +118,10 @@ pub fn vessel(v: &VesselResult) -> String {
     } else {
         "FAIL"
     };
-    let _ = writeln!(o, "\nresult: {verdict} (MSC.137(76) decides; A.751(18) reported beside it)");
+    let _ = writeln!(
+        o,
+        "\nresult: {verdict} (MSC.137(76) decides; A.751(18) reported beside it)"
+    );
     o
 }
 
@@ -139,9 +153,13 @@ pub fn criteria_table(verdicts: &[Verdict]) -> String {
     let mut reasons: Vec<String> = Vec::new();
     for (std, clause, q, trial) in rows {
         let find = |side| {
-            verdicts
-                .iter()
-                .find(|v| v.standard == std && v.clause == clause && v.quantity == q && base_name(&v.trial) == trial && v.side == side)
+            verdicts.iter().find(|v| {
+                v.standard == std
+                    && v.clause == clause
+                    && v.quantity == q
+                    && base_name(&v.trial) == trial
+                    && v.side == side
+            })
         };
         let p = find(Side::Port);
         let s = find(Side::Starboard);

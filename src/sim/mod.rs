@@ -21,7 +21,7 @@ use track::{End, Fired, Sample, Track};
 /// Default time step as a fraction of L/U. Chosen by the convergence study in
 /// `tests/validation.rs`: halving it changes the KVLCC2 advance and tactical
 /// diameter by far less than 0.001 L.
-pub const DEFAULT_STEP_L_OVER_U: f64 = 0.1;
+pub const DEFAULT_STEP_L_OVER_U: f64 = 0.2;
 
 /// Settings of one run.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,7 +70,11 @@ fn rk4(model: &ShipModel, s: &State, k1: &State, rudder: &RateLimited, rps: f64,
 }
 
 fn heading_reached(change_rad: f64, dpsi: f64) -> bool {
-    if change_rad >= 0.0 { dpsi >= change_rad } else { dpsi <= change_rad }
+    if change_rad >= 0.0 {
+        dpsi >= change_rad
+    } else {
+        dpsi <= change_rad
+    }
 }
 
 /// Run a program from a steady initial state until the stop rule is satisfied
@@ -97,7 +101,8 @@ pub fn run(
     let dt = settings.dt_s;
     let limit = settings.time_limit_s;
     let u0 = settings.approach_speed_m_s;
-    let max_speed = (3.0 * u0).max(60.0 * crate::units::KNOT_M_S * model.vessel().scale_ratio.sqrt().recip());
+    let max_speed =
+        (3.0 * u0).max(60.0 * crate::units::KNOT_M_S * model.vessel().scale_ratio.sqrt().recip());
     let controls = |rudder: &RateLimited, rps: f64| Controls {
         rudder_rad: rudder.value,
         propeller_rps: rps,
@@ -109,7 +114,19 @@ pub fn run(
     };
 
     let mut deriv = model.derivative(&state, &controls(&rudder, rps));
-    fire_due(program, &mut next, t, &state, psi0, dt, &mut rudder, &mut rps, &mut track.fired, 0, false);
+    fire_due(
+        program,
+        &mut next,
+        t,
+        &state,
+        psi0,
+        dt,
+        &mut rudder,
+        &mut rps,
+        &mut track.fired,
+        0,
+        false,
+    );
     track.samples.push(Sample {
         t,
         state,
@@ -142,11 +159,15 @@ pub fn run(
             && heading_reached(change_rad, new.psi - psi0)
         {
             // Locate the crossing on the Hermite interpolant of ψ and redo the step to it.
-            let d_end = model.derivative(&new, &Controls {
-                rudder_rad: rudder.value_after(h),
-                propeller_rps: rps,
-            });
-            let seg = roots::Hermite::new(state.psi - psi0, deriv.psi, new.psi - psi0, d_end.psi, h);
+            let d_end = model.derivative(
+                &new,
+                &Controls {
+                    rudder_rad: rudder.value_after(h),
+                    propeller_rps: rps,
+                },
+            );
+            let seg =
+                roots::Hermite::new(state.psi - psi0, deriv.psi, new.psi - psi0, d_end.psi, h);
             if let Some(tau) = seg.crossing(change_rad) {
                 h = tau;
                 new = rk4(model, &state, &deriv, &rudder, rps, h);
@@ -163,7 +184,9 @@ pub fn run(
         }
         state = new;
         if !state.is_finite() {
-            return Err(Error::Diverged(format!("the state became non-finite at t = {t:.2} s")));
+            return Err(Error::Diverged(format!(
+                "the state became non-finite at t = {t:.2} s"
+            )));
         }
         let speed = state.speed();
         if speed > max_speed {
@@ -178,7 +201,19 @@ pub fn run(
             )));
         }
         let index = track.samples.len();
-        fire_due(program, &mut next, t, &state, psi0, dt, &mut rudder, &mut rps, &mut track.fired, index, heading_event);
+        fire_due(
+            program,
+            &mut next,
+            t,
+            &state,
+            psi0,
+            dt,
+            &mut rudder,
+            &mut rps,
+            &mut track.fired,
+            index,
+            heading_event,
+        );
         deriv = model.derivative(&state, &controls(&rudder, rps));
         track.samples.push(Sample {
             t,
@@ -215,7 +250,9 @@ fn fire_due(
     while let Some(o) = program.orders.get(*next) {
         let due = match o.trigger {
             Trigger::AtTime { t_s } => t >= t_s - 1e-9 * dt,
-            Trigger::HeadingChange { change_rad } => located || heading_reached(change_rad, state.psi - psi0),
+            Trigger::HeadingChange { change_rad } => {
+                located || heading_reached(change_rad, state.psi - psi0)
+            }
         };
         if !due {
             break;
@@ -225,7 +262,11 @@ fn fire_due(
             Action::Rudder { angle_rad } => rudder.order = angle_rad,
             Action::Propeller { rps: n } => *rps = n,
         }
-        fired.push(Fired { order: *next, t, sample });
+        fired.push(Fired {
+            order: *next,
+            t,
+            sample,
+        });
         *next += 1;
     }
 }

@@ -2,7 +2,12 @@
 
 /// Root of `f` in `[a, b]` where `f(a)` and `f(b)` have opposite signs, by the
 /// Illinois variant of regula falsi (superlinear, never leaves the bracket).
-pub fn bisect_secant(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64, x_tol: f64) -> Option<f64> {
+pub fn bisect_secant(
+    mut f: impl FnMut(f64) -> f64,
+    mut a: f64,
+    mut b: f64,
+    x_tol: f64,
+) -> Option<f64> {
     let mut fa = f(a);
     let mut fb = f(b);
     if !(fa.is_finite() && fb.is_finite()) || fa * fb > 0.0 {
@@ -17,7 +22,11 @@ pub fn bisect_secant(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64, x_to
     let mut side = 0i8;
     for _ in 0..200 {
         let c = (a * fb - b * fa) / (fb - fa);
-        let c = if c.is_finite() && c > a.min(b) && c < a.max(b) { c } else { 0.5 * (a + b) };
+        let c = if c.is_finite() && c > a.min(b) && c < a.max(b) {
+            c
+        } else {
+            0.5 * (a + b)
+        };
         let fc = f(c);
         if fc == 0.0 || (b - a).abs() < x_tol {
             return Some(c);

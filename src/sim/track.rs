@@ -85,14 +85,26 @@ impl Track {
     pub fn segment(&self, i: usize, c: Component) -> Hermite {
         let a = &self.samples[i];
         let b = &self.samples[i + 1];
-        Hermite::new(pick(&a.state, c), pick(&a.deriv, c), pick(&b.state, c), pick(&b.deriv, c), b.t - a.t)
+        Hermite::new(
+            pick(&a.state, c),
+            pick(&a.deriv, c),
+            pick(&b.state, c),
+            pick(&b.deriv, c),
+            b.t - a.t,
+        )
     }
 
     /// The first time (from sample `from` on) at which `f(component)` reaches
     /// `level` going up, where `sign` = +1 for the component itself and −1 for
     /// its negative; located on the cubic Hermite segment inside the step.
     /// Returns the segment index and the local time in it.
-    pub fn first_crossing(&self, from: usize, c: Component, sign: f64, level: f64) -> Option<(usize, f64)> {
+    pub fn first_crossing(
+        &self,
+        from: usize,
+        c: Component,
+        sign: f64,
+        level: f64,
+    ) -> Option<(usize, f64)> {
         for i in from..self.samples.len().saturating_sub(1) {
             let y0 = sign * pick(&self.samples[i].state, c);
             let y1 = sign * pick(&self.samples[i + 1].state, c);
@@ -124,7 +136,11 @@ impl Track {
     pub fn path_length(&self, a: usize, i: usize, tau: f64) -> f64 {
         let mut s = 0.0;
         for k in a..=i.min(self.samples.len().saturating_sub(2)) {
-            let h = if k == i { tau } else { self.samples[k + 1].t - self.samples[k].t };
+            let h = if k == i {
+                tau
+            } else {
+                self.samples[k + 1].t - self.samples[k].t
+            };
             s += self.segment_path(k, h);
         }
         s
@@ -138,7 +154,11 @@ impl Track {
         // i.e. the interpolated velocity; 3-point Gauss–Legendre is exact to degree 5.
         let xs = self.segment(k, Component::X);
         let ys = self.segment(k, Component::Y);
-        let nodes = [(-0.774_596_669_241_483_4, 5.0 / 9.0), (0.0, 8.0 / 9.0), (0.774_596_669_241_483_4, 5.0 / 9.0)];
+        let nodes = [
+            (-0.774_596_669_241_483_4, 5.0 / 9.0),
+            (0.0, 8.0 / 9.0),
+            (0.774_596_669_241_483_4, 5.0 / 9.0),
+        ];
         let mut s = 0.0;
         for (xi, w) in nodes {
             let t = 0.5 * h * (xi + 1.0);
@@ -149,6 +169,8 @@ impl Track {
 
     /// The last sample.
     pub fn last(&self) -> &Sample {
-        self.samples.last().expect("a track has at least its initial sample")
+        self.samples
+            .last()
+            .expect("a track has at least its initial sample")
     }
 }

@@ -9,8 +9,8 @@ pub mod turning;
 use crate::error::Error;
 use crate::input::Source;
 use crate::units::KNOT_M_S;
-use crate::vessel::{Checker, Vessel};
 use crate::vessel::Bound::{Closed, None as Free, Open};
+use crate::vessel::{Checker, Vessel};
 use schema::{SideSpec, TrialFileRaw, TrialKindName};
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -109,7 +109,11 @@ pub struct TrialFile {
 }
 
 fn fmt_deg(d: f64) -> String {
-    if (d - d.round()).abs() < 1e-9 { format!("{}", d.round() as i64) } else { format!("{d}") }
+    if (d - d.round()).abs() < 1e-9 {
+        format!("{}", d.round() as i64)
+    } else {
+        format!("{d}")
+    }
 }
 
 /// Load a trial file and the vessel it names.
@@ -133,12 +137,24 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
     let mut c = Checker::new(&src);
     let mut conditions = Conditions::default();
     if let Some(kn) = raw.conditions.approach_speed_kn
-        && c.range("conditions.approach_speed_kn", kn, Open(0.0), Closed(60.0), "kn")
+        && c.range(
+            "conditions.approach_speed_kn",
+            kn,
+            Open(0.0),
+            Closed(60.0),
+            "kn",
+        )
     {
         conditions.approach_speed_m_s = Some(kn * KNOT_M_S);
     }
     if let Some(n) = raw.conditions.propeller_rps
-        && c.range("conditions.propeller_rps", n, Open(0.0), Closed(1000.0), "1/s")
+        && c.range(
+            "conditions.propeller_rps",
+            n,
+            Open(0.0),
+            Closed(1000.0),
+            "1/s",
+        )
     {
         conditions.propeller_rps = Some(n);
     }
@@ -150,7 +166,13 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
     for (i, t) in raw.trial.iter().enumerate() {
         let k = format!("trial[{i}]");
         if let Some(tl) = t.time_limit_s {
-            c.range(&format!("{k}.time_limit_s"), tl, Open(0.0), Closed(1e6), "s");
+            c.range(
+                &format!("{k}.time_limit_s"),
+                tl,
+                Open(0.0),
+                Closed(1e6),
+                "s",
+            );
         }
         let manoeuvre = match t.kind {
             TrialKindName::Turning => {
@@ -161,7 +183,10 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 if deg > max_deg + 1e-9 {
                     c.error(
                         &format!("{k}.rudder_deg"),
-                        format!("expected at most the rudder's max_deg = {} deg, found {deg}", fmt_deg(max_deg)),
+                        format!(
+                            "expected at most the rudder's max_deg = {} deg, found {deg}",
+                            fmt_deg(max_deg)
+                        ),
                     );
                     continue;
                 }
@@ -177,11 +202,20 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
         };
         for &side in sides {
             let base = t.name.clone().unwrap_or_else(|| {
-                format!("{}-{}", manoeuvre.kind(), fmt_deg(manoeuvre.rudder_rad().to_degrees()))
+                format!(
+                    "{}-{}",
+                    manoeuvre.kind(),
+                    fmt_deg(manoeuvre.rudder_rad().to_degrees())
+                )
             });
             let name = format!("{base}-{}", side.as_str());
             if trials.iter().any(|x: &TrialSpec| x.name == name) {
-                c.error(&format!("{k}.kind"), format!("expected unique trial names, found `{name}` twice (give one a `name`)"));
+                c.error(
+                    &format!("{k}.kind"),
+                    format!(
+                        "expected unique trial names, found `{name}` twice (give one a `name`)"
+                    ),
+                );
             }
             trials.push(TrialSpec {
                 name,

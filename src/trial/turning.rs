@@ -3,11 +3,12 @@
 //! Program: rudder to δ on the chosen side at t = 0, held. The run ends once the
 //! heading has changed 360° and the turn has settled: the nondimensional yaw and
 //! surge accelerations |ṙ|·L²/U² and |u̇|·L/U² both stay below
-//! [`SETTLED_ACCELERATION`] for one L/U of time. Figures are of the midship
+//! [`SETTLED_ACCELERATION`] for one L/U of time; the steady figures are then
+//! those of the exact equilibrium turn (see [`measure`]). Figures are of the midship
 //! point, in the frame of the original heading, from the position at the order.
 
 use super::{Metrics, Side};
-use crate::physics::State;
+use crate::physics::{Controls, ShipModel, State};
 use crate::sim::program::{Action, Program, Trigger};
 use crate::sim::track::{Component, End, Track};
 use crate::units::{KNOT_M_S, to_deg};
@@ -18,7 +19,7 @@ use std::f64::consts::PI;
 pub const DEFAULT_TIME_LIMIT_L_OVER_U: f64 = 80.0;
 
 /// Bound on the nondimensional accelerations for a settled turn.
-pub const SETTLED_ACCELERATION: f64 = 2e-4;
+pub const SETTLED_ACCELERATION: f64 = 1e-3;
 
 /// The program: rudder to `rudder_rad` to the given side at t = 0.
 pub fn plan(rudder_rad: f64, side: Side) -> Program {
@@ -62,8 +63,13 @@ pub fn original_frame(start: &State, s: &State) -> (f64, f64) {
     (dx * cp + dy * sp, -dx * sp + dy * cp)
 }
 
-/// Measure the turning-circle figures from a track.
-pub fn measure(track: &Track, side: Side, length_m: f64, time_limit_s: f64) -> Metrics {
+/// Measure the turning-circle figures from a track. The steady figures are
+/// those of the exact equilibrium turn at the final controls, found by Newton's
+/// method from the settled end of the track (so they do not depend on the
+/// instant the settling rule fired); the simulated approach to it is the
+/// evidence that the turn does settle.
+pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) -> Metrics {
+    let length_m = model.length_m();
     let mut m = Metrics::new();
     let start = track.samples[0].state;
     let u0 = start.speed();
@@ -81,7 +87,8 @@ pub fn measure(track: &Track, side: Side, length_m: f64, time_limit_s: f64) -> M
         )
     };
     let at = |deg: f64| -> Option<(f64, State)> {
-        let (i, tau) = track.first_crossing(0, Component::Psi, sign, sign * start.psi + deg.to_radians())?;
+        let (i, tau) =
+            track.first_crossing(0, Component::Psi, sign, sign * start.psi + deg.to_radians())?;
         Some((track.samples[i].t + tau, track.state_at(i, tau)))
     };
     let c90 = at(90.0);
@@ -98,7 +105,13 @@ pub fn measure(track: &Track, side: Side, length_m: f64, time_limit_s: f64) -> M
             m.set("time_to_90_s", t);
         }
         None => {
-            for k in ["advance_m", "advance_L", "transfer_m", "transfer_L", "time_to_90_s"] {
+            for k in [
+                "advance_m",
+                "advance_L",
+                "transfer_m",
+                "transfer_L",
+                "time_to_90_s",
+            ] {
                 m.undetermined(k, why(90.0));
             }
         }
@@ -111,7 +124,11 @@ pub fn measure(track: &Track, side: Side, length_m: f64, time_limit_s: f64) -> M
             m.set("time_to_180_s", t);
         }
         None => {
-            for k in ["tactical_diameter_m", "tactical_diameter_L", "time_to_180_s"] {
+            for k in [
+                "tactical_diameter_m",
+                "tactical_diameter_L",
+                "time_to_180_s",
+            ] {
                 m.undetermined(k, why(180.0));
             }
         }
@@ -143,8 +160,17 @@ pub fn measure(track: &Track, side: Side, length_m: f64, time_limit_s: f64) -> M
         "steady_drift_deg",
         "steady_yaw_rate_deg_s",
     ];
-    if track.end == End::Complete {
-        let s = track.last().state;
+    let steady = (track.end == End::Complete).then(|| {
+        let last = track.last();
+        let controls = Controls {
+            rudder_rad: last.rudder_rad,
+            propeller_rps: last.propeller_rps,
+        };
+        model
+            .steady_turn(&last.state, &controls)
+            .unwrap_or(last.state)
+    });
+    if let Some(s) = steady {
         let u = s.speed();
         let d = 2.0 * u / s.r.abs();
         m.set("steady_turning_diameter_m", d);

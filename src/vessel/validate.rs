@@ -76,7 +76,11 @@ impl<'a> Checker<'a> {
                 (true, false) => h,
                 (true, true) => String::new(),
             };
-            let unit = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+            let unit = if unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {unit}")
+            };
             self.error(field, format!("expected a value {both}{unit}, found {v}"));
             return false;
         }
@@ -113,21 +117,76 @@ use Bound::{Closed, None as Free, Open};
 /// Validate a parsed vessel file; `Some` when every check passed.
 pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     let p = &f.particulars;
-    c.range("vessel.scale_ratio", f.vessel.scale_ratio, Closed(1.0), Closed(1000.0), "");
+    c.range(
+        "vessel.scale_ratio",
+        f.vessel.scale_ratio,
+        Closed(1.0),
+        Closed(1000.0),
+        "",
+    );
     if f.vessel.name.trim().is_empty() {
-        c.error("vessel.name", "expected a non-empty name, found an empty string");
+        c.error(
+            "vessel.name",
+            "expected a non-empty name, found an empty string",
+        );
     }
     let scale = f.vessel.scale_ratio.max(1.0);
     // Ranges at ship scale: a model file's lengths are scaled up before the check.
-    let l_ok = c.range("particulars.length_pp_m", p.length_pp_m, Open(0.0), Open(1000.0 / scale), "m");
+    let l_ok = c.range(
+        "particulars.length_pp_m",
+        p.length_pp_m,
+        Open(0.0),
+        Open(1000.0 / scale),
+        "m",
+    );
     let l = if l_ok { p.length_pp_m } else { f64::INFINITY };
-    c.range("particulars.beam_m", p.beam_m, Open(0.0), Open(l), "m (less than L)");
-    c.range("particulars.draught_m", p.draught_m, Open(0.0), Open(l), "m (less than L)");
-    c.range("particulars.lcg_m", p.lcg_m, Open(-l / 2.0), Open(l / 2.0), "m (within ±L/2)");
-    c.range("particulars.yaw_radius_of_gyration_L", p.yaw_radius_of_gyration_l, Open(0.0), Open(0.5), "");
-    c.range("particulars.water_density_kg_m3", p.water_density_kg_m3, Closed(900.0), Closed(1100.0), "kg/m³");
+    // Upper bounds that depend on other fields are applied only when those are valid.
+    let d_ok = p.draught_m.is_finite() && p.draught_m > 0.0;
+    let d = if d_ok { p.draught_m } else { f64::INFINITY };
+    c.range(
+        "particulars.beam_m",
+        p.beam_m,
+        Open(0.0),
+        Open(l),
+        "m (less than L)",
+    );
+    c.range(
+        "particulars.draught_m",
+        p.draught_m,
+        Open(0.0),
+        Open(l),
+        "m (less than L)",
+    );
+    c.range(
+        "particulars.lcg_m",
+        p.lcg_m,
+        Open(-l / 2.0),
+        Open(l / 2.0),
+        "m (within ±L/2)",
+    );
+    c.range(
+        "particulars.yaw_radius_of_gyration_L",
+        p.yaw_radius_of_gyration_l,
+        Open(0.0),
+        Open(0.5),
+        "",
+    );
+    c.range(
+        "particulars.water_density_kg_m3",
+        p.water_density_kg_m3,
+        Closed(900.0),
+        Closed(1100.0),
+        "kg/m³",
+    );
     let ship_speed_kn = p.test_speed_kn * scale.sqrt();
-    if c.range("particulars.test_speed_kn", p.test_speed_kn, Open(0.0), Closed(60.0), "kn") && ship_speed_kn > 60.0 {
+    if c.range(
+        "particulars.test_speed_kn",
+        p.test_speed_kn,
+        Open(0.0),
+        Closed(60.0),
+        "kn",
+    ) && ship_speed_kn > 60.0
+    {
         c.error(
             "particulars.test_speed_kn",
             format!("expected at most 60 kn at ship scale, found {ship_speed_kn:.1} kn (× √λ)"),
@@ -150,19 +209,30 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             None
         }
         (Some(vol), None) => {
-            if c.range("particulars.displacement_m3", vol, Open(0.0), Free, "m³") && lbd.is_finite() && lbd > 0.0 {
+            if c.range("particulars.displacement_m3", vol, Open(0.0), Free, "m³")
+                && lbd.is_finite()
+                && lbd > 0.0
+            {
                 let cb = vol / lbd;
                 if !(cb > 0.0 && cb <= 1.0) {
                     c.error(
                         "particulars.displacement_m3",
-                        format!("implies a block coefficient ∇/(L·B·d) = {cb:.3}; expected > 0 and ≤ 1"),
+                        format!(
+                            "implies a block coefficient ∇/(L·B·d) = {cb:.3}; expected > 0 and ≤ 1"
+                        ),
                     );
                 }
             }
             Some(vol)
         }
         (None, Some(cb)) => {
-            c.range("particulars.block_coefficient", cb, Open(0.0), Closed(1.0), "");
+            c.range(
+                "particulars.block_coefficient",
+                cb,
+                Open(0.0),
+                Closed(1.0),
+                "",
+            );
             Some(cb * lbd)
         }
     };
@@ -219,37 +289,139 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     let pr = f.propeller.first();
     if let Some(pr) = pr {
         let k = "propeller[0]";
-        c.range(&format!("{k}.diameter_m"), pr.diameter_m, Open(0.0), Open(p.draught_m.max(0.0) * 2.0), "m (less than twice the draught)");
+        c.range(
+            &format!("{k}.diameter_m"),
+            pr.diameter_m,
+            Open(0.0),
+            Open(2.0 * d),
+            "m (less than twice the draught)",
+        );
         c.range(&format!("{k}.x_L"), pr.x_l, Closed(-0.6), Closed(0.6), "");
-        c.range(&format!("{k}.thrust_deduction"), pr.thrust_deduction, Closed(0.0), Open(1.0), "");
-        c.range(&format!("{k}.wake_fraction"), pr.wake_fraction, Closed(0.0), Open(1.0), "");
-        c.range(&format!("{k}.wake_C1"), pr.wake_C1, Closed(0.0), Open(100.0), "");
-        c.range(&format!("{k}.wake_C2_plus"), pr.wake_C2_plus, Open(0.0), Open(10.0), "");
-        c.range(&format!("{k}.wake_C2_minus"), pr.wake_C2_minus, Open(0.0), Open(10.0), "");
+        c.range(
+            &format!("{k}.thrust_deduction"),
+            pr.thrust_deduction,
+            Closed(0.0),
+            Open(1.0),
+            "",
+        );
+        c.range(
+            &format!("{k}.wake_fraction"),
+            pr.wake_fraction,
+            Closed(0.0),
+            Open(1.0),
+            "",
+        );
+        c.range(
+            &format!("{k}.wake_C1"),
+            pr.wake_C1,
+            Closed(0.0),
+            Open(100.0),
+            "",
+        );
+        c.range(
+            &format!("{k}.wake_C2_plus"),
+            pr.wake_C2_plus,
+            Open(0.0),
+            Open(10.0),
+            "",
+        );
+        c.range(
+            &format!("{k}.wake_C2_minus"),
+            pr.wake_C2_minus,
+            Open(0.0),
+            Open(10.0),
+            "",
+        );
         for kv in pr.kt {
             c.finite(&format!("{k}.kt"), kv);
         }
         if pr.kt[0].is_finite() && pr.kt[0] <= 0.0 {
-            c.error(&format!("{k}.kt"), format!("expected K_T(0) = k0 > 0 (a propeller that pushes at the bollard), found {}", pr.kt[0]));
+            c.error(
+                &format!("{k}.kt"),
+                format!(
+                    "expected K_T(0) = k0 > 0 (a propeller that pushes at the bollard), found {}",
+                    pr.kt[0]
+                ),
+            );
         }
     }
     let ru = f.rudder.first();
     if let Some(ru) = ru {
         let k = "rudder[0]";
-        c.range(&format!("{k}.area_m2"), ru.area_m2, Open(0.0), Open(p.length_pp_m.max(0.0) * p.draught_m.max(0.0)), "m² (less than L·d)");
-        c.range(&format!("{k}.span_m"), ru.span_m, Open(0.0), Open(p.draught_m.max(0.0) * 2.0), "m (less than twice the draught)");
-        c.range(&format!("{k}.lift_slope"), ru.lift_slope, Open(0.0), Open(10.0), "");
+        c.range(
+            &format!("{k}.area_m2"),
+            ru.area_m2,
+            Open(0.0),
+            Open(l * d),
+            "m² (less than L·d)",
+        );
+        c.range(
+            &format!("{k}.span_m"),
+            ru.span_m,
+            Open(0.0),
+            Open(2.0 * d),
+            "m (less than twice the draught)",
+        );
+        c.range(
+            &format!("{k}.lift_slope"),
+            ru.lift_slope,
+            Open(0.0),
+            Open(10.0),
+            "",
+        );
         c.range(&format!("{k}.x_L"), ru.x_l, Closed(-0.6), Closed(0.6), "");
         c.range(&format!("{k}.t_R"), ru.t_R, Closed(0.0), Open(1.0), "");
         c.range(&format!("{k}.a_H"), ru.a_H, Closed(0.0), Open(2.0), "");
-        c.range(&format!("{k}.x_H_L"), ru.x_h_l, Closed(-0.6), Closed(0.6), "");
-        c.range(&format!("{k}.gamma_R_minus"), ru.gamma_R_minus, Open(0.0), Open(5.0), "");
-        c.range(&format!("{k}.gamma_R_plus"), ru.gamma_R_plus, Open(0.0), Open(5.0), "");
-        c.range(&format!("{k}.l_R_L"), ru.l_r_l, Closed(-2.0), Closed(2.0), "");
-        c.range(&format!("{k}.epsilon"), ru.epsilon, Open(0.0), Open(5.0), "");
+        c.range(
+            &format!("{k}.x_H_L"),
+            ru.x_h_l,
+            Closed(-0.6),
+            Closed(0.6),
+            "",
+        );
+        c.range(
+            &format!("{k}.gamma_R_minus"),
+            ru.gamma_R_minus,
+            Open(0.0),
+            Open(5.0),
+            "",
+        );
+        c.range(
+            &format!("{k}.gamma_R_plus"),
+            ru.gamma_R_plus,
+            Open(0.0),
+            Open(5.0),
+            "",
+        );
+        c.range(
+            &format!("{k}.l_R_L"),
+            ru.l_r_l,
+            Closed(-2.0),
+            Closed(2.0),
+            "",
+        );
+        c.range(
+            &format!("{k}.epsilon"),
+            ru.epsilon,
+            Open(0.0),
+            Open(5.0),
+            "",
+        );
         c.range(&format!("{k}.kappa"), ru.kappa, Closed(0.0), Open(5.0), "");
-        c.range(&format!("{k}.max_deg"), ru.max_deg, Open(0.0), Closed(90.0), "deg");
-        c.range(&format!("{k}.rate_deg_s"), ru.rate_deg_s, Open(0.0), Closed(100.0), "deg/s");
+        c.range(
+            &format!("{k}.max_deg"),
+            ru.max_deg,
+            Open(0.0),
+            Closed(90.0),
+            "deg",
+        );
+        c.range(
+            &format!("{k}.rate_deg_s"),
+            ru.rate_deg_s,
+            Open(0.0),
+            Closed(100.0),
+            "deg/s",
+        );
     }
     if !c.ok() {
         return None;

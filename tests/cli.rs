@@ -1,0 +1,560 @@
+//! Integration tests on the real binary: the bundled trials, the JSON contract,
+//! the CSV tracks, exit statuses and the messages for bad input.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use std::path::PathBuf;
+
+fn seatrial() -> Command {
+    Command::cargo_bin("seatrial").expect("binary built")
+}
+
+/// A temporary folder with a vessel file (the bundled KVLCC2, edited) and a trial file.
+struct Fixture {
+    dir: tempfile::TempDir,
+}
+
+impl Fixture {
+    fn new() -> Fixture {
+        Fixture {
+            dir: tempfile::tempdir().unwrap(),
+        }
+    }
+
+    fn path(&self, name: &str) -> PathBuf {
+        self.dir.path().join(name)
+    }
+
+    fn write(&self, name: &str, text: &str) -> PathBuf {
+        let p = self.path(name);
+        std::fs::write(&p, text).unwrap();
+        p
+    }
+
+    /// The full-scale KVLCC2 with the first occurrence of `from` replaced by `to`.
+    fn vessel_with(&self, from: &str, to: &str) -> PathBuf {
+        let text = std::fs::read_to_string("trials/vessels/kvlcc2.toml").unwrap();
+        assert!(text.contains(from), "fixture edit `{from}` not found");
+        self.write("vessel.toml", &text.replacen(from, to, 1))
+    }
+
+    fn trial(&self, body: &str) -> PathBuf {
+        self.write("trial.toml", &format!("vessel = \"vessel.toml\"\n{body}"))
+    }
+}
+
+fn json_of(out: &[u8]) -> serde_json::Value {
+    serde_json::from_slice(out).expect("valid JSON on stdout")
+}
+
+#[test]
+fn run_bundled_turning_passes_and_writes_tracks() {
+    let out = tempfile::tempdir().unwrap();
+    seatrial()
+        .args(["run", "trials/kvlcc2-turning.toml", "--out"])
+        .arg(out.path())
+        .assert()
+        .code(0)
+        .stdout(predicate::str::contains("advance"))
+        .stdout(predicate::str::contains("tactical diameter"))
+        .stdout(predicate::str::contains("MSC.137(76)"))
+        .stdout(predicate::str::contains("A.751(18)"))
+        .stdout(predicate::str::contains("result: PASS"));
+    for side in ["starboard", "port"] {
+        let csv = out
+            .path()
+            .join(format!("kvlcc2-turning/turning-35-{side}.csv"));
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let header = text.lines().next().unwrap();
+        assert_eq!(
+            header,
+            "t_s,x_m,y_m,heading_deg,u_m_s,v_m_s,r_deg_s,speed_kn,drift_deg,rudder_deg,rudder_order_deg,propeller_rps"
+        );
+        let rows: Vec<&str> = text.lines().skip(1).collect();
+        assert!(rows.len() > 50, "{} rows", rows.len());
+        // The heading goes past 360° (unwrapped), signed by the side.
+        let last: Vec<f64> = rows
+            .last()
+            .unwrap()
+            .split(',')
+            .map(|c| c.parse().unwrap())
+            .collect();
+        let sign = if side == "starboard" { 1.0 } else { -1.0 };
+        assert!(sign * last[3] > 360.0, "final heading {}", last[3]);
+        assert_eq!(last[10], sign * 35.0);
+    }
+    // No temporary files are left beside the tracks.
+    assert_eq!(
+        std::fs::read_dir(out.path().join("kvlcc2-turning"))
+            .unwrap()
+            .count(),
+        2
+    );
+}
+
+#[test]
+fn json_contract() {
+    let out = tempfile::tempdir().unwrap();
+    let a = seatrial()
+        .args([
+            "run",
+            "trials/kvlcc2-model-turning.toml",
+            "--format",
+            "json",
+            "--out",
+        ])
+        .arg(out.path())
+        .assert()
+        .code(0)
+        .get_output()
+        .stdout
+        .clone();
+    let j = json_of(&a);
+    assert_eq!(j["pass"], true);
+    let v = &j["vessels"][0];
+    assert_eq!(v["vessel"], "KVLCC2");
+    assert_eq!(v["index"], 0);
+    assert_eq!(v["file"], "trials/vessels/kvlcc2-model.toml");
+    assert!(v["error"].is_null());
+    let lv = v["l_over_v_s"].as_f64().unwrap();
+    assert!(
+        (lv - 320.0_f64.min(7.0 * 45.714) / (1.179 * 45.714_f64.sqrt())).abs() < 0.5,
+        "L/V {lv}"
+    );
+    let trials = v["trials"].as_array().unwrap();
+    assert_eq!(trials.len(), 2);
+    assert_eq!(trials[0]["name"], "turning-35-starboard");
+    assert_eq!(trials[1]["name"], "turning-35-port");
+    assert_eq!(trials[0]["kind"], "turning");
+    assert_eq!(trials[0]["side"], "starboard");
+    let m = &trials[0]["metrics"];
+    for k in [
+        "advance_L",
+        "advance_m",
+        "transfer_L",
+        "tactical_diameter_L",
+        "steady_turning_diameter_L",
+        "time_to_90_s",
+        "time_to_180_s",
+        "speed_ratio",
+    ] {
+        assert!(m[k].is_f64(), "{k}");
+    }
+    assert_eq!(
+        trials[0]["track_csv"],
+        "kvlcc2-model-turning/turning-35-starboard.csv"
+    );
+    let crit = v["criteria"].as_array().unwrap();
+    assert_eq!(crit.len(), 8, "2 quantities × 2 sides × 2 standards");
+    let c = &crit[0];
+    assert_eq!(c["id"], "MSC.137/5.3.1/advance");
+    assert_eq!(c["standard"], "MSC.137(76)");
+    assert_eq!(c["status"], "pass");
+    assert_eq!(c["unit"], "L");
+    let margin = c["margin"].as_f64().unwrap();
+    assert!((margin - (c["limit"].as_f64().unwrap() - c["value"].as_f64().unwrap())).abs() < 1e-12);
+    // Determinism: a second run is byte-identical; no absolute paths in it.
+    let b = seatrial()
+        .args([
+            "run",
+            "trials/kvlcc2-model-turning.toml",
+            "--format",
+            "json",
+            "--out",
+        ])
+        .arg(out.path())
+        .assert()
+        .get_output()
+        .stdout
+        .clone();
+    assert_eq!(a, b);
+    let text = String::from_utf8(a).unwrap();
+    assert!(!text.contains(out.path().to_str().unwrap()));
+    assert!(!text.contains(std::env::current_dir().unwrap().to_str().unwrap()));
+}
+
+#[test]
+fn json_file_and_no_tracks() {
+    let f = Fixture::new();
+    let json = f.path("r.json");
+    seatrial()
+        .args([
+            "run",
+            "trials/kvlcc2-turning.toml",
+            "--no-tracks",
+            "--quiet",
+            "--out",
+        ])
+        .arg(f.path("out"))
+        .arg("--json")
+        .arg(&json)
+        .assert()
+        .code(0)
+        .stdout(predicate::str::is_empty());
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert!(j["vessels"][0]["trials"][0]["track_csv"].is_null());
+    assert!(!f.path("out").exists());
+}
+
+#[test]
+fn short_time_limit_is_not_determined_and_exits_1() {
+    let f = Fixture::new();
+    f.vessel_with("name = \"KVLCC2\"", "name = \"KVLCC2\"");
+    let t = f.trial("[[trial]]\nkind = \"turning\"\nside = \"starboard\"\ntime_limit_s = 250\n");
+    let out = seatrial()
+        .args(["run", "--format", "json", "--no-tracks"])
+        .arg(&t)
+        .assert()
+        .code(1)
+        .get_output()
+        .stdout
+        .clone();
+    let j = json_of(&out);
+    let tr = &j["vessels"][0]["trials"][0];
+    assert!(tr["metrics"]["tactical_diameter_L"].is_null());
+    assert!(
+        tr["undetermined"]["tactical_diameter_L"]
+            .as_str()
+            .unwrap()
+            .contains("180°")
+    );
+    let td = j["vessels"][0]["criteria"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == "MSC.137/5.3.1/tactical_diameter")
+        .unwrap()
+        .clone();
+    assert_eq!(td["status"], "not_determined");
+    assert!(td["value"].is_null() && td["margin"].is_null());
+    assert!(
+        td["reason"]
+            .as_str()
+            .unwrap()
+            .contains("never reached 180°")
+    );
+    assert_eq!(j["pass"], false);
+}
+
+#[test]
+fn a_turn_at_a_non_standard_angle_is_not_judged() {
+    let f = Fixture::new();
+    f.vessel_with("name = \"KVLCC2\"", "name = \"KVLCC2\"");
+    let t = f.trial("[[trial]]\nkind = \"turning\"\nrudder_deg = 20\nside = \"port\"\n");
+    let out = seatrial()
+        .args(["run", "--format", "json", "--no-tracks"])
+        .arg(&t)
+        .assert()
+        .code(0)
+        .get_output()
+        .stdout
+        .clone();
+    let j = json_of(&out);
+    assert_eq!(j["vessels"][0]["trials"][0]["name"], "turning-20-port");
+    assert_eq!(j["vessels"][0]["criteria"].as_array().unwrap().len(), 0);
+}
+
+#[test]
+fn validate_accepts_bundled_files() {
+    for f in [
+        "trials/vessels/kvlcc2.toml",
+        "trials/vessels/kvlcc2-model.toml",
+        "trials/kvlcc2-turning.toml",
+        "trials/kvlcc2-model-turning.toml",
+    ] {
+        seatrial()
+            .args(["validate", f])
+            .assert()
+            .code(0)
+            .stdout(predicate::str::starts_with("ok: "));
+    }
+}
+
+/// Run `validate` on an edited vessel and expect exit 2 with these fragments in the message.
+fn bad_vessel(from: &str, to: &str, expect: &[&str]) {
+    let f = Fixture::new();
+    let v = f.vessel_with(from, to);
+    let mut a = seatrial().arg("validate").arg(&v).assert().code(2);
+    for e in expect {
+        a = a.stderr(predicate::str::contains(*e));
+    }
+}
+
+#[test]
+fn toml_syntax_error() {
+    bad_vessel("beam_m = 58.0", "beam_m = 58.0 ]", &["vessel.toml:18:15"]);
+}
+
+#[test]
+fn missing_required_key() {
+    bad_vessel(
+        "beam_m = 58.0",
+        "",
+        &["vessel.toml:16:1", "missing field `beam_m`"],
+    );
+}
+
+#[test]
+fn wrong_type() {
+    bad_vessel(
+        "beam_m = 58.0",
+        "beam_m = \"wide\"",
+        &[
+            "vessel.toml:18:10",
+            "`particulars.beam_m`",
+            "expected f64",
+            "\"wide\"",
+        ],
+    );
+}
+
+#[test]
+fn unknown_key_with_suggestion() {
+    bad_vessel(
+        "length_pp_m = 320.0",
+        "lenght_pp_m = 320.0",
+        &[
+            "vessel.toml:17:1",
+            "unknown field `lenght_pp_m`",
+            "did you mean `length_pp_m`?",
+        ],
+    );
+    bad_vessel(
+        "[[rudder]]",
+        "[[rudders]]",
+        &["unknown field `rudders`", "did you mean `rudder`?"],
+    );
+}
+
+#[test]
+fn impossible_values_are_refused() {
+    let cases = [
+        (
+            "length_pp_m = 320.0",
+            "length_pp_m = -320.0",
+            "`particulars.length_pp_m`",
+            "found -320",
+        ),
+        (
+            "length_pp_m = 320.0",
+            "length_pp_m = 0",
+            "`particulars.length_pp_m`",
+            "found 0",
+        ),
+        (
+            "length_pp_m = 320.0",
+            "length_pp_m = 1500",
+            "`particulars.length_pp_m`",
+            "< 1000 m",
+        ),
+        (
+            "beam_m = 58.0",
+            "beam_m = 0.0",
+            "`particulars.beam_m`",
+            "found 0",
+        ),
+        (
+            "draught_m = 20.8",
+            "draught_m = -1",
+            "`particulars.draught_m`",
+            "found -1",
+        ),
+        (
+            "area_m2 = 112.5",
+            "area_m2 = 0",
+            "`rudder[0].area_m2`",
+            "found 0",
+        ),
+        (
+            "rate_deg_s = 2.337",
+            "rate_deg_s = 0",
+            "`rudder[0].rate_deg_s`",
+            "found 0",
+        ),
+        (
+            "rate_deg_s = 2.337",
+            "rate_deg_s = -2",
+            "`rudder[0].rate_deg_s`",
+            "found -2",
+        ),
+        (
+            "lcg_m = 11.2",
+            "lcg_m = nan",
+            "`particulars.lcg_m`",
+            "finite",
+        ),
+        (
+            "test_speed_kn = 15.5",
+            "test_speed_kn = inf",
+            "`particulars.test_speed_kn`",
+            "finite",
+        ),
+        (
+            "test_speed_kn = 15.5",
+            "test_speed_kn = 75",
+            "`particulars.test_speed_kn`",
+            "≤ 60 kn",
+        ),
+        (
+            "diameter_m = 9.86",
+            "diameter_m = 0",
+            "`propeller[0].diameter_m`",
+            "found 0",
+        ),
+    ];
+    for (from, to, field, found) in cases {
+        bad_vessel(from, to, &[field, found, "vessel.toml:"]);
+    }
+}
+
+#[test]
+fn block_coefficient_out_of_range() {
+    for cb in ["0", "-0.5", "1.2"] {
+        bad_vessel(
+            "displacement_m3 = 312600.0",
+            &format!("block_coefficient = {cb}"),
+            &["`particulars.block_coefficient`", "≤ 1", "vessel.toml:20:"],
+        );
+    }
+    bad_vessel(
+        "displacement_m3 = 312600.0",
+        "displacement_m3 = 500000.0",
+        &["`particulars.displacement_m3`", "block coefficient"],
+    );
+}
+
+fn bad_trial(body: &str, expect: &[&str]) {
+    let f = Fixture::new();
+    f.vessel_with("name = \"KVLCC2\"", "name = \"KVLCC2\"");
+    let t = f.trial(body);
+    let mut a = seatrial()
+        .args(["run", "--no-tracks"])
+        .arg(&t)
+        .assert()
+        .code(2);
+    for e in expect {
+        a = a.stderr(predicate::str::contains(*e));
+    }
+}
+
+#[test]
+fn rudder_beyond_its_maximum() {
+    bad_trial(
+        "[[trial]]\nkind = \"turning\"\nrudder_deg = 40\n",
+        &[
+            "trial.toml:4:14",
+            "`trial[0].rudder_deg`",
+            "max_deg = 35",
+            "found 40",
+        ],
+    );
+}
+
+#[test]
+fn unknown_trial_kind_and_side() {
+    bad_trial(
+        "[[trial]]\nkind = \"turnin\"\n",
+        &[
+            "trial.toml:3:8",
+            "`trial[0].kind`",
+            "unknown variant `turnin`",
+            "did you mean `turning`?",
+        ],
+    );
+    bad_trial(
+        "[[trial]]\nkind = \"turning\"\nside = \"left\"\n",
+        &[
+            "trial.toml:4:8",
+            "`trial[0].side`",
+            "unknown variant `left`",
+            "`port`, `starboard`, `both`",
+        ],
+    );
+}
+
+#[test]
+fn empty_trial_list() {
+    bad_trial("", &["trial.toml", "`trial`", "at least one [[trial]]"]);
+}
+
+#[test]
+fn bad_conditions() {
+    bad_trial(
+        "[conditions]\napproach_speed_kn = 0\n[[trial]]\nkind = \"turning\"\n",
+        &[
+            "trial.toml:3:21",
+            "`conditions.approach_speed_kn`",
+            "found 0",
+        ],
+    );
+}
+
+#[test]
+fn vessel_file_not_found_shows_resolved_path() {
+    let f = Fixture::new();
+    let t = f.write(
+        "trial.toml",
+        "vessel = \"ships/none.toml\"\n[[trial]]\nkind = \"turning\"\n",
+    );
+    let resolved = f.path("ships/none.toml");
+    seatrial()
+        .arg("run")
+        .arg(&t)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("trial.toml:1:10"))
+        .stderr(predicate::str::contains("`vessel`"))
+        .stderr(predicate::str::contains(resolved.to_str().unwrap()));
+}
+
+#[test]
+fn file_not_found_and_usage_errors_exit_2() {
+    seatrial()
+        .args(["validate", "no/such/file.toml"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("no/such/file.toml"));
+    seatrial().args(["run"]).assert().code(2);
+    seatrial().args(["frobnicate"]).assert().code(2);
+    seatrial()
+        .args(["run", "trials/kvlcc2-turning.toml", "--format", "yaml"])
+        .assert()
+        .code(2);
+    seatrial()
+        .args(["run", "trials/kvlcc2-turning.toml", "--step-l-over-u", "0"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("--step-l-over-u"));
+}
+
+#[test]
+fn help_and_version() {
+    seatrial()
+        .arg("--help")
+        .assert()
+        .code(0)
+        .stdout(predicate::str::contains("run"));
+    seatrial()
+        .arg("--version")
+        .assert()
+        .code(0)
+        .stdout(predicate::str::contains(env!("CARGO_PKG_VERSION")));
+}
+
+#[test]
+fn every_bundled_trial_file_runs() {
+    let out = tempfile::tempdir().unwrap();
+    for entry in std::fs::read_dir("trials").unwrap() {
+        let p = entry.unwrap().path();
+        if p.extension().is_some_and(|e| e == "toml") {
+            seatrial()
+                .arg("run")
+                .arg(&p)
+                .arg("--out")
+                .arg(out.path())
+                .assert()
+                .code(0);
+        }
+    }
+}

@@ -1,0 +1,149 @@
+//! Property tests: no input file, however mangled, makes seatrial panic. A
+//! mutated vessel file either fails with located input errors, or loads and
+//! then runs (or stops with a divergence error) without panicking.
+
+use proptest::prelude::*;
+use seatrial::error::Error;
+use seatrial::evaluate::{Options, run_trial};
+use seatrial::input::Source;
+use seatrial::physics::ShipModel;
+use seatrial::trial::{Manoeuvre, Side, TrialSpec};
+use seatrial::vessel::Vessel;
+use std::path::PathBuf;
+
+fn base() -> String {
+    std::fs::read_to_string("trials/vessels/kvlcc2-model.toml").unwrap()
+}
+
+#[derive(Debug, Clone)]
+enum Mutation {
+    Truncate(usize),
+    DeleteLine(usize),
+    ReplaceByte(usize, u8),
+    ReplaceNumber(usize, String),
+    Duplicate(usize),
+}
+
+fn mutation() -> impl Strategy<Value = Mutation> {
+    let numbers = prop_oneof![
+        Just("0".to_string()),
+        Just("-1".to_string()),
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just("-inf".to_string()),
+        Just("1e308".to_string()),
+        Just("1e-300".to_string()),
+        Just("\"x\"".to_string()),
+        Just("[]".to_string()),
+        Just("{}".to_string()),
+        (-1e4f64..1e4).prop_map(|x| format!("{x}")),
+    ];
+    prop_oneof![
+        (0usize..5000).prop_map(Mutation::Truncate),
+        (0usize..120).prop_map(Mutation::DeleteLine),
+        ((0usize..5000), any::<u8>()).prop_map(|(i, b)| Mutation::ReplaceByte(i, b)),
+        ((0usize..80), numbers).prop_map(|(i, s)| Mutation::ReplaceNumber(i, s)),
+        (0usize..120).prop_map(Mutation::Duplicate),
+    ]
+}
+
+fn apply(text: &str, m: &Mutation) -> String {
+    match m {
+        Mutation::Truncate(i) => {
+            let mut i = (*i).min(text.len());
+            while !text.is_char_boundary(i) {
+                i -= 1;
+            }
+            text[..i].to_string()
+        }
+        Mutation::DeleteLine(i) => {
+            let lines: Vec<&str> = text.lines().collect();
+            let k = i % lines.len();
+            lines
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| *j != k)
+                .map(|(_, l)| *l)
+                .collect::<Vec<_>>()
+                .join("\n")
+        }
+        Mutation::ReplaceByte(i, b) => {
+            let mut bytes = text.as_bytes().to_vec();
+            let k = i % bytes.len();
+            bytes[k] = *b;
+            String::from_utf8_lossy(&bytes).into_owned()
+        }
+        Mutation::ReplaceNumber(i, s) => {
+            // Replace the value of the i-th `key = value` line.
+            let mut n = 0;
+            let mut out = Vec::new();
+            for line in text.lines() {
+                if let Some(eq) = line.find(" = ")
+                    && !line.trim_start().starts_with('#')
+                {
+                    if n == *i {
+                        out.push(format!("{}{}", &line[..eq + 3], s));
+                        n += 1;
+                        continue;
+                    }
+                    n += 1;
+                }
+                out.push(line.to_string());
+            }
+            out.join("\n")
+        }
+        Mutation::Duplicate(i) => {
+            let lines: Vec<&str> = text.lines().collect();
+            let k = i % lines.len();
+            let mut v: Vec<&str> = lines.clone();
+            v.insert(k, lines[k]);
+            v.join("\n")
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mutated_vessel_files_never_panic(muts in proptest::collection::vec(mutation(), 1..4)) {
+        let mut text = base();
+        for m in &muts {
+            text = apply(&text, m);
+        }
+        let src = Source::from_text("mutated.toml", PathBuf::from("mutated.toml"), text);
+        match Vessel::from_source(&src) {
+            Err(Error::Input(errs)) => {
+                prop_assert!(!errs.is_empty());
+                for e in errs {
+                    prop_assert_eq!(e.file.as_str(), "mutated.toml");
+                    prop_assert!(!e.message.is_empty());
+                }
+            }
+            Err(other) => prop_assert!(false, "unexpected error kind {other}"),
+            Ok(v) => {
+                let model = ShipModel::new(&v);
+                let spec = TrialSpec {
+                    name: "t".into(),
+                    manoeuvre: Manoeuvre::Turning { rudder_rad: v.rudder.max_rad.min(35f64.to_radians()) },
+                    side: Side::Starboard,
+                    time_limit_s: Some(20.0 * v.length_pp_m / v.test_speed_m_s),
+                };
+                // Either figures or an error; never a panic or a non-finite figure.
+                if let Ok(r) = run_trial(&model, &spec, v.test_speed_m_s, None, &Options::default()) {
+                    for (k, m) in r.metrics.iter() {
+                        if let Ok(x) = m {
+                            prop_assert!(x.is_finite(), "{} = {}", k, x);
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn arbitrary_text_never_panics(text in "\\PC{0,400}") {
+        let src = Source::from_text("junk.toml", PathBuf::from("junk.toml"), text);
+        prop_assert!(Vessel::from_source(&src).is_err());
+    }
+}

@@ -1,0 +1,331 @@
+//! Validation of the turning circle against outside references and internal
+//! consistency checks (convergence, Froude scaling, mirror symmetry).
+//!
+//! References (shared/reference/mmg-kvlcc2.md and issue #2):
+//! - the MMG paper model's published KVLCC2 prediction (Yasukawa & Yoshimura 2015,
+//!   model scale, 15.8 °/s, self-propulsion rps, midship point);
+//! - the SIMMAN 2008 MARIN free-running model measurements.
+
+use seatrial::evaluate::{Options, run_trial};
+use seatrial::physics::ShipModel;
+use seatrial::trial::{self, Manoeuvre, Metrics, Side, TrialSpec};
+use seatrial::vessel::Vessel;
+use std::path::Path;
+
+const LAMBDA: f64 = 45.714;
+
+fn model_vessel() -> Vessel {
+    Vessel::load(Path::new("trials/vessels/kvlcc2-model.toml")).expect("bundled model vessel")
+}
+
+fn full_vessel() -> Vessel {
+    Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).expect("bundled full-scale vessel")
+}
+
+fn spec(side: Side, rudder_deg: f64) -> TrialSpec {
+    TrialSpec {
+        name: format!("turning-{rudder_deg}-{}", side.as_str()),
+        manoeuvre: Manoeuvre::Turning {
+            rudder_rad: rudder_deg.to_radians(),
+        },
+        side,
+        time_limit_s: None,
+    }
+}
+
+/// Turn a vessel at a speed [m/s] with the default options, or a given step.
+fn turn(v: &Vessel, speed: f64, side: Side, step: Option<f64>) -> Metrics {
+    let model = ShipModel::new(v);
+    let mut opts = Options {
+        keep_tracks: false,
+        ..Options::default()
+    };
+    if let Some(s) = step {
+        opts.step_l_over_u = s;
+    }
+    run_trial(&model, &spec(side, 35.0), speed, None, &opts)
+        .expect("turning runs")
+        .metrics
+}
+
+fn get(m: &Metrics, k: &str) -> f64 {
+    m.value(k)
+        .unwrap_or_else(|| panic!("{k} not determined: {:?}", m.get(k)))
+}
+
+const MODEL_SPEED: f64 = 1.179;
+
+#[test]
+fn self_propulsion_point_of_the_model() {
+    let model = ShipModel::new(&model_vessel());
+    let n = model.self_propulsion_rps(MODEL_SPEED).unwrap();
+    println!("self-propulsion point: {n:.4} rps (reference ≈ 11.85 rps)");
+    assert!((n - 11.85).abs() < 0.01, "n = {n}");
+    // And it is an equilibrium: the surge force vanishes there.
+    let f = model.forces(
+        &seatrial::physics::State {
+            u: MODEL_SPEED,
+            ..Default::default()
+        },
+        &seatrial::physics::Controls {
+            rudder_rad: 0.0,
+            propeller_rps: n,
+        },
+    );
+    assert!(f.x.abs() < 1e-9, "X = {} N", f.x);
+}
+
+/// The paper model's published figures, ±0.01 L and ±0.1 s (issue #2).
+#[test]
+fn regression_against_the_paper_model() {
+    let v = model_vessel();
+    let cases = [
+        (Side::Starboard, 3.080, 1.331, 3.118, 25.8, 51.3),
+        (Side::Port, 3.091, 1.332, 3.105, 25.6, 50.2),
+    ];
+    for (side, adv, tr, td, t90, t180) in cases {
+        let m = turn(&v, MODEL_SPEED, side, None);
+        let got = [
+            get(&m, "advance_L"),
+            get(&m, "transfer_L"),
+            get(&m, "tactical_diameter_L"),
+            get(&m, "time_to_90_s"),
+            get(&m, "time_to_180_s"),
+        ];
+        println!(
+            "{side:?}: advance {:.4} L (paper {adv}), transfer {:.4} L ({tr}), TD {:.4} L ({td}), t90 {:.2} s ({t90}), t180 {:.2} s ({t180})",
+            got[0], got[1], got[2], got[3], got[4]
+        );
+        assert!((got[0] - adv).abs() <= 0.01, "{side:?} advance {}", got[0]);
+        assert!((got[1] - tr).abs() <= 0.01, "{side:?} transfer {}", got[1]);
+        assert!((got[2] - td).abs() <= 0.01, "{side:?} TD {}", got[2]);
+        assert!((got[3] - t90).abs() <= 0.1, "{side:?} t90 {}", got[3]);
+        assert!((got[4] - t180).abs() <= 0.1, "{side:?} t180 {}", got[4]);
+    }
+}
+
+/// Against the SIMMAN 2008 MARIN free-running measurements. Tolerance 0.25 L:
+/// the MMG standard method with this coefficient set is a regression model of
+/// captive tests, expected within about 0.25 L of free-running results
+/// (reference page); the scatter between facilities' free-running KVLCC2 tests
+/// is of the same order. Differences are printed and reported in the README.
+#[test]
+fn against_marin_free_running_measurements() {
+    let v = model_vessel();
+    let cases = [
+        (Side::Starboard, 3.09, 1.35, 3.33, 176.0, 372.0),
+        (Side::Port, 3.02, 1.20, 3.07, 165.0, 345.0),
+    ];
+    for (side, adv, tr, td, t90, t180) in cases {
+        let m = turn(&v, MODEL_SPEED, side, None);
+        let a = get(&m, "advance_L");
+        let t = get(&m, "transfer_L");
+        let d = get(&m, "tactical_diameter_L");
+        let s = LAMBDA.sqrt();
+        let (t90m, t180m) = (get(&m, "time_to_90_s") * s, get(&m, "time_to_180_s") * s);
+        println!(
+            "{side:?} vs MARIN: advance {a:.3} L ({:+.3}), transfer {t:.3} L ({:+.3}), TD {d:.3} L ({:+.3}), \
+             t90 {t90m:.0} s ({:+.0}), t180 {t180m:.0} s ({:+.0}) full scale",
+            a - adv,
+            t - tr,
+            d - td,
+            t90m - t90,
+            t180m - t180
+        );
+        assert!((a - adv).abs() <= 0.25, "advance {a} vs {adv}");
+        assert!((d - td).abs() <= 0.25, "TD {d} vs {td}");
+        assert!((t - tr).abs() <= 0.25, "transfer {t} vs {tr}");
+    }
+}
+
+/// Model and its exact Froude-scaled copy agree in ship lengths to 1e-6 L,
+/// and their times differ by √λ.
+#[test]
+fn froude_scaling_is_exact() {
+    let v = model_vessel();
+    let big = v.froude_scaled(LAMBDA);
+    for side in [Side::Starboard, Side::Port] {
+        let a = turn(&v, MODEL_SPEED, side, None);
+        let b = turn(&big, MODEL_SPEED * LAMBDA.sqrt(), side, None);
+        for k in [
+            "advance_L",
+            "transfer_L",
+            "tactical_diameter_L",
+            "steady_turning_diameter_L",
+            "speed_ratio",
+        ] {
+            let (x, y) = (get(&a, k), get(&b, k));
+            assert!((x - y).abs() < 1e-6, "{side:?} {k}: {x} vs {y}");
+        }
+        for k in ["time_to_90_s", "time_to_180_s", "time_to_360_s"] {
+            let (x, y) = (get(&a, k) * LAMBDA.sqrt(), get(&b, k));
+            assert!((x - y).abs() / y < 1e-8, "{side:?} {k}: {x} vs {y}");
+        }
+    }
+}
+
+/// The published full-scale and model particulars are not an exact scaled pair
+/// (e.g. d = 20.8 m vs 0.46 × 45.714 = 21.03 m), so those files agree only to
+/// about 0.01 L; checked at 0.02 L.
+#[test]
+fn full_scale_file_is_close_to_the_model_file() {
+    let m = model_vessel();
+    let f = full_vessel();
+    for side in [Side::Starboard, Side::Port] {
+        let a = turn(&m, MODEL_SPEED, side, None);
+        let b = turn(&f, f.test_speed_m_s, side, None);
+        for k in ["advance_L", "transfer_L", "tactical_diameter_L"] {
+            let (x, y) = (get(&a, k), get(&b, k));
+            println!(
+                "{side:?} {k}: model {x:.4} L, full scale {y:.4} L, difference {:+.4} L",
+                y - x
+            );
+            assert!((x - y).abs() < 0.02, "{side:?} {k}: {x} vs {y}");
+        }
+    }
+}
+
+/// Halving the default step changes advance and tactical diameter by < 0.001 L.
+#[test]
+fn time_step_convergence() {
+    let v = model_vessel();
+    let dt = seatrial::sim::DEFAULT_STEP_L_OVER_U;
+    for side in [Side::Starboard, Side::Port] {
+        let a = turn(&v, MODEL_SPEED, side, Some(dt));
+        let b = turn(&v, MODEL_SPEED, side, Some(dt / 2.0));
+        let c = turn(&v, MODEL_SPEED, side, Some(dt / 8.0));
+        for k in ["advance_L", "transfer_L", "tactical_diameter_L"] {
+            let (x, y, z) = (get(&a, k), get(&b, k), get(&c, k));
+            println!("{side:?} {k}: dt {x:.7}, dt/2 {y:.7}, dt/8 {z:.7}");
+            assert!((x - y).abs() < 1e-3, "{side:?} {k}: {x} vs {y}");
+            assert!((x - z).abs() < 1e-3, "{side:?} {k}: {x} vs {z}");
+        }
+        for k in ["time_to_90_s", "time_to_180_s"] {
+            let (x, y) = (get(&a, k), get(&b, k));
+            assert!((x - y).abs() < 0.01, "{side:?} {k}: {x} vs {y}");
+        }
+    }
+}
+
+/// With the asymmetric wake and flow-straightening terms made equal, the ship
+/// is a mirror image of itself and turns identically to both sides.
+#[test]
+fn mirror_symmetric_vessel_turns_alike() {
+    let mut v = model_vessel();
+    v.propeller.wake_c2_minus = v.propeller.wake_c2_plus;
+    v.rudder.gamma_minus = v.rudder.gamma_plus;
+    let s = turn(&v, MODEL_SPEED, Side::Starboard, None);
+    let p = turn(&v, MODEL_SPEED, Side::Port, None);
+    for (k, m) in s.iter() {
+        let (x, y) = (m.clone().unwrap(), p.value(k).unwrap());
+        let tol = if k.ends_with("_L") {
+            1e-9
+        } else {
+            1e-9 * x.abs().max(1.0)
+        };
+        assert!((x - y).abs() <= tol, "{k}: starboard {x} vs port {y}");
+    }
+}
+
+/// Energy and speed sanity: the ship slows in the turn and never speeds up
+/// beyond its approach speed; the turn settles at a finite diameter smaller
+/// than the tactical diameter.
+#[test]
+fn turning_speed_sanity() {
+    let v = model_vessel();
+    let m = turn(&v, MODEL_SPEED, Side::Starboard, None);
+    let u0_kn = MODEL_SPEED / (1852.0 / 3600.0);
+    let s90 = get(&m, "speed_at_90_kn");
+    let s180 = get(&m, "speed_at_180_kn");
+    let s360 = get(&m, "speed_at_360_kn");
+    assert!(
+        u0_kn > s90 && s90 > s180 && s180 > s360,
+        "{u0_kn} {s90} {s180} {s360}"
+    );
+    let ratio = get(&m, "speed_ratio");
+    assert!(ratio > 0.2 && ratio < 0.9, "speed ratio {ratio}");
+    assert!(get(&m, "steady_turning_diameter_L") < get(&m, "tactical_diameter_L"));
+    assert!(get(&m, "steady_drift_deg") > 0.0 && get(&m, "steady_yaw_rate_deg_s") > 0.0);
+}
+
+/// A trial file that cannot reach 180° within an explicit short time limit
+/// reports the figure as undetermined, with the reason.
+#[test]
+fn short_time_limit_leaves_figures_undetermined() {
+    let v = model_vessel();
+    let model = ShipModel::new(&v);
+    let mut sp = spec(Side::Starboard, 35.0);
+    sp.time_limit_s = Some(35.0);
+    let r = run_trial(&model, &sp, MODEL_SPEED, None, &Options::default()).unwrap();
+    assert!(r.metrics.value("advance_L").is_some());
+    let why = r
+        .metrics
+        .get("tactical_diameter_L")
+        .unwrap()
+        .clone()
+        .unwrap_err();
+    assert!(why.contains("never reached 180°"), "{why}");
+    assert!(r.metrics.get("steady_turning_diameter_L").unwrap().is_err());
+}
+
+#[test]
+fn bundled_trial_files_load() {
+    for f in [
+        "trials/kvlcc2-turning.toml",
+        "trials/kvlcc2-model-turning.toml",
+    ] {
+        let tf = trial::load(Path::new(f)).unwrap();
+        assert_eq!(tf.trials.len(), 2, "{f}");
+    }
+}
+
+/// The steady figures (the Newton equilibrium at the final controls) are the
+/// limit of the simulated turn: a long run without a stop rule ends there.
+#[test]
+fn steady_turn_is_the_limit_of_the_simulation() {
+    use seatrial::physics::{Controls, State};
+    use seatrial::sim::{self, Settings};
+    let v = model_vessel();
+    let model = ShipModel::new(&v);
+    let n = model.self_propulsion_rps(MODEL_SPEED).unwrap();
+    let l_over_u = v.length_pp_m / MODEL_SPEED;
+    let settings = Settings {
+        dt_s: 0.1 * l_over_u,
+        time_limit_s: 150.0 * l_over_u,
+        approach_speed_m_s: MODEL_SPEED,
+    };
+    let init = State {
+        u: MODEL_SPEED,
+        ..State::default()
+    };
+    let program = seatrial::trial::turning::plan(35f64.to_radians(), Side::Starboard);
+    let track = sim::run(
+        &model,
+        init,
+        n,
+        &program,
+        &settings,
+        &mut |_: &sim::track::Track| false,
+    )
+    .unwrap();
+    let last = track.last();
+    let steady = model
+        .steady_turn(
+            &track.samples[track.samples.len() / 3].state,
+            &Controls {
+                rudder_rad: last.rudder_rad,
+                propeller_rps: n,
+            },
+        )
+        .expect("Newton converges");
+    println!(
+        "long run r = {:.9}, equilibrium r = {:.9}",
+        last.state.r, steady.r
+    );
+    assert!((last.state.r - steady.r).abs() < 1e-7 * steady.r.abs());
+    assert!((last.state.u - steady.u).abs() < 1e-7 * steady.u);
+    assert!((last.state.v - steady.v).abs() < 1e-7 * steady.u);
+    let m = turn(&v, MODEL_SPEED, Side::Starboard, None);
+    let d = 2.0 * steady.speed() / steady.r / v.length_pp_m;
+    assert!((get(&m, "steady_turning_diameter_L") - d).abs() < 1e-9);
+}
