@@ -8,8 +8,7 @@ use std::hint::black_box;
 use std::path::Path;
 
 fn bench(c: &mut Criterion) {
-    let tf =
-        trial::load(Path::new("trials/kvlcc2-model-turning.toml")).expect("bundled trial file");
+    let tf = trial::load(Path::new("trials/kvlcc2-model-turning.toml")).expect("bundled trial file");
     let model = ShipModel::new(&tf.vessel);
     let speed = tf.conditions.approach_speed_m_s.unwrap();
     let rps = model.self_propulsion_rps(speed);

@@ -36,6 +36,8 @@ pub enum Format {
     Text,
     /// The stable JSON document (see the README for its fields).
     Json,
+    /// The MSC/Circ.1053 Appendix 5-style Markdown report.
+    Markdown,
 }
 
 /// Which IMO standard(s) to judge.
@@ -49,6 +51,32 @@ pub enum StandardArg {
     Both,
 }
 
+/// Options shared by the commands that simulate.
+#[derive(Debug, Clone, clap::Args)]
+pub struct OutputArgs {
+    /// Output format on standard output.
+    #[arg(long, value_enum, default_value_t = Format::Text)]
+    pub format: Format,
+    /// Root folder of every written artefact (CSV tracks).
+    #[arg(long, default_value = "seatrial-out")]
+    pub out: PathBuf,
+    /// Also write the JSON report to this file (atomically).
+    #[arg(long, value_name = "FILE")]
+    pub json: Option<PathBuf>,
+    /// Also write the Markdown report (Appendix 5 form) to this file (atomically).
+    #[arg(long, value_name = "FILE")]
+    pub report: Option<PathBuf>,
+    /// Which standard(s) to judge.
+    #[arg(long, value_enum, default_value_t = StandardArg::Both)]
+    pub standard: StandardArg,
+    /// Integration time step as a fraction of L/U.
+    #[arg(long, default_value_t = crate::sim::DEFAULT_STEP_L_OVER_U, value_name = "FRACTION")]
+    pub step_l_over_u: f64,
+    /// Print nothing on standard output (the exit status and files remain).
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
 /// Subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
@@ -58,27 +86,29 @@ pub enum Command {
     Run {
         /// The trial script (TOML), naming its vessel file.
         trials: PathBuf,
-        /// Output format on standard output.
-        #[arg(long, value_enum, default_value_t = Format::Text)]
-        format: Format,
-        /// Root folder of every written artefact (CSV tracks).
-        #[arg(long, default_value = "seatrial-out")]
-        out: PathBuf,
         /// Do not write CSV tracks.
         #[arg(long)]
         no_tracks: bool,
-        /// Also write the JSON report to this file (atomically).
-        #[arg(long, value_name = "FILE")]
-        json: Option<PathBuf>,
-        /// Which standard(s) to judge.
-        #[arg(long, value_enum, default_value_t = StandardArg::Both)]
-        standard: StandardArg,
-        /// Integration time step as a fraction of L/U.
-        #[arg(long, default_value_t = crate::sim::DEFAULT_STEP_L_OVER_U, value_name = "FRACTION")]
-        step_l_over_u: f64,
-        /// Print nothing on standard output (the exit status and files remain).
-        #[arg(long, short)]
-        quiet: bool,
+        /// Output options.
+        #[command(flatten)]
+        output: OutputArgs,
+    },
+    /// Run the standard IMO programme on vessels at their test speed and judge
+    /// every MSC.137(76) and A.751(18) criterion.
+    ///
+    /// Turning 35° both sides, 10°/10° and 20°/20° zig-zags starting to both
+    /// sides, initial turning from the 10°/10° zig-zag. Example:
+    /// seatrial check trials/vessels/kvlcc2.toml --report report.md
+    Check {
+        /// Vessel files, or folders whose *.toml files are vessel files.
+        #[arg(required = true)]
+        vessels: Vec<PathBuf>,
+        /// Write CSV tracks under --out (off by default).
+        #[arg(long)]
+        tracks: bool,
+        /// Output options.
+        #[command(flatten)]
+        output: OutputArgs,
     },
     /// Check a vessel or trial file without simulating.
     ///
@@ -109,11 +139,7 @@ where
     let cli = match Cli::try_parse_from(args) {
         Ok(c) => c,
         Err(e) => {
-            let code = if e.use_stderr() {
-                EXIT_ERROR
-            } else {
-                EXIT_PASS
-            };
+            let code = if e.use_stderr() { EXIT_ERROR } else { EXIT_PASS };
             let _ = e.print();
             return code;
         }
@@ -121,53 +147,60 @@ where
     match cli.command {
         Command::Run {
             trials,
-            format,
-            out,
             no_tracks,
-            json,
-            standard,
-            step_l_over_u,
-            quiet,
-        } => {
-            if !(step_l_over_u.is_finite() && step_l_over_u > 0.0 && step_l_over_u <= 1.0) {
-                eprintln!(
-                    "error: --step-l-over-u: expected a value > 0 and ≤ 1, found {step_l_over_u}"
-                );
-                return EXIT_ERROR;
-            }
-            let standards = match standard {
-                StandardArg::Msc137 => Selection::Msc137,
-                StandardArg::A751 => Selection::A751,
-                StandardArg::Both => Selection::Both,
-            };
-            let opts = Options {
-                step_l_over_u,
-                standards,
-                keep_tracks: !no_tracks,
-            };
-            run(
-                &trials,
-                format,
-                &out,
-                !no_tracks,
-                json.as_deref(),
-                &opts,
-                quiet,
-            )
-        }
+            output,
+        } => match options(&output, !no_tracks) {
+            Some(opts) => run(&trials, !no_tracks, &output, &opts),
+            None => EXIT_ERROR,
+        },
+        Command::Check {
+            vessels,
+            tracks,
+            output,
+        } => match options(&output, tracks) {
+            Some(opts) => check(&vessels, tracks, &output, &opts),
+            None => EXIT_ERROR,
+        },
         Command::Validate { file } => validate(&file),
     }
 }
 
-fn run(
-    trials: &Path,
-    format: Format,
-    out: &Path,
-    tracks: bool,
-    json: Option<&Path>,
-    opts: &Options,
-    quiet: bool,
-) -> u8 {
+fn options(output: &OutputArgs, keep_tracks: bool) -> Option<Options> {
+    let step = output.step_l_over_u;
+    if !(step.is_finite() && step > 0.0 && step <= 1.0) {
+        eprintln!("error: --step-l-over-u: expected a value > 0 and ≤ 1, found {step}");
+        return None;
+    }
+    let standards = match output.standard {
+        StandardArg::Msc137 => Selection::Msc137,
+        StandardArg::A751 => Selection::A751,
+        StandardArg::Both => Selection::Both,
+    };
+    Some(Options {
+        step_l_over_u: step,
+        standards,
+        keep_tracks,
+    })
+}
+
+/// Write each kept track as `<out>/<folder>/<trial>.csv` and record its path.
+fn write_tracks(result: &mut VesselResult, out: &Path, folder: &str) -> Result<(), Error> {
+    for t in &mut result.trials {
+        if let Some(track) = t.track.take() {
+            let rel = format!("{folder}/{}.csv", t.spec.name);
+            write_atomic(&out.join(&rel), &report::csv::track_csv(&track))?;
+            t.track_csv = Some(rel);
+        }
+    }
+    Ok(())
+}
+
+fn stem(p: &Path) -> String {
+    p.file_stem()
+        .map_or_else(|| "run".into(), |s| s.to_string_lossy().into_owned())
+}
+
+fn run(trials: &Path, tracks: bool, output: &OutputArgs, opts: &Options) -> u8 {
     let tf = match trial::load(trials) {
         Ok(t) => t,
         Err(e) => {
@@ -176,41 +209,103 @@ fn run(
         }
     };
     let mut result = evaluate::run_file(&tf, 0, opts);
-    let stem = trials
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "run".into());
-    if tracks {
-        for t in &mut result.trials {
-            if let Some(track) = &t.track {
-                let rel = format!("{stem}/{}.csv", t.spec.name);
-                let path = out.join(&rel);
-                if let Err(e) = write_atomic(&path, &report::csv::track_csv(track)) {
-                    print_error(&e);
-                    return EXIT_ERROR;
-                }
-                t.track_csv = Some(rel);
-            }
-        }
-    }
-    let results = [result];
-    let doc = report::json::report(&results);
-    if let Some(p) = json
-        && let Err(e) = write_atomic(p, doc.as_bytes())
-    {
+    if tracks && let Err(e) = write_tracks(&mut result, &output.out, &stem(trials)) {
         print_error(&e);
         return EXIT_ERROR;
     }
-    if !quiet {
-        match format {
-            Format::Text => print!("{}", report::text::vessel(&results[0])),
-            Format::Json => print!("{doc}"),
+    emit(&[result], output)
+}
+
+/// Vessel files named on the command line: files as given, folders expanded to
+/// their `*.toml` files in name order.
+fn vessel_paths(inputs: &[PathBuf]) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    for p in inputs {
+        if p.is_dir() {
+            let mut files: Vec<PathBuf> = std::fs::read_dir(p)
+                .map(|rd| {
+                    rd.filter_map(|e| e.ok().map(|e| e.path()))
+                        .filter(|f| f.is_file() && f.extension().is_some_and(|x| x == "toml"))
+                        .collect()
+                })
+                .unwrap_or_default();
+            files.sort();
+            out.extend(files);
+        } else {
+            out.push(p.clone());
         }
     }
-    if let Some(e) = &results[0].error {
-        eprintln!("error: {e}");
+    out
+}
+
+fn check(inputs: &[PathBuf], tracks: bool, output: &OutputArgs, opts: &Options) -> u8 {
+    let paths = vessel_paths(inputs);
+    if paths.is_empty() {
+        eprintln!(
+            "error: no vessel files found in {}",
+            inputs
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
+        return EXIT_ERROR;
     }
-    status(&results)
+    let mut results = Vec::with_capacity(paths.len());
+    for (i, p) in paths.iter().enumerate() {
+        let mut r = match Vessel::load(p) {
+            Ok(v) => evaluate::check_vessel(&v, i, opts),
+            Err(e) => {
+                print_error(&e);
+                evaluate::failed(&crate::input::display_path(p), i, &e)
+            }
+        };
+        if tracks && let Err(e) = write_tracks(&mut r, &output.out, &stem(p)) {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+        results.push(r);
+    }
+    emit(&results, output)
+}
+
+/// Print and write the reports of a set of results, and return the exit status.
+fn emit(results: &[VesselResult], output: &OutputArgs) -> u8 {
+    let doc = report::json::report(results);
+    let writes = [
+        (output.json.as_deref(), doc.clone()),
+        (output.report.as_deref(), report::markdown::report(results)),
+    ];
+    for (path, text) in writes {
+        if let Some(p) = path
+            && let Err(e) = write_atomic(p, text.as_bytes())
+        {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    }
+    if !output.quiet {
+        match output.format {
+            Format::Text => {
+                for (i, r) in results.iter().enumerate() {
+                    if i > 0 {
+                        println!();
+                    }
+                    print!("{}", report::text::vessel(r));
+                }
+            }
+            Format::Json => print!("{doc}"),
+            Format::Markdown => print!("{}", report::markdown::report(results)),
+        }
+    }
+    for r in results {
+        if let Some(e) = &r.error
+            && r.vessel.is_some()
+        {
+            eprintln!("error: {e}");
+        }
+    }
+    status(results)
 }
 
 /// The exit status of a set of results: 2 beats 1 beats 0.

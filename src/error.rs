@@ -64,11 +64,7 @@ fn display_list(errors: &[InputError]) -> String {
 
 impl Error {
     /// A single input error without a known location.
-    pub fn input(
-        file: impl Into<String>,
-        field: impl Into<String>,
-        message: impl Into<String>,
-    ) -> Self {
+    pub fn input(file: impl Into<String>, field: impl Into<String>, message: impl Into<String>) -> Self {
         Error::Input(vec![InputError {
             file: file.into(),
             line: None,

@@ -1,11 +1,11 @@
 //! Running trials on a vessel and judging them: the glue between the trial,
 //! simulator and criteria modules. Nothing here formats output.
 
-use crate::criteria::{self, Selection, Verdict};
+use crate::criteria::{self, Judged, Selection, Verdict};
 use crate::error::{Error, InputError};
 use crate::physics::{ShipModel, State};
 use crate::sim::{self, Settings, track::Track};
-use crate::trial::{Manoeuvre, Metrics, TrialFile, TrialSpec, turning};
+use crate::trial::{self, Manoeuvre, Metrics, TrialFile, TrialSpec, turning, zigzag};
 use crate::units::KNOT_M_S;
 use crate::vessel::Vessel;
 
@@ -71,9 +71,10 @@ pub struct VesselResult {
 }
 
 impl VesselResult {
-    /// Whether every judged MSC.137(76) criterion passed and nothing went wrong.
+    /// Whether every judged criterion of the deciding standard (MSC.137(76),
+    /// or A.751(18) when only that was selected) passed and nothing went wrong.
     pub fn pass(&self) -> bool {
-        self.error.is_none() && criteria::msc137_passes(&self.criteria)
+        self.error.is_none() && criteria::deciding_passes(&self.criteria)
     }
 }
 
@@ -109,24 +110,32 @@ pub fn run_trial(
         u: approach_speed_m_s,
         ..State::default()
     };
-    let (time_limit, track) = match spec.manoeuvre {
+    let settings = |default_l_over_u: f64| Settings {
+        dt_s: dt,
+        time_limit_s: spec.time_limit_s.unwrap_or(default_l_over_u * l_over_u),
+        approach_speed_m_s,
+    };
+    let (time_limit, metrics, track) = match spec.manoeuvre {
         Manoeuvre::Turning { rudder_rad } => {
             let program = turning::plan(rudder_rad, spec.side);
-            let limit = spec
-                .time_limit_s
-                .unwrap_or(turning::DEFAULT_TIME_LIMIT_L_OVER_U * l_over_u);
-            let settings = Settings {
-                dt_s: dt,
-                time_limit_s: limit,
-                approach_speed_m_s,
-            };
+            let set = settings(turning::DEFAULT_TIME_LIMIT_L_OVER_U);
             let mut stop = turning::stop_rule(spec.side, l, approach_speed_m_s);
-            let track = sim::run(model, initial, rps, &program, &settings, &mut stop)?;
-            (limit, track)
+            let track = sim::run(model, initial, rps, &program, &set, &mut stop)?;
+            let m = turning::measure(&track, spec.side, model, set.time_limit_s);
+            (set.time_limit_s, m, track)
         }
-    };
-    let metrics = match spec.manoeuvre {
-        Manoeuvre::Turning { .. } => turning::measure(&track, spec.side, model, time_limit),
+        Manoeuvre::Zigzag {
+            rudder_rad,
+            check_rad,
+            executes,
+        } => {
+            let program = zigzag::plan(rudder_rad, check_rad, spec.side, executes);
+            let set = settings(zigzag::DEFAULT_TIME_LIMIT_L_OVER_U);
+            let mut stop = zigzag::stop_rule(executes);
+            let track = sim::run(model, initial, rps, &program, &set, &mut stop)?;
+            let m = zigzag::measure(&track, spec.side, check_rad, executes, l, set.time_limit_s);
+            (set.time_limit_s, m, track)
+        }
     };
     Ok(TrialResult {
         spec: spec.clone(),
@@ -143,36 +152,75 @@ pub fn run_trial(
 
 /// Run every trial of a trial file and judge the criteria.
 pub fn run_file(tf: &TrialFile, index: usize, opts: &Options) -> VesselResult {
-    let model = ShipModel::new(&tf.vessel);
-    let speed = tf
-        .conditions
-        .approach_speed_m_s
-        .unwrap_or(tf.vessel.test_speed_m_s);
+    let speed = tf.conditions.approach_speed_m_s.unwrap_or(tf.vessel.test_speed_m_s);
+    run_specs(&tf.vessel, &tf.trials, speed, tf.conditions.propeller_rps, index, opts)
+}
+
+/// Run the standard IMO programme on a vessel at its test speed (see
+/// [`trial::standard_programme`]) and judge every criterion; the stopping
+/// criterion is reported as `not_run` until the crash-stop trial exists.
+pub fn check_vessel(vessel: &Vessel, index: usize, opts: &Options) -> VesselResult {
+    let specs = trial::standard_programme(vessel.rudder.max_rad.to_degrees());
+    let mut out = run_specs(vessel, &specs, vessel.test_speed_m_s, None, index, opts);
+    if out.error.is_none() {
+        for &standard in opts.standards.standards() {
+            out.criteria.push(criteria::not_run(
+                standard,
+                "5.3.4",
+                "crash-stop",
+                "track_reach_L",
+                criteria::limits::TRACK_REACH_L,
+                "L",
+                "the full-astern stopping trial is not implemented yet; it does not affect the exit status",
+            ));
+        }
+        // MSC.137(76) first, then A.751(18); clause order within each (stable).
+        out.criteria.sort_by_key(|v| v.standard);
+    }
+    out
+}
+
+/// Run trials on a vessel at one approach speed and judge the criteria they define.
+pub fn run_specs(
+    vessel: &Vessel,
+    specs: &[TrialSpec],
+    speed_m_s: f64,
+    propeller_rps: Option<f64>,
+    index: usize,
+    opts: &Options,
+) -> VesselResult {
+    let model = ShipModel::new(vessel);
     let mut out = VesselResult {
         index,
-        file: tf.vessel.file.clone(),
-        vessel: Some(tf.vessel.clone()),
+        file: vessel.file.clone(),
+        vessel: Some(vessel.clone()),
         trials: Vec::new(),
         criteria: Vec::new(),
         error: None,
     };
-    for spec in &tf.trials {
-        match run_trial(&model, spec, speed, tf.conditions.propeller_rps, opts) {
+    for spec in specs {
+        match run_trial(&model, spec, speed_m_s, propeller_rps, opts) {
             Ok(r) => out.trials.push(r),
             Err(e) => {
-                out.error = Some(error_record(&e, &tf.vessel.file, &spec.name));
+                out.error = Some(error_record(&e, &vessel.file, &spec.name));
                 return out;
             }
         }
     }
-    let pairs: Vec<(&TrialSpec, &Metrics)> =
-        out.trials.iter().map(|t| (&t.spec, &t.metrics)).collect();
-    out.criteria = criteria::evaluate(
-        &pairs,
-        tf.vessel.rudder.max_rad.to_degrees(),
-        opts.standards,
-    );
+    out.criteria = judge_all(vessel, &out.trials, opts.standards);
     out
+}
+
+/// A vessel that could not be loaded, as a result carrying its error.
+pub fn failed(file: &str, index: usize, e: &Error) -> VesselResult {
+    VesselResult {
+        index,
+        file: file.to_string(),
+        vessel: None,
+        trials: Vec::new(),
+        criteria: Vec::new(),
+        error: Some(error_record(e, file, "")),
+    }
 }
 
 /// The error of a vessel as a located record (for JSON, JUnit and summaries).
@@ -187,4 +235,17 @@ pub fn error_record(e: &Error, file: &str, trial: &str) -> InputError {
             message: other.to_string(),
         },
     }
+}
+
+/// Judge the criteria defined by a set of trial results.
+pub fn judge_all(vessel: &Vessel, trials: &[TrialResult], standards: Selection) -> Vec<Verdict> {
+    let judged: Vec<Judged> = trials
+        .iter()
+        .map(|t| Judged {
+            trial: &t.spec,
+            metrics: &t.metrics,
+            l_over_v_s: vessel.ship_l_over_v_s(t.approach_speed_m_s),
+        })
+        .collect();
+    criteria::evaluate(&judged, vessel.rudder.max_rad.to_degrees(), standards)
 }

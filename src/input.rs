@@ -107,10 +107,7 @@ impl Source {
         let mut best: Option<usize> = None;
         'walk: for part in field.split('.') {
             let (key, index) = match part.find('[') {
-                Some(i) => (
-                    &part[..i],
-                    part[i + 1..].trim_end_matches(']').parse::<usize>().ok(),
-                ),
+                Some(i) => (&part[..i], part[i + 1..].trim_end_matches(']').parse::<usize>().ok()),
                 None => (part, None),
             };
             match item.get(key) {
@@ -147,9 +144,7 @@ impl Source {
 fn walk_field(table: &toml_edit::Table, offset: usize, path: &mut Vec<String>) -> bool {
     for (key, item) in table.iter() {
         let key_span = table.key(key).and_then(|k| k.span());
-        let covers = |s: Option<std::ops::Range<usize>>| {
-            s.is_some_and(|s| s.start <= offset && offset <= s.end)
-        };
+        let covers = |s: Option<std::ops::Range<usize>>| s.is_some_and(|s| s.start <= offset && offset <= s.end);
         match item {
             toml_edit::Item::Table(t) => {
                 if covers(t.span()) || covers(key_span.clone()) {
@@ -242,10 +237,7 @@ mod tests {
 
     #[test]
     fn suggestion_for_typo() {
-        assert_eq!(
-            suggest("lenght_pp_m", &["beam_m", "length_pp_m"]),
-            Some("length_pp_m")
-        );
+        assert_eq!(suggest("lenght_pp_m", &["beam_m", "length_pp_m"]), Some("length_pp_m"));
         assert_eq!(suggest("zzzzzzzz", &["beam_m", "length_pp_m"]), None);
         assert_eq!(suggest("left", &["port", "starboard", "both"]), None);
         assert_eq!(suggest("turnin", &["turning"]), Some("turning"));

@@ -61,9 +61,7 @@ fn run_bundled_turning_passes_and_writes_tracks() {
         .stdout(predicate::str::contains("A.751(18)"))
         .stdout(predicate::str::contains("result: PASS"));
     for side in ["starboard", "port"] {
-        let csv = out
-            .path()
-            .join(format!("kvlcc2-turning/turning-35-{side}.csv"));
+        let csv = out.path().join(format!("kvlcc2-turning/turning-35-{side}.csv"));
         let text = std::fs::read_to_string(&csv).unwrap();
         let header = text.lines().next().unwrap();
         assert_eq!(
@@ -73,36 +71,20 @@ fn run_bundled_turning_passes_and_writes_tracks() {
         let rows: Vec<&str> = text.lines().skip(1).collect();
         assert!(rows.len() > 50, "{} rows", rows.len());
         // The heading goes past 360° (unwrapped), signed by the side.
-        let last: Vec<f64> = rows
-            .last()
-            .unwrap()
-            .split(',')
-            .map(|c| c.parse().unwrap())
-            .collect();
+        let last: Vec<f64> = rows.last().unwrap().split(',').map(|c| c.parse().unwrap()).collect();
         let sign = if side == "starboard" { 1.0 } else { -1.0 };
         assert!(sign * last[3] > 360.0, "final heading {}", last[3]);
         assert_eq!(last[10], sign * 35.0);
     }
     // No temporary files are left beside the tracks.
-    assert_eq!(
-        std::fs::read_dir(out.path().join("kvlcc2-turning"))
-            .unwrap()
-            .count(),
-        2
-    );
+    assert_eq!(std::fs::read_dir(out.path().join("kvlcc2-turning")).unwrap().count(), 2);
 }
 
 #[test]
 fn json_contract() {
     let out = tempfile::tempdir().unwrap();
     let a = seatrial()
-        .args([
-            "run",
-            "trials/kvlcc2-model-turning.toml",
-            "--format",
-            "json",
-            "--out",
-        ])
+        .args(["run", "trials/kvlcc2-model-turning.toml", "--format", "json", "--out"])
         .arg(out.path())
         .assert()
         .code(0)
@@ -140,10 +122,7 @@ fn json_contract() {
     ] {
         assert!(m[k].is_f64(), "{k}");
     }
-    assert_eq!(
-        trials[0]["track_csv"],
-        "kvlcc2-model-turning/turning-35-starboard.csv"
-    );
+    assert_eq!(trials[0]["track_csv"], "kvlcc2-model-turning/turning-35-starboard.csv");
     let crit = v["criteria"].as_array().unwrap();
     assert_eq!(crit.len(), 8, "2 quantities × 2 sides × 2 standards");
     let c = &crit[0];
@@ -155,13 +134,7 @@ fn json_contract() {
     assert!((margin - (c["limit"].as_f64().unwrap() - c["value"].as_f64().unwrap())).abs() < 1e-12);
     // Determinism: a second run is byte-identical; no absolute paths in it.
     let b = seatrial()
-        .args([
-            "run",
-            "trials/kvlcc2-model-turning.toml",
-            "--format",
-            "json",
-            "--out",
-        ])
+        .args(["run", "trials/kvlcc2-model-turning.toml", "--format", "json", "--out"])
         .arg(out.path())
         .assert()
         .get_output()
@@ -178,21 +151,14 @@ fn json_file_and_no_tracks() {
     let f = Fixture::new();
     let json = f.path("r.json");
     seatrial()
-        .args([
-            "run",
-            "trials/kvlcc2-turning.toml",
-            "--no-tracks",
-            "--quiet",
-            "--out",
-        ])
+        .args(["run", "trials/kvlcc2-turning.toml", "--no-tracks", "--quiet", "--out"])
         .arg(f.path("out"))
         .arg("--json")
         .arg(&json)
         .assert()
         .code(0)
         .stdout(predicate::str::is_empty());
-    let j: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     assert!(j["vessels"][0]["trials"][0]["track_csv"].is_null());
     assert!(!f.path("out").exists());
 }
@@ -228,12 +194,7 @@ fn short_time_limit_is_not_determined_and_exits_1() {
         .clone();
     assert_eq!(td["status"], "not_determined");
     assert!(td["value"].is_null() && td["margin"].is_null());
-    assert!(
-        td["reason"]
-            .as_str()
-            .unwrap()
-            .contains("never reached 180°")
-    );
+    assert!(td["reason"].as_str().unwrap().contains("never reached 180°"));
     assert_eq!(j["pass"], false);
 }
 
@@ -288,11 +249,7 @@ fn toml_syntax_error() {
 
 #[test]
 fn missing_required_key() {
-    bad_vessel(
-        "beam_m = 58.0",
-        "",
-        &["vessel.toml:16:1", "missing field `beam_m`"],
-    );
+    bad_vessel("beam_m = 58.0", "", &["vessel.toml:16:1", "missing field `beam_m`"]);
 }
 
 #[test]
@@ -300,12 +257,7 @@ fn wrong_type() {
     bad_vessel(
         "beam_m = 58.0",
         "beam_m = \"wide\"",
-        &[
-            "vessel.toml:18:10",
-            "`particulars.beam_m`",
-            "expected f64",
-            "\"wide\"",
-        ],
+        &["vessel.toml:18:10", "`particulars.beam_m`", "expected f64", "\"wide\""],
     );
 }
 
@@ -348,24 +300,14 @@ fn impossible_values_are_refused() {
             "`particulars.length_pp_m`",
             "< 1000 m",
         ),
-        (
-            "beam_m = 58.0",
-            "beam_m = 0.0",
-            "`particulars.beam_m`",
-            "found 0",
-        ),
+        ("beam_m = 58.0", "beam_m = 0.0", "`particulars.beam_m`", "found 0"),
         (
             "draught_m = 20.8",
             "draught_m = -1",
             "`particulars.draught_m`",
             "found -1",
         ),
-        (
-            "area_m2 = 112.5",
-            "area_m2 = 0",
-            "`rudder[0].area_m2`",
-            "found 0",
-        ),
+        ("area_m2 = 112.5", "area_m2 = 0", "`rudder[0].area_m2`", "found 0"),
         (
             "rate_deg_s = 2.337",
             "rate_deg_s = 0",
@@ -378,12 +320,7 @@ fn impossible_values_are_refused() {
             "`rudder[0].rate_deg_s`",
             "found -2",
         ),
-        (
-            "lcg_m = 11.2",
-            "lcg_m = nan",
-            "`particulars.lcg_m`",
-            "finite",
-        ),
+        ("lcg_m = 11.2", "lcg_m = nan", "`particulars.lcg_m`", "finite"),
         (
             "test_speed_kn = 15.5",
             "test_speed_kn = inf",
@@ -428,11 +365,7 @@ fn bad_trial(body: &str, expect: &[&str]) {
     let f = Fixture::new();
     f.vessel_with("name = \"KVLCC2\"", "name = \"KVLCC2\"");
     let t = f.trial(body);
-    let mut a = seatrial()
-        .args(["run", "--no-tracks"])
-        .arg(&t)
-        .assert()
-        .code(2);
+    let mut a = seatrial().args(["run", "--no-tracks"]).arg(&t).assert().code(2);
     for e in expect {
         a = a.stderr(predicate::str::contains(*e));
     }
@@ -442,12 +375,7 @@ fn bad_trial(body: &str, expect: &[&str]) {
 fn rudder_beyond_its_maximum() {
     bad_trial(
         "[[trial]]\nkind = \"turning\"\nrudder_deg = 40\n",
-        &[
-            "trial.toml:4:14",
-            "`trial[0].rudder_deg`",
-            "max_deg = 35",
-            "found 40",
-        ],
+        &["trial.toml:4:14", "`trial[0].rudder_deg`", "max_deg = 35", "found 40"],
     );
 }
 
@@ -482,11 +410,7 @@ fn empty_trial_list() {
 fn bad_conditions() {
     bad_trial(
         "[conditions]\napproach_speed_kn = 0\n[[trial]]\nkind = \"turning\"\n",
-        &[
-            "trial.toml:3:21",
-            "`conditions.approach_speed_kn`",
-            "found 0",
-        ],
+        &["trial.toml:3:21", "`conditions.approach_speed_kn`", "found 0"],
     );
 }
 
@@ -557,4 +481,230 @@ fn every_bundled_trial_file_runs() {
                 .code(0);
         }
     }
+}
+
+#[test]
+fn check_kvlcc2_passes_with_appendix5_form() {
+    seatrial()
+        .args(["check", "trials/vessels/kvlcc2.toml"])
+        .assert()
+        .code(0)
+        .stdout(predicate::str::contains("L/V (ship scale) 40.1 s"))
+        .stdout(predicate::str::contains("A_R/(L·T) 1.69 %"))
+        .stdout(predicate::str::contains("5.3.3.2"))
+        .stdout(predicate::str::contains("NOT RUN"))
+        .stdout(predicate::str::contains("result: PASS"));
+}
+
+#[test]
+fn check_failing_design_exits_1_and_writes_reports() {
+    let f = Fixture::new();
+    let (json, md) = (f.path("r.json"), f.path("r.md"));
+    seatrial()
+        .args(["check", "trials/vessels/kvlcc2-small-rudder.toml", "--quiet", "--json"])
+        .arg(&json)
+        .arg("--report")
+        .arg(&md)
+        .assert()
+        .code(1);
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    assert_eq!(j["pass"], false);
+    let failed: Vec<String> = j["vessels"][0]["criteria"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["status"] == "fail" && c["standard"] == "MSC.137(76)")
+        .map(|c| format!("{} {}", c["id"].as_str().unwrap(), c["side"].as_str().unwrap()))
+        .collect();
+    assert!(
+        failed.contains(&"MSC.137/5.3.2/initial_turning_distance port".to_string()),
+        "{failed:?}"
+    );
+    assert!(
+        failed.contains(&"MSC.137/5.3.3.2/second_overshoot starboard".to_string()),
+        "{failed:?}"
+    );
+    let text = std::fs::read_to_string(&md).unwrap();
+    assert!(text.contains("## IMO criteria") && text.contains("**Result: FAIL**"));
+}
+
+#[test]
+fn check_tracks_only_on_request() {
+    let f = Fixture::new();
+    let out = f.path("out");
+    seatrial()
+        .args(["check", "trials/vessels/kvlcc2-model.toml", "--quiet", "--out"])
+        .arg(&out)
+        .assert()
+        .code(0);
+    assert!(!out.exists());
+    seatrial()
+        .args([
+            "check",
+            "trials/vessels/kvlcc2-model.toml",
+            "--quiet",
+            "--tracks",
+            "--out",
+        ])
+        .arg(&out)
+        .assert()
+        .code(0);
+    let n = std::fs::read_dir(out.join("kvlcc2-model")).unwrap().count();
+    assert_eq!(n, 6, "turning, 10/10 and 20/20 zig-zags, both sides");
+}
+
+#[test]
+fn check_markdown_report_snapshot() {
+    let out = seatrial()
+        .args(["check", "trials/vessels/kvlcc2.toml", "--format", "markdown"])
+        .assert()
+        .code(0)
+        .get_output()
+        .stdout
+        .clone();
+    insta::assert_snapshot!("kvlcc2_check_markdown", String::from_utf8(out).unwrap());
+}
+
+#[test]
+fn check_a_folder_and_a_bad_file_exit_2_but_run_the_rest() {
+    let f = Fixture::new();
+    std::fs::copy("trials/vessels/kvlcc2-model.toml", f.path("a-good.toml")).unwrap();
+    f.write("b-bad.toml", "[vessel]\nname = \"x\"\n");
+    let out = seatrial()
+        .arg("check")
+        .arg(f.dir.path())
+        .args(["--format", "json"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("b-bad.toml"))
+        .get_output()
+        .stdout
+        .clone();
+    let j = json_of(&out);
+    let v = j["vessels"].as_array().unwrap();
+    assert_eq!(v.len(), 2);
+    assert_eq!(v[0]["pass"], true);
+    assert_eq!(v[1]["index"], 1);
+    assert!(v[1]["error"]["message"].as_str().unwrap().contains("missing field"));
+    assert!(v[1]["error"]["line"].is_number());
+}
+
+#[test]
+fn zigzag_run_json() {
+    let out = seatrial()
+        .args(["run", "trials/kvlcc2-zigzag.toml", "--format", "json", "--no-tracks"])
+        .assert()
+        .code(0)
+        .get_output()
+        .stdout
+        .clone();
+    let j = json_of(&out);
+    let t = &j["vessels"][0]["trials"];
+    assert_eq!(t[0]["name"], "zigzag-10-10-starboard");
+    assert_eq!(t[3]["name"], "zigzag-20-20-port");
+    for k in [
+        "first_overshoot_deg",
+        "second_overshoot_deg",
+        "initial_turning_time_s",
+        "time_to_check_yaw_s",
+        "initial_turning_distance_L",
+        "period_s",
+        "execute_2_s",
+    ] {
+        assert!(t[0]["metrics"][k].is_f64(), "{k}");
+    }
+}
+
+#[test]
+fn zigzag_that_cannot_finish_is_not_determined() {
+    let f = Fixture::new();
+    f.vessel_with("name = \"KVLCC2\"", "name = \"KVLCC2\"");
+    let t = f.trial(
+        "[[trial]]\nkind = \"zigzag\"\nrudder_deg = 10\ncheck_deg = 10\nside = \"starboard\"\ntime_limit_s = 200\n",
+    );
+    let out = seatrial()
+        .args(["run", "--format", "json", "--no-tracks"])
+        .arg(&t)
+        .assert()
+        .code(1)
+        .get_output()
+        .stdout
+        .clone();
+    let j = json_of(&out);
+    let c = j["vessels"][0]["criteria"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == "MSC.137/5.3.3.2/second_overshoot")
+        .unwrap()
+        .clone();
+    assert_eq!(c["status"], "not_determined");
+    assert!(c["value"].is_null());
+    assert!(c["reason"].as_str().unwrap().contains("time limit of 200.0 s"));
+    assert!(j["vessels"][0]["trials"][0]["metrics"]["second_overshoot_deg"].is_null());
+}
+
+#[test]
+fn bad_zigzag_input() {
+    bad_trial(
+        "[[trial]]\nkind = \"zigzag\"\nrudder_deg = 10\ncheck_deg = 0\n",
+        &["trial.toml:5:13", "`trial[0].check_deg`", "found 0"],
+    );
+    bad_trial(
+        "[[trial]]\nkind = \"zigzag\"\nrudder_deg = 10\ncheck_deg = -5\n",
+        &["`trial[0].check_deg`", "found -5"],
+    );
+    bad_trial(
+        "[[trial]]\nkind = \"zigzag\"\nrudder_deg = 0\ncheck_deg = 10\n",
+        &["trial.toml:4:14", "`trial[0].rudder_deg`", "found 0"],
+    );
+    bad_trial(
+        "[[trial]]\nkind = \"zigzag\"\nrudder_deg = 10\n",
+        &["`trial[0]`", "expected `check_deg`"],
+    );
+    bad_trial(
+        "[[trial]]\nkind = \"zigzag\"\nrudder_deg = 10\ncheck_deg = 10\nexecutes = 1\n",
+        &["`trial[0].executes`", "found 1"],
+    );
+    bad_trial(
+        "[[trial]]\nkind = \"turning\"\ncheck_deg = 10\n",
+        &["`trial[0].check_deg`", "applies to a zig-zag"],
+    );
+}
+
+#[test]
+fn unknown_standard_is_a_usage_error() {
+    seatrial()
+        .args(["check", "trials/vessels/kvlcc2.toml", "--standard", "msc138"])
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("msc138"));
+    seatrial()
+        .args([
+            "check",
+            "trials/vessels/kvlcc2.toml",
+            "--standard",
+            "a751",
+            "--format",
+            "json",
+        ])
+        .assert()
+        .code(0)
+        .stdout(predicate::str::contains("A.751(18)"))
+        .stdout(predicate::str::contains("MSC.137(76)").not());
+}
+
+#[test]
+fn a751_alone_decides_when_selected() {
+    // The small-rudder design fails A.751(18) too; with only A.751 selected it decides.
+    seatrial()
+        .args([
+            "check",
+            "trials/vessels/kvlcc2-small-rudder.toml",
+            "--standard",
+            "a751",
+            "--quiet",
+        ])
+        .assert()
+        .code(1);
 }

@@ -238,10 +238,7 @@ fn turning_speed_sanity() {
     let s90 = get(&m, "speed_at_90_kn");
     let s180 = get(&m, "speed_at_180_kn");
     let s360 = get(&m, "speed_at_360_kn");
-    assert!(
-        u0_kn > s90 && s90 > s180 && s180 > s360,
-        "{u0_kn} {s90} {s180} {s360}"
-    );
+    assert!(u0_kn > s90 && s90 > s180 && s180 > s360, "{u0_kn} {s90} {s180} {s360}");
     let ratio = get(&m, "speed_ratio");
     assert!(ratio > 0.2 && ratio < 0.9, "speed ratio {ratio}");
     assert!(get(&m, "steady_turning_diameter_L") < get(&m, "tactical_diameter_L"));
@@ -258,22 +255,14 @@ fn short_time_limit_leaves_figures_undetermined() {
     sp.time_limit_s = Some(35.0);
     let r = run_trial(&model, &sp, MODEL_SPEED, None, &Options::default()).unwrap();
     assert!(r.metrics.value("advance_L").is_some());
-    let why = r
-        .metrics
-        .get("tactical_diameter_L")
-        .unwrap()
-        .clone()
-        .unwrap_err();
+    let why = r.metrics.get("tactical_diameter_L").unwrap().clone().unwrap_err();
     assert!(why.contains("never reached 180°"), "{why}");
     assert!(r.metrics.get("steady_turning_diameter_L").unwrap().is_err());
 }
 
 #[test]
 fn bundled_trial_files_load() {
-    for f in [
-        "trials/kvlcc2-turning.toml",
-        "trials/kvlcc2-model-turning.toml",
-    ] {
+    for f in ["trials/kvlcc2-turning.toml", "trials/kvlcc2-model-turning.toml"] {
         let tf = trial::load(Path::new(f)).unwrap();
         assert_eq!(tf.trials.len(), 2, "{f}");
     }
@@ -299,15 +288,7 @@ fn steady_turn_is_the_limit_of_the_simulation() {
         ..State::default()
     };
     let program = seatrial::trial::turning::plan(35f64.to_radians(), Side::Starboard);
-    let track = sim::run(
-        &model,
-        init,
-        n,
-        &program,
-        &settings,
-        &mut |_: &sim::track::Track| false,
-    )
-    .unwrap();
+    let track = sim::run(&model, init, n, &program, &settings, &mut |_: &sim::track::Track| false).unwrap();
     let last = track.last();
     let steady = model
         .steady_turn(
@@ -318,10 +299,7 @@ fn steady_turn_is_the_limit_of_the_simulation() {
             },
         )
         .expect("Newton converges");
-    println!(
-        "long run r = {:.9}, equilibrium r = {:.9}",
-        last.state.r, steady.r
-    );
+    println!("long run r = {:.9}, equilibrium r = {:.9}", last.state.r, steady.r);
     assert!((last.state.r - steady.r).abs() < 1e-7 * steady.r.abs());
     assert!((last.state.u - steady.u).abs() < 1e-7 * steady.u);
     assert!((last.state.v - steady.v).abs() < 1e-7 * steady.u);

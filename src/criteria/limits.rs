@@ -56,14 +56,8 @@ mod tests {
         ];
         for (lv, first, second, second_a751) in cases {
             assert!((first_overshoot_10(lv) - first).abs() < 1e-12, "L/V {lv}");
-            assert!(
-                (second_overshoot_10_msc137(lv) - second).abs() < 1e-12,
-                "L/V {lv}"
-            );
-            assert!(
-                (second_overshoot_10_a751(lv) - second_a751).abs() < 1e-12,
-                "L/V {lv}"
-            );
+            assert!((second_overshoot_10_msc137(lv) - second).abs() < 1e-12, "L/V {lv}");
+            assert!((second_overshoot_10_a751(lv) - second_a751).abs() < 1e-12, "L/V {lv}");
         }
     }
 }

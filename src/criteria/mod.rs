@@ -77,8 +77,8 @@ pub struct Verdict {
     pub clause: &'static str,
     /// Trial name, e.g. `turning-35-starboard`.
     pub trial: String,
-    /// Side.
-    pub side: Side,
+    /// Side (the first rudder side of a zig-zag); null for a trial without one.
+    pub side: Option<Side>,
     /// Quantity judged (the metric name).
     pub quantity: &'static str,
     /// Value, or null when not determined.
@@ -132,15 +132,7 @@ fn judge(
     unit: &'static str,
 ) -> Verdict {
     let (value, status, reason) = match metrics.get(quantity) {
-        Some(Ok(v)) => (
-            Some(*v),
-            if *v <= limit {
-                Status::Pass
-            } else {
-                Status::Fail
-            },
-            None,
-        ),
+        Some(Ok(v)) => (Some(*v), if *v <= limit { Status::Pass } else { Status::Fail }, None),
         Some(Err(why)) => (None, Status::NotDetermined, Some(why.clone())),
         None => (
             None,
@@ -154,7 +146,7 @@ fn judge(
         standard,
         clause,
         trial: trial.name.clone(),
-        side: trial.side,
+        side: Some(trial.side),
         quantity,
         value,
         limit,
@@ -165,19 +157,36 @@ fn judge(
     }
 }
 
+/// One trial's outcome as the criteria see it.
+#[derive(Debug, Clone, Copy)]
+pub struct Judged<'a> {
+    /// The trial.
+    pub trial: &'a TrialSpec,
+    /// Its figures.
+    pub metrics: &'a Metrics,
+    /// Ship-scale L/V [s] at the trial's approach speed.
+    pub l_over_v_s: f64,
+}
+
+fn near(a_rad: f64, b_deg: f64) -> bool {
+    (a_rad.to_degrees() - b_deg).abs() < 1e-6
+}
+
 /// Judge every criterion whose defining trial is among `results`.
-pub fn evaluate(
-    results: &[(&TrialSpec, &Metrics)],
-    max_rudder_deg: f64,
-    selection: Selection,
-) -> Vec<Verdict> {
+///
+/// - §5.3.1 advance and tactical diameter: turning circle at 35° (or the rudder's maximum when smaller);
+/// - §5.3.2 initial turning: a zig-zag with 10° rudder (the distance to Δψ = 10° is the same as in
+///   the standard initial-turning test, which is the 10°/10° zig-zag up to its second execute);
+/// - §5.3.3.1/§5.3.3.2 first and second overshoot: 10°/10° zig-zag;
+/// - §5.3.3.3 first overshoot: 20°/20° zig-zag.
+pub fn evaluate(results: &[Judged], max_rudder_deg: f64, selection: Selection) -> Vec<Verdict> {
     let mut out = Vec::new();
     for &standard in selection.standards() {
-        for (trial, metrics) in results {
+        for j in results {
+            let (trial, metrics, lv) = (j.trial, j.metrics, j.l_over_v_s);
             match trial.manoeuvre {
                 Manoeuvre::Turning { rudder_rad } => {
-                    let std_deg = standard_turning_rudder_deg(max_rudder_deg);
-                    if (rudder_rad.to_degrees() - std_deg).abs() > 1e-6 {
+                    if !near(rudder_rad, standard_turning_rudder_deg(max_rudder_deg)) {
                         continue;
                     }
                     out.push(judge(
@@ -199,16 +208,109 @@ pub fn evaluate(
                         "L",
                     ));
                 }
+                Manoeuvre::Zigzag {
+                    rudder_rad, check_rad, ..
+                } => {
+                    if near(rudder_rad, 10.0) {
+                        out.push(judge(
+                            standard,
+                            "5.3.2",
+                            trial,
+                            "initial_turning_distance_L",
+                            metrics,
+                            limits::INITIAL_TURNING_L,
+                            "L",
+                        ));
+                    }
+                    if near(rudder_rad, 10.0) && near(check_rad, 10.0) {
+                        out.push(judge(
+                            standard,
+                            "5.3.3.1",
+                            trial,
+                            "first_overshoot_deg",
+                            metrics,
+                            limits::first_overshoot_10(lv),
+                            "deg",
+                        ));
+                        let second = match standard {
+                            Standard::Msc137 => limits::second_overshoot_10_msc137(lv),
+                            Standard::A751 => limits::second_overshoot_10_a751(lv),
+                        };
+                        let mut v = judge(
+                            standard,
+                            "5.3.3.2",
+                            trial,
+                            "second_overshoot_deg",
+                            metrics,
+                            second,
+                            "deg",
+                        );
+                        if standard == Standard::A751 && v.reason.is_none() {
+                            v.reason = Some("A.751(18) limit as cited: first-overshoot limit + 15°".into());
+                        }
+                        out.push(v);
+                    }
+                    if near(rudder_rad, 20.0) && near(check_rad, 20.0) {
+                        out.push(judge(
+                            standard,
+                            "5.3.3.3",
+                            trial,
+                            "first_overshoot_deg",
+                            metrics,
+                            limits::FIRST_OVERSHOOT_20_DEG,
+                            "deg",
+                        ));
+                    }
+                }
             }
         }
     }
     out
 }
 
-/// Whether the judged criteria of MSC.137(76) all pass (`not_run` does not count).
-pub fn msc137_passes(verdicts: &[Verdict]) -> bool {
+/// A criterion that the programme defines but whose trial was not run.
+pub fn not_run(
+    standard: Standard,
+    clause: &'static str,
+    trial: &str,
+    quantity: &'static str,
+    limit: f64,
+    unit: &'static str,
+    reason: &str,
+) -> Verdict {
+    let short = quantity.trim_end_matches("_L").trim_end_matches("_deg");
+    Verdict {
+        id: format!("{}/{clause}/{short}", standard.id_prefix()),
+        standard,
+        clause,
+        trial: trial.to_string(),
+        side: None,
+        quantity,
+        value: None,
+        limit,
+        unit,
+        margin: None,
+        status: Status::NotRun,
+        reason: Some(reason.to_string()),
+    }
+}
+
+/// The standard that decides pass or fail: MSC.137(76) when it was judged,
+/// otherwise A.751(18) (when only that one was selected).
+pub fn deciding_standard(verdicts: &[Verdict]) -> Standard {
+    if verdicts.iter().any(|v| v.standard == Standard::Msc137) || verdicts.is_empty() {
+        Standard::Msc137
+    } else {
+        Standard::A751
+    }
+}
+
+/// Whether the judged criteria of the deciding standard all pass (`not_run`
+/// does not count; `not_determined` fails).
+pub fn deciding_passes(verdicts: &[Verdict]) -> bool {
+    let std = deciding_standard(verdicts);
     verdicts
         .iter()
-        .filter(|v| v.standard == Standard::Msc137)
+        .filter(|v| v.standard == std)
         .all(|v| matches!(v.status, Status::Pass | Status::NotRun))
 }

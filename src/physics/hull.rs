@@ -10,18 +10,8 @@ pub fn forces_nd(h: &MmgHull, v: f64, r: f64) -> (f64, f64, f64) {
     let v2 = v * v;
     let r2 = r * r;
     let x = -h.r0 + h.X_vv * v2 + h.X_vr * v * r + h.X_rr * r2 + h.X_vvvv * v2 * v2;
-    let y = h.Y_v * v
-        + h.Y_r * r
-        + h.Y_vvv * v2 * v
-        + h.Y_vvr * v2 * r
-        + h.Y_vrr * v * r2
-        + h.Y_rrr * r2 * r;
-    let n = h.N_v * v
-        + h.N_r * r
-        + h.N_vvv * v2 * v
-        + h.N_vvr * v2 * r
-        + h.N_vrr * v * r2
-        + h.N_rrr * r2 * r;
+    let y = h.Y_v * v + h.Y_r * r + h.Y_vvv * v2 * v + h.Y_vvr * v2 * r + h.Y_vrr * v * r2 + h.Y_rrr * r2 * r;
+    let n = h.N_v * v + h.N_r * r + h.N_vvv * v2 * v + h.N_vvr * v2 * r + h.N_vrr * v * r2 + h.N_rrr * r2 * r;
     (x, y, n)
 }
 

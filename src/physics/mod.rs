@@ -120,15 +120,8 @@ impl ShipModel {
         let i_zg = mass * k_zz * k_zz;
         let xg = vessel.lcg_m;
         // Sway–yaw coupling through v̇_m and ṙ (MMG eq. 4): constant, so inverted once.
-        let m2 = Matrix2::new(
-            mass + m_y,
-            xg * mass,
-            xg * mass,
-            i_zg + xg * xg * mass + j_z,
-        );
-        let inv = m2
-            .try_inverse()
-            .expect("positive-definite sway-yaw mass matrix");
+        let m2 = Matrix2::new(mass + m_y, xg * mass, xg * mass, i_zg + xg * xg * mass + j_z);
+        let inv = m2.try_inverse().expect("positive-definite sway-yaw mass matrix");
         let p = &vessel.propeller;
         let r = &vessel.rudder;
         ShipModel {
@@ -190,12 +183,10 @@ impl ShipModel {
             eta: self.eta,
         };
         let (sd, cd) = c.rudder_rad.sin_cos();
-        let f_n =
-            self.half_rho_ar_fa * rudder::normal_force_per_half_rho_a_f(&v.rudder, &inflow, sd, cd);
+        let f_n = self.half_rho_ar_fa * rudder::normal_force_per_half_rho_a_f(&v.rudder, &inflow, sd, cd);
         let r = &v.rudder;
         Forces {
-            x: self.half_rho_l_d * q * xh - (1.0 - r.t_r) * f_n * sd
-                + (1.0 - v.propeller.thrust_deduction) * thrust,
+            x: self.half_rho_l_d * q * xh - (1.0 - r.t_r) * f_n * sd + (1.0 - v.propeller.thrust_deduction) * thrust,
             y: self.half_rho_l_d * q * yh - (1.0 + r.a_h) * f_n * cd,
             n: self.half_rho_l2_d * q * nh - self.rudder_lever * f_n * cd,
             thrust,
@@ -208,10 +199,7 @@ impl ShipModel {
     pub fn derivative(&self, s: &State, c: &Controls) -> State {
         let f = self.forces(s, c);
         let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) / self.m_plus_mx;
-        let rhs = Vector2::new(
-            f.y - self.m_plus_mx * s.u * s.r,
-            f.n - self.xg_m * s.u * s.r,
-        );
+        let rhs = Vector2::new(f.y - self.m_plus_mx * s.u * s.r, f.n - self.xg_m * s.u * s.r);
         let acc = self.inv_sway_yaw * rhs;
         let (sp, cp) = s.psi.sin_cos();
         State {

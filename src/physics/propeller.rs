@@ -5,11 +5,7 @@ use crate::vessel::Propeller;
 /// Effective wake factor 1 − w_P at propeller inflow angle β_P = β − x'_P r'.
 #[inline]
 pub fn one_minus_wake(p: &Propeller, beta_p: f64) -> f64 {
-    let c2 = if beta_p > 0.0 {
-        p.wake_c2_plus
-    } else {
-        p.wake_c2_minus
-    };
+    let c2 = if beta_p > 0.0 { p.wake_c2_plus } else { p.wake_c2_minus };
     (1.0 - p.wake_fraction) * (1.0 + (1.0 - (-p.wake_c1 * beta_p.abs()).exp()) * (c2 - 1.0))
 }
 

@@ -35,11 +35,7 @@ pub fn u_r(r: &Rudder, f: &RudderInflow) -> f64 {
 #[inline]
 pub fn v_r(r: &Rudder, f: &RudderInflow) -> f64 {
     let beta_r = f.beta - r.l_r_l * f.r_nd;
-    let gamma = if beta_r < 0.0 {
-        r.gamma_minus
-    } else {
-        r.gamma_plus
-    };
+    let gamma = if beta_r < 0.0 { r.gamma_minus } else { r.gamma_plus };
     f.speed * gamma * beta_r
 }
 
@@ -49,12 +45,7 @@ pub fn v_r(r: &Rudder, f: &RudderInflow) -> f64 {
 /// With α_R = δ − θ and tan θ = v_R/u_R, U_R² sin α_R = U_R (u_R sin δ − v_R cos δ):
 /// the same quantity without an `atan2` and a `sin` (u_R > 0 ahead).
 #[inline]
-pub fn normal_force_per_half_rho_a_f(
-    r: &Rudder,
-    f: &RudderInflow,
-    sin_delta: f64,
-    cos_delta: f64,
-) -> f64 {
+pub fn normal_force_per_half_rho_a_f(r: &Rudder, f: &RudderInflow, sin_delta: f64, cos_delta: f64) -> f64 {
     let ur = u_r(r, f);
     let vr = v_r(r, f);
     (ur * ur + vr * vr).sqrt() * (ur * sin_delta - vr * cos_delta)

@@ -91,11 +91,7 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
                     rudder_deg: t.spec.manoeuvre.rudder_rad().to_degrees(),
                     approach_speed_kn: to_kn(t.approach_speed_m_s),
                     propeller_rps: t.propeller_rps,
-                    propeller_rps_source: if t.rps_solved {
-                        "self-propulsion"
-                    } else {
-                        "given"
-                    },
+                    propeller_rps_source: if t.rps_solved { "self-propulsion" } else { "given" },
                     time_step_s: t.dt_s,
                     time_limit_s: t.time_limit_s,
                     metrics,

@@ -1,7 +1,9 @@
 //! Output: one exporter per format, and atomic file writing.
 
 pub mod csv;
+pub mod form;
 pub mod json;
+pub mod markdown;
 pub mod text;
 
 use crate::error::Error;

@@ -101,8 +101,7 @@ pub fn run(
     let dt = settings.dt_s;
     let limit = settings.time_limit_s;
     let u0 = settings.approach_speed_m_s;
-    let max_speed =
-        (3.0 * u0).max(60.0 * crate::units::KNOT_M_S * model.vessel().scale_ratio.sqrt().recip());
+    let max_speed = (3.0 * u0).max(60.0 * crate::units::KNOT_M_S * model.vessel().scale_ratio.sqrt().recip());
     let controls = |rudder: &RateLimited, rps: f64| Controls {
         rudder_rad: rudder.value,
         propeller_rps: rps,
@@ -166,11 +165,20 @@ pub fn run(
                     propeller_rps: rps,
                 },
             );
-            let seg =
-                roots::Hermite::new(state.psi - psi0, deriv.psi, new.psi - psi0, d_end.psi, h);
+            let seg = roots::Hermite::new(state.psi - psi0, deriv.psi, new.psi - psi0, d_end.psi, h);
             if let Some(tau) = seg.crossing(change_rad) {
                 h = tau;
                 new = rk4(model, &state, &deriv, &rudder, rps, h);
+                // One Newton correction on the RK4 solution itself, so the order fires
+                // at the trigger heading to round-off rather than to the interpolation error.
+                let miss = new.psi - psi0 - change_rad;
+                if miss != 0.0 && new.r != 0.0 {
+                    let h2 = h - miss / new.r;
+                    if h2 > 0.0 && h2 <= settings.dt_s {
+                        h = h2;
+                        new = rk4(model, &state, &deriv, &rudder, rps, h);
+                    }
+                }
             }
             heading_event = true;
         }
@@ -184,9 +192,7 @@ pub fn run(
         }
         state = new;
         if !state.is_finite() {
-            return Err(Error::Diverged(format!(
-                "the state became non-finite at t = {t:.2} s"
-            )));
+            return Err(Error::Diverged(format!("the state became non-finite at t = {t:.2} s")));
         }
         let speed = state.speed();
         if speed > max_speed {
@@ -250,9 +256,7 @@ fn fire_due(
     while let Some(o) = program.orders.get(*next) {
         let due = match o.trigger {
             Trigger::AtTime { t_s } => t >= t_s - 1e-9 * dt,
-            Trigger::HeadingChange { change_rad } => {
-                located || heading_reached(change_rad, state.psi - psi0)
-            }
+            Trigger::HeadingChange { change_rad } => located || heading_reached(change_rad, state.psi - psi0),
         };
         if !due {
             break;

@@ -2,12 +2,7 @@
 
 /// Root of `f` in `[a, b]` where `f(a)` and `f(b)` have opposite signs, by the
 /// Illinois variant of regula falsi (superlinear, never leaves the bracket).
-pub fn bisect_secant(
-    mut f: impl FnMut(f64) -> f64,
-    mut a: f64,
-    mut b: f64,
-    x_tol: f64,
-) -> Option<f64> {
+pub fn bisect_secant(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64, x_tol: f64) -> Option<f64> {
     let mut fa = f(a);
     let mut fb = f(b);
     if !(fa.is_finite() && fb.is_finite()) || fa * fb > 0.0 {

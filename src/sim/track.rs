@@ -98,13 +98,7 @@ impl Track {
     /// `level` going up, where `sign` = +1 for the component itself and −1 for
     /// its negative; located on the cubic Hermite segment inside the step.
     /// Returns the segment index and the local time in it.
-    pub fn first_crossing(
-        &self,
-        from: usize,
-        c: Component,
-        sign: f64,
-        level: f64,
-    ) -> Option<(usize, f64)> {
+    pub fn first_crossing(&self, from: usize, c: Component, sign: f64, level: f64) -> Option<(usize, f64)> {
         for i in from..self.samples.len().saturating_sub(1) {
             let y0 = sign * pick(&self.samples[i].state, c);
             let y1 = sign * pick(&self.samples[i + 1].state, c);
@@ -169,8 +163,6 @@ impl Track {
 
     /// The last sample.
     pub fn last(&self) -> &Sample {
-        self.samples
-            .last()
-            .expect("a track has at least its initial sample")
+        self.samples.last().expect("a track has at least its initial sample")
     }
 }

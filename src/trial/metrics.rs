@@ -40,9 +40,7 @@ impl Metrics {
 
     /// A determined figure by name.
     pub fn value(&self, name: &str) -> Option<f64> {
-        self.entries
-            .get(name)
-            .and_then(|m| m.as_ref().ok().copied())
+        self.entries.get(name).and_then(|m| m.as_ref().ok().copied())
     }
 
     /// All figures in order.

@@ -5,6 +5,7 @@
 pub mod metrics;
 mod schema;
 pub mod turning;
+pub mod zigzag;
 
 use crate::error::Error;
 use crate::input::Source;
@@ -53,6 +54,15 @@ pub enum Manoeuvre {
         /// Rudder angle [rad], positive.
         rudder_rad: f64,
     },
+    /// Zig-zag δ/ψc.
+    Zigzag {
+        /// Rudder angle δ [rad], positive.
+        rudder_rad: f64,
+        /// Check angle ψc [rad], positive.
+        check_rad: f64,
+        /// Number of executes, the first included (≥ 2).
+        executes: u32,
+    },
 }
 
 impl Manoeuvre {
@@ -60,13 +70,29 @@ impl Manoeuvre {
     pub fn kind(&self) -> &'static str {
         match self {
             Manoeuvre::Turning { .. } => "turning",
+            Manoeuvre::Zigzag { .. } => "zigzag",
         }
     }
 
     /// The rudder angle [rad].
     pub fn rudder_rad(&self) -> f64 {
         match *self {
-            Manoeuvre::Turning { rudder_rad } => rudder_rad,
+            Manoeuvre::Turning { rudder_rad } | Manoeuvre::Zigzag { rudder_rad, .. } => rudder_rad,
+        }
+    }
+
+    /// The default name of a trial of this manoeuvre, without the side:
+    /// `turning-35`, `zigzag-10-10`.
+    pub fn base_name(&self) -> String {
+        match *self {
+            Manoeuvre::Turning { rudder_rad } => format!("turning-{}", fmt_deg(rudder_rad.to_degrees())),
+            Manoeuvre::Zigzag {
+                rudder_rad, check_rad, ..
+            } => format!(
+                "zigzag-{}-{}",
+                fmt_deg(rudder_rad.to_degrees()),
+                fmt_deg(check_rad.to_degrees())
+            ),
         }
     }
 }
@@ -108,12 +134,41 @@ pub struct TrialFile {
     pub trials: Vec<TrialSpec>,
 }
 
-fn fmt_deg(d: f64) -> String {
+/// An angle for a name: `35`, `12.5`.
+pub fn fmt_deg(d: f64) -> String {
     if (d - d.round()).abs() < 1e-9 {
         format!("{}", d.round() as i64)
     } else {
         format!("{d}")
     }
+}
+
+/// The standard IMO programme (MSC.137(76) §5.3): turning circles at 35° (or
+/// the rudder's maximum when smaller) to both sides; 10°/10° zig-zags starting
+/// to starboard and to port (they give the first and second overshoots and, up
+/// to their second execute, the initial turning distance with 10° rudder); and
+/// 20°/20° zig-zags starting to both sides.
+pub fn standard_programme(max_rudder_deg: f64) -> Vec<TrialSpec> {
+    let turning = Manoeuvre::Turning {
+        rudder_rad: 35f64.min(max_rudder_deg).to_radians(),
+    };
+    let zz = |d: f64| Manoeuvre::Zigzag {
+        rudder_rad: d.min(max_rudder_deg).to_radians(),
+        check_rad: d.to_radians(),
+        executes: zigzag::DEFAULT_EXECUTES,
+    };
+    let mut out = Vec::new();
+    for m in [turning, zz(10.0), zz(20.0)] {
+        for side in [Side::Starboard, Side::Port] {
+            out.push(TrialSpec {
+                name: format!("{}-{}", m.base_name(), side.as_str()),
+                manoeuvre: m,
+                side,
+                time_limit_s: None,
+            });
+        }
+    }
+    out
 }
 
 /// Load a trial file and the vessel it names.
@@ -137,24 +192,12 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
     let mut c = Checker::new(&src);
     let mut conditions = Conditions::default();
     if let Some(kn) = raw.conditions.approach_speed_kn
-        && c.range(
-            "conditions.approach_speed_kn",
-            kn,
-            Open(0.0),
-            Closed(60.0),
-            "kn",
-        )
+        && c.range("conditions.approach_speed_kn", kn, Open(0.0), Closed(60.0), "kn")
     {
         conditions.approach_speed_m_s = Some(kn * KNOT_M_S);
     }
     if let Some(n) = raw.conditions.propeller_rps
-        && c.range(
-            "conditions.propeller_rps",
-            n,
-            Open(0.0),
-            Closed(1000.0),
-            "1/s",
-        )
+        && c.range("conditions.propeller_rps", n, Open(0.0), Closed(1000.0), "1/s")
     {
         conditions.propeller_rps = Some(n);
     }
@@ -166,32 +209,71 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
     for (i, t) in raw.trial.iter().enumerate() {
         let k = format!("trial[{i}]");
         if let Some(tl) = t.time_limit_s {
-            c.range(
-                &format!("{k}.time_limit_s"),
-                tl,
-                Open(0.0),
-                Closed(1e6),
-                "s",
-            );
+            c.range(&format!("{k}.time_limit_s"), tl, Open(0.0), Closed(1e6), "s");
         }
+        let max_err = |c: &mut Checker, deg: f64| {
+            if deg > max_deg + 1e-9 {
+                c.error(
+                    &format!("{k}.rudder_deg"),
+                    format!(
+                        "expected at most the rudder's max_deg = {} deg, found {deg}",
+                        fmt_deg(max_deg)
+                    ),
+                );
+                false
+            } else {
+                true
+            }
+        };
         let manoeuvre = match t.kind {
             TrialKindName::Turning => {
-                let deg = t.rudder_deg.unwrap_or(35f64.min(max_deg));
-                if !c.range(&format!("{k}.rudder_deg"), deg, Open(0.0), Free, "deg") {
-                    continue;
+                for (field, given) in [("check_deg", t.check_deg.is_some()), ("executes", t.executes.is_some())] {
+                    if given {
+                        c.error(
+                            &format!("{k}.{field}"),
+                            format!("`{field}` applies to a zig-zag, not to a turning circle"),
+                        );
+                    }
                 }
-                if deg > max_deg + 1e-9 {
-                    c.error(
-                        &format!("{k}.rudder_deg"),
-                        format!(
-                            "expected at most the rudder's max_deg = {} deg, found {deg}",
-                            fmt_deg(max_deg)
-                        ),
-                    );
+                let deg = t.rudder_deg.unwrap_or(35f64.min(max_deg));
+                if !c.range(&format!("{k}.rudder_deg"), deg, Open(0.0), Free, "deg") || !max_err(&mut c, deg) {
                     continue;
                 }
                 Manoeuvre::Turning {
                     rudder_rad: deg.to_radians(),
+                }
+            }
+            TrialKindName::Zigzag => {
+                let (Some(deg), Some(check)) = (t.rudder_deg, t.check_deg) else {
+                    for (field, given) in [
+                        ("rudder_deg", t.rudder_deg.is_some()),
+                        ("check_deg", t.check_deg.is_some()),
+                    ] {
+                        if !given {
+                            c.error(&k, format!("expected `{field}` for a zig-zag, found none"));
+                        }
+                    }
+                    continue;
+                };
+                let ok_r = c.range(&format!("{k}.rudder_deg"), deg, Open(0.0), Free, "deg") && max_err(&mut c, deg);
+                let ok_c = c.range(&format!("{k}.check_deg"), check, Open(0.0), Open(180.0), "deg");
+                let executes = t.executes.unwrap_or(zigzag::DEFAULT_EXECUTES as i64);
+                let ok_e = if (2..=20).contains(&executes) {
+                    true
+                } else {
+                    c.error(
+                        &format!("{k}.executes"),
+                        format!("expected an integer ≥ 2 and ≤ 20 (the first execute included), found {executes}"),
+                    );
+                    false
+                };
+                if !(ok_r && ok_c && ok_e) {
+                    continue;
+                }
+                Manoeuvre::Zigzag {
+                    rudder_rad: deg.to_radians(),
+                    check_rad: check.to_radians(),
+                    executes: executes as u32,
                 }
             }
         };
@@ -201,20 +283,12 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             SideSpec::Port => &[Side::Port],
         };
         for &side in sides {
-            let base = t.name.clone().unwrap_or_else(|| {
-                format!(
-                    "{}-{}",
-                    manoeuvre.kind(),
-                    fmt_deg(manoeuvre.rudder_rad().to_degrees())
-                )
-            });
+            let base = t.name.clone().unwrap_or_else(|| manoeuvre.base_name());
             let name = format!("{base}-{}", side.as_str());
             if trials.iter().any(|x: &TrialSpec| x.name == name) {
                 c.error(
                     &format!("{k}.kind"),
-                    format!(
-                        "expected unique trial names, found `{name}` twice (give one a `name`)"
-                    ),
+                    format!("expected unique trial names, found `{name}` twice (give one a `name`)"),
                 );
             }
             trials.push(TrialSpec {

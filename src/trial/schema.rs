@@ -32,6 +32,8 @@ pub struct ConditionsRaw {
 pub enum TrialKindName {
     /// Turning circle.
     Turning,
+    /// Zig-zag δ/ψc.
+    Zigzag,
 }
 
 /// `side = "port" | "starboard" | "both"`.
@@ -56,6 +58,10 @@ pub struct TrialRaw {
     pub name: Option<String>,
     /// Rudder angle [deg].
     pub rudder_deg: Option<f64>,
+    /// Check (heading change) angle of a zig-zag [deg].
+    pub check_deg: Option<f64>,
+    /// Number of rudder executes of a zig-zag, the first included.
+    pub executes: Option<i64>,
     /// Side.
     pub side: Option<SideSpec>,
     /// Time limit [s].

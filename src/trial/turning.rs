@@ -87,8 +87,7 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
         )
     };
     let at = |deg: f64| -> Option<(f64, State)> {
-        let (i, tau) =
-            track.first_crossing(0, Component::Psi, sign, sign * start.psi + deg.to_radians())?;
+        let (i, tau) = track.first_crossing(0, Component::Psi, sign, sign * start.psi + deg.to_radians())?;
         Some((track.samples[i].t + tau, track.state_at(i, tau)))
     };
     let c90 = at(90.0);
@@ -105,13 +104,7 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
             m.set("time_to_90_s", t);
         }
         None => {
-            for k in [
-                "advance_m",
-                "advance_L",
-                "transfer_m",
-                "transfer_L",
-                "time_to_90_s",
-            ] {
+            for k in ["advance_m", "advance_L", "transfer_m", "transfer_L", "time_to_90_s"] {
                 m.undetermined(k, why(90.0));
             }
         }
@@ -124,11 +117,7 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
             m.set("time_to_180_s", t);
         }
         None => {
-            for k in [
-                "tactical_diameter_m",
-                "tactical_diameter_L",
-                "time_to_180_s",
-            ] {
+            for k in ["tactical_diameter_m", "tactical_diameter_L", "time_to_180_s"] {
                 m.undetermined(k, why(180.0));
             }
         }
@@ -166,9 +155,7 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
             rudder_rad: last.rudder_rad,
             propeller_rps: last.propeller_rps,
         };
-        model
-            .steady_turn(&last.state, &controls)
-            .unwrap_or(last.state)
+        model.steady_turn(&last.state, &controls).unwrap_or(last.state)
     });
     if let Some(s) = steady {
         let u = s.speed();

@@ -125,10 +125,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         "",
     );
     if f.vessel.name.trim().is_empty() {
-        c.error(
-            "vessel.name",
-            "expected a non-empty name, found an empty string",
-        );
+        c.error("vessel.name", "expected a non-empty name, found an empty string");
     }
     let scale = f.vessel.scale_ratio.max(1.0);
     // Ranges at ship scale: a model file's lengths are scaled up before the check.
@@ -143,13 +140,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     // Upper bounds that depend on other fields are applied only when those are valid.
     let d_ok = p.draught_m.is_finite() && p.draught_m > 0.0;
     let d = if d_ok { p.draught_m } else { f64::INFINITY };
-    c.range(
-        "particulars.beam_m",
-        p.beam_m,
-        Open(0.0),
-        Open(l),
-        "m (less than L)",
-    );
+    c.range("particulars.beam_m", p.beam_m, Open(0.0), Open(l), "m (less than L)");
     c.range(
         "particulars.draught_m",
         p.draught_m,
@@ -209,30 +200,19 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             None
         }
         (Some(vol), None) => {
-            if c.range("particulars.displacement_m3", vol, Open(0.0), Free, "m³")
-                && lbd.is_finite()
-                && lbd > 0.0
-            {
+            if c.range("particulars.displacement_m3", vol, Open(0.0), Free, "m³") && lbd.is_finite() && lbd > 0.0 {
                 let cb = vol / lbd;
                 if !(cb > 0.0 && cb <= 1.0) {
                     c.error(
                         "particulars.displacement_m3",
-                        format!(
-                            "implies a block coefficient ∇/(L·B·d) = {cb:.3}; expected > 0 and ≤ 1"
-                        ),
+                        format!("implies a block coefficient ∇/(L·B·d) = {cb:.3}; expected > 0 and ≤ 1"),
                     );
                 }
             }
             Some(vol)
         }
         (None, Some(cb)) => {
-            c.range(
-                "particulars.block_coefficient",
-                cb,
-                Open(0.0),
-                Closed(1.0),
-                "",
-            );
+            c.range("particulars.block_coefficient", cb, Open(0.0), Closed(1.0), "");
             Some(cb * lbd)
         }
     };
@@ -311,20 +291,8 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             Open(1.0),
             "",
         );
-        c.range(
-            &format!("{k}.wake_C1"),
-            pr.wake_C1,
-            Closed(0.0),
-            Open(100.0),
-            "",
-        );
-        c.range(
-            &format!("{k}.wake_C2_plus"),
-            pr.wake_C2_plus,
-            Open(0.0),
-            Open(10.0),
-            "",
-        );
+        c.range(&format!("{k}.wake_C1"), pr.wake_C1, Closed(0.0), Open(100.0), "");
+        c.range(&format!("{k}.wake_C2_plus"), pr.wake_C2_plus, Open(0.0), Open(10.0), "");
         c.range(
             &format!("{k}.wake_C2_minus"),
             pr.wake_C2_minus,
@@ -362,23 +330,11 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             Open(2.0 * d),
             "m (less than twice the draught)",
         );
-        c.range(
-            &format!("{k}.lift_slope"),
-            ru.lift_slope,
-            Open(0.0),
-            Open(10.0),
-            "",
-        );
+        c.range(&format!("{k}.lift_slope"), ru.lift_slope, Open(0.0), Open(10.0), "");
         c.range(&format!("{k}.x_L"), ru.x_l, Closed(-0.6), Closed(0.6), "");
         c.range(&format!("{k}.t_R"), ru.t_R, Closed(0.0), Open(1.0), "");
         c.range(&format!("{k}.a_H"), ru.a_H, Closed(0.0), Open(2.0), "");
-        c.range(
-            &format!("{k}.x_H_L"),
-            ru.x_h_l,
-            Closed(-0.6),
-            Closed(0.6),
-            "",
-        );
+        c.range(&format!("{k}.x_H_L"), ru.x_h_l, Closed(-0.6), Closed(0.6), "");
         c.range(
             &format!("{k}.gamma_R_minus"),
             ru.gamma_R_minus,
@@ -386,35 +342,11 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             Open(5.0),
             "",
         );
-        c.range(
-            &format!("{k}.gamma_R_plus"),
-            ru.gamma_R_plus,
-            Open(0.0),
-            Open(5.0),
-            "",
-        );
-        c.range(
-            &format!("{k}.l_R_L"),
-            ru.l_r_l,
-            Closed(-2.0),
-            Closed(2.0),
-            "",
-        );
-        c.range(
-            &format!("{k}.epsilon"),
-            ru.epsilon,
-            Open(0.0),
-            Open(5.0),
-            "",
-        );
+        c.range(&format!("{k}.gamma_R_plus"), ru.gamma_R_plus, Open(0.0), Open(5.0), "");
+        c.range(&format!("{k}.l_R_L"), ru.l_r_l, Closed(-2.0), Closed(2.0), "");
+        c.range(&format!("{k}.epsilon"), ru.epsilon, Open(0.0), Open(5.0), "");
         c.range(&format!("{k}.kappa"), ru.kappa, Closed(0.0), Open(5.0), "");
-        c.range(
-            &format!("{k}.max_deg"),
-            ru.max_deg,
-            Open(0.0),
-            Closed(90.0),
-            "deg",
-        );
+        c.range(&format!("{k}.max_deg"), ru.max_deg, Open(0.0), Closed(90.0), "deg");
         c.range(
             &format!("{k}.rate_deg_s"),
             ru.rate_deg_s,

@@ -1,0 +1,263 @@
+//! The content of a vessel report, independent of its rendering: the
+//! MSC/Circ.1053 Appendix 5 reporting form (ship data, then PORT and STBD
+//! columns beside each IMO limit, with margins), followed by the trial figures.
+//! The text and Markdown exporters render the same [`Form`].
+
+use super::{base_name, label_and_unit};
+use crate::criteria::{Standard, Status, Verdict};
+use crate::evaluate::{TrialResult, VesselResult};
+use crate::trial::Side;
+use crate::units::to_kn;
+
+/// A number with a precision that suits its size.
+pub fn num(v: f64) -> String {
+    let a = v.abs();
+    if a >= 1000.0 {
+        format!("{v:.0}")
+    } else if a >= 100.0 {
+        format!("{v:.1}")
+    } else if a >= 10.0 {
+        format!("{v:.2}")
+    } else {
+        format!("{v:.3}")
+    }
+}
+
+/// One criterion row: PORT and STBD cells beside the limit.
+#[derive(Debug, Clone)]
+pub struct CriterionRow {
+    /// `MSC.137(76)`
+    pub standard: &'static str,
+    /// `5.3.1`
+    pub clause: &'static str,
+    /// Readable quantity and trial, e.g. `advance (turning-35)`.
+    pub criterion: String,
+    /// `≤ 4.500 L`
+    pub limit: String,
+    /// Port cell, e.g. `3.090 PASS (+1.410)`.
+    pub port: String,
+    /// Starboard cell.
+    pub stbd: String,
+}
+
+/// A table of trial figures, port and starboard side by side.
+#[derive(Debug, Clone)]
+pub struct FigureTable {
+    /// Base trial name, e.g. `turning-35`.
+    pub name: String,
+    /// Conditions line.
+    pub subtitle: String,
+    /// (label, unit, port, starboard)
+    pub rows: Vec<(String, &'static str, String, String)>,
+    /// Reasons for undetermined figures and track paths.
+    pub notes: Vec<String>,
+}
+
+/// Everything a vessel report shows.
+#[derive(Debug, Clone)]
+pub struct Form {
+    /// Vessel name.
+    pub title: String,
+    /// File, source and scale.
+    pub subtitle: String,
+    /// Ship data (label, value).
+    pub ship_data: Vec<(&'static str, String)>,
+    /// Rudders and propellers.
+    pub arrangement: String,
+    /// Criteria rows.
+    pub criteria: Vec<CriterionRow>,
+    /// Notes on criteria (reasons for not_determined / not_run, citations).
+    pub criteria_notes: Vec<String>,
+    /// Trial figure tables.
+    pub figures: Vec<FigureTable>,
+    /// Error that stopped the vessel, if any.
+    pub error: Option<String>,
+    /// `PASS`, `FAIL` or `NOT EVALUATED`.
+    pub result: &'static str,
+}
+
+fn cell(v: Option<&Verdict>) -> String {
+    match v {
+        None => "-".into(),
+        Some(v) => match (v.status, v.value, v.margin) {
+            (Status::Pass | Status::Fail, Some(x), Some(m)) => format!("{} {} ({:+.3})", num(x), v.status.label(), m),
+            (s, _, _) => s.label().to_string(),
+        },
+    }
+}
+
+/// Build the form of one vessel's results.
+pub fn build(v: &VesselResult) -> Form {
+    let result = if v.error.is_some() {
+        "NOT EVALUATED"
+    } else if v.pass() {
+        "PASS"
+    } else {
+        "FAIL"
+    };
+    let mut form = Form {
+        title: v.vessel.as_ref().map_or_else(|| v.file.clone(), |x| x.name.clone()),
+        subtitle: String::new(),
+        ship_data: Vec::new(),
+        arrangement: String::new(),
+        criteria: Vec::new(),
+        criteria_notes: Vec::new(),
+        figures: Vec::new(),
+        error: v.error.as_ref().map(|e| e.to_string()),
+        result,
+    };
+    let Some(ves) = &v.vessel else {
+        return form;
+    };
+    let scale = if ves.scale_ratio == 1.0 {
+        "full scale".to_string()
+    } else {
+        format!("model 1:{}", ves.scale_ratio)
+    };
+    form.subtitle = format!("{} ({scale})", v.file);
+    if !ves.source.is_empty() {
+        form.subtitle.push_str(&format!(" — {}", ves.source));
+    }
+    let l = ves.length_pp_m;
+    let ar = ves.rudder.area_m2 / (l * ves.draught_m);
+    form.ship_data = vec![
+        ("L_pp", format!("{} m", num(l))),
+        ("B", format!("{} m", num(ves.beam_m))),
+        ("T", format!("{} m", num(ves.draught_m))),
+        ("C_B", format!("{:.3}", ves.block_coefficient())),
+        ("L/B", format!("{:.2}", l / ves.beam_m)),
+        ("B/T", format!("{:.2}", ves.beam_m / ves.draught_m)),
+        ("A_R/(L·T)", format!("{:.2} %", 100.0 * ar)),
+        ("test speed", format!("{:.2} kn", to_kn(ves.test_speed_m_s))),
+        (
+            "L/V (ship scale)",
+            format!("{:.1} s", ves.ship_l_over_v_s(ves.test_speed_m_s)),
+        ),
+    ];
+    let rps = v
+        .trials
+        .first()
+        .map(|t| {
+            format!(
+                ", {:.3} rps at the approach, {}",
+                t.propeller_rps,
+                if t.rps_solved { "self-propulsion point" } else { "given" }
+            )
+        })
+        .unwrap_or_default();
+    form.arrangement = format!(
+        "Rudders: 1 (A_R {} m², hard over {:.0}°, {:.2} °/s). Propellers: 1 (D_P {} m{rps}).",
+        num(ves.rudder.area_m2),
+        ves.rudder.max_rad.to_degrees(),
+        ves.rudder.rate_rad_s.to_degrees(),
+        num(ves.propeller.diameter_m)
+    );
+    criteria_rows(&v.criteria, &mut form);
+    form.figures = figure_tables(&v.trials);
+    form
+}
+
+fn criteria_rows(verdicts: &[Verdict], form: &mut Form) {
+    let mut keys: Vec<(Standard, &str, &str, &str)> = Vec::new();
+    for v in verdicts {
+        let key = (v.standard, v.clause, v.quantity, base_name(&v.trial));
+        if !keys.contains(&key) {
+            keys.push(key);
+        }
+    }
+    for (std, clause, q, trial) in keys {
+        let find = |side: Option<Side>| {
+            verdicts.iter().find(|v| {
+                v.standard == std
+                    && v.clause == clause
+                    && v.quantity == q
+                    && base_name(&v.trial) == trial
+                    && v.side == side
+            })
+        };
+        let lone = find(None);
+        let (p, s) = match lone {
+            Some(_) => (lone, lone),
+            None => (find(Some(Side::Port)), find(Some(Side::Starboard))),
+        };
+        let any = p.or(s).expect("a row comes from a verdict");
+        for v in [p, s].into_iter().flatten() {
+            if let Some(r) = &v.reason {
+                let note = format!("{} {} {}: {r}", v.standard.name(), v.clause, v.trial);
+                if !form.criteria_notes.iter().any(|n| n.ends_with(r.as_str())) {
+                    form.criteria_notes.push(note);
+                }
+            }
+        }
+        let (label, _) = label_and_unit(q);
+        form.criteria.push(CriterionRow {
+            standard: std.name(),
+            clause: any.clause,
+            criterion: format!("{label} ({trial})"),
+            limit: format!("≤ {} {}", num(any.limit), any.unit),
+            port: cell(p),
+            stbd: cell(s),
+        });
+    }
+}
+
+fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
+    let mut groups: Vec<(&str, Vec<&TrialResult>)> = Vec::new();
+    for t in trials {
+        let b = base_name(&t.spec.name);
+        match groups.iter_mut().find(|(n, _)| *n == b) {
+            Some((_, g)) => g.push(t),
+            None => groups.push((b, vec![t])),
+        }
+    }
+    groups
+        .into_iter()
+        .map(|(name, ts)| {
+            let first = ts[0];
+            let port = ts.iter().find(|t| t.spec.side == Side::Port);
+            let stbd = ts.iter().find(|t| t.spec.side == Side::Starboard);
+            let mut notes = Vec::new();
+            let mut rows = Vec::new();
+            for (key, _) in first.metrics.iter() {
+                let (label, unit) = label_and_unit(key);
+                let mut cell = |t: Option<&&TrialResult>| match t.map(|t| (t.spec.side, t.metrics.get(key))) {
+                    Some((_, Some(Ok(x)))) => num(*x),
+                    Some((side, Some(Err(why)))) => {
+                        let note = format!("{}: {why}", side.as_str());
+                        if !notes.contains(&note) {
+                            notes.push(note);
+                        }
+                        "n/d".to_string()
+                    }
+                    _ => "-".to_string(),
+                };
+                let p = cell(port);
+                let s = cell(stbd);
+                rows.push((label, unit, p, s));
+            }
+            for t in &ts {
+                if let Some(p) = &t.track_csv {
+                    notes.push(format!("track ({}): {p}", t.spec.side.as_str()));
+                }
+            }
+            let side_word = if matches!(first.spec.manoeuvre, crate::trial::Manoeuvre::Zigzag { .. }) {
+                "; side = first rudder side"
+            } else {
+                ""
+            };
+            FigureTable {
+                name: name.to_string(),
+                subtitle: format!(
+                    "{} at {:.2} kn, propeller {:.3} rps ({}), step {:.3} s{side_word}",
+                    first.spec.manoeuvre.kind(),
+                    to_kn(first.approach_speed_m_s),
+                    first.propeller_rps,
+                    if first.rps_solved { "self-propulsion" } else { "given" },
+                    first.dt_s
+                ),
+                rows,
+                notes,
+            }
+        })
+        .collect()
+}

@@ -1,0 +1,105 @@
+//! The Markdown report: the MSC/Circ.1053 Appendix 5 reporting form (ship
+//! data, PORT and STBD beside each IMO limit, with margins), the trial figures
+//! and a legend.
+
+use super::form::{self, Form};
+use crate::evaluate::VesselResult;
+use std::fmt::Write;
+
+/// The Markdown report of one or more vessels.
+pub fn report(vessels: &[VesselResult]) -> String {
+    let mut o = String::new();
+    for (i, v) in vessels.iter().enumerate() {
+        if i > 0 {
+            o.push_str("\n---\n\n");
+        }
+        o.push_str(&render(&form::build(v)));
+    }
+    o.push_str(LEGEND);
+    o
+}
+
+fn esc(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
+fn render(f: &Form) -> String {
+    let mut o = String::new();
+    let _ = writeln!(o, "# Manoeuvrability report — {}\n", esc(&f.title));
+    if !f.subtitle.is_empty() {
+        let _ = writeln!(o, "Vessel file: {}\n", esc(&f.subtitle));
+    }
+    if !f.ship_data.is_empty() {
+        let _ = writeln!(o, "## Ship data\n");
+        let heads: Vec<&str> = f.ship_data.iter().map(|(k, _)| *k).collect();
+        let vals: Vec<String> = f.ship_data.iter().map(|(_, v)| esc(v)).collect();
+        let _ = writeln!(o, "| {} |", heads.join(" | "));
+        let _ = writeln!(o, "|{}", "---|".repeat(heads.len()));
+        let _ = writeln!(o, "| {} |\n", vals.join(" | "));
+        let _ = writeln!(o, "{}\n", esc(&f.arrangement));
+    }
+    if !f.criteria.is_empty() {
+        let _ = writeln!(o, "## IMO criteria\n");
+        let _ = writeln!(o, "| standard | clause | criterion | limit | PORT | STBD |");
+        let _ = writeln!(o, "|---|---|---|---|---|---|");
+        for r in &f.criteria {
+            let _ = writeln!(
+                o,
+                "| {} | {} | {} | {} | {} | {} |",
+                r.standard,
+                r.clause,
+                esc(&r.criterion),
+                r.limit,
+                r.port,
+                r.stbd
+            );
+        }
+        o.push('\n');
+        for n in &f.criteria_notes {
+            let _ = writeln!(o, "- {}", esc(n));
+        }
+        if !f.criteria_notes.is_empty() {
+            o.push('\n');
+        }
+    }
+    if let Some(e) = &f.error {
+        let _ = writeln!(o, "**Error:** {}\n", esc(e));
+    }
+    let _ = writeln!(
+        o,
+        "**Result: {}** (MSC.137(76) decides; A.751(18) is reported beside it).\n",
+        f.result
+    );
+    if !f.figures.is_empty() {
+        let _ = writeln!(o, "## Trial figures\n");
+    }
+    for t in &f.figures {
+        let _ = writeln!(o, "### {}\n\n{}\n", t.name, esc(&t.subtitle));
+        let _ = writeln!(o, "| figure | unit | PORT | STBD |");
+        let _ = writeln!(o, "|---|---|---:|---:|");
+        for (label, unit, p, s) in &t.rows {
+            let _ = writeln!(o, "| {label} | {unit} | {p} | {s} |");
+        }
+        o.push('\n');
+        for n in &t.notes {
+            let _ = writeln!(o, "- {}", esc(n));
+        }
+        if !t.notes.is_empty() {
+            o.push('\n');
+        }
+    }
+    o
+}
+
+const LEGEND: &str = "\
+## Legend
+
+- PORT / STBD: the trial with the rudder put first to port / starboard. Cells read
+  `value STATUS (margin)`, margin = limit − value (positive passes).
+- NOT DETERMINED: the trial ran but the figure was never reached (it fails the criterion);
+  NOT RUN: the trial that defines the criterion was not run (it does not count).
+- L: ship lengths (L_pp). L/V uses the ship-scale length and the test speed.
+- Distances are of the midship point, in the frame of the original heading, from the position at the
+  first order (MSC.137(76) §4.1.2). Limits: MSC.137(76) §5.3; A.751(18) as cited in the literature.
+- Computed by seatrial with the MMG standard method (Yasukawa & Yoshimura 2015).
+";

@@ -1,0 +1,233 @@
+//! Validation of the zig-zag and initial-turning figures against the MMG paper
+//! model and the SIMMAN 2008 MARIN free-running measurements, with step
+//! convergence and the check programme's criteria.
+
+use seatrial::evaluate::{Options, check_vessel, run_trial};
+use seatrial::physics::ShipModel;
+use seatrial::trial::{Manoeuvre, Metrics, Side, TrialSpec};
+use seatrial::vessel::Vessel;
+use std::path::Path;
+
+const MODEL_SPEED: f64 = 1.179;
+
+fn model_vessel() -> Vessel {
+    Vessel::load(Path::new("trials/vessels/kvlcc2-model.toml")).unwrap()
+}
+
+fn zigzag(v: &Vessel, delta: f64, psi_c: f64, side: Side, step: Option<f64>) -> Metrics {
+    let model = ShipModel::new(v);
+    let mut opts = Options {
+        keep_tracks: false,
+        ..Options::default()
+    };
+    if let Some(s) = step {
+        opts.step_l_over_u = s;
+    }
+    let spec = TrialSpec {
+        name: "zz".into(),
+        manoeuvre: Manoeuvre::Zigzag {
+            rudder_rad: delta.to_radians(),
+            check_rad: psi_c.to_radians(),
+            executes: 5,
+        },
+        side,
+        time_limit_s: None,
+    };
+    run_trial(&model, &spec, MODEL_SPEED, None, &opts).unwrap().metrics
+}
+
+fn get(m: &Metrics, k: &str) -> f64 {
+    m.value(k).unwrap_or_else(|| panic!("{k}: {:?}", m.get(k)))
+}
+
+/// Paper model (Yasukawa & Yoshimura 2015 set, model scale, 15.8 °/s), ±0.1°.
+#[test]
+fn overshoots_match_the_paper_model() {
+    let v = model_vessel();
+    let cases = [
+        (10.0, Side::Starboard, 4.94, 13.58),
+        (10.0, Side::Port, 7.01, 8.78),
+        (20.0, Side::Starboard, 10.48, 15.64),
+        (20.0, Side::Port, 13.66, 11.66),
+    ];
+    for (d, side, first, second) in cases {
+        let m = zigzag(&v, d, d, side, None);
+        let (a, b) = (get(&m, "first_overshoot_deg"), get(&m, "second_overshoot_deg"));
+        println!("{d}/{d} {side:?}-first: {a:.3}° / {b:.3}° (paper {first}° / {second}°)");
+        assert!((a - first).abs() <= 0.1, "{d}/{d} {side:?} first {a}");
+        assert!((b - second).abs() <= 0.1, "{d}/{d} {side:?} second {b}");
+    }
+}
+
+/// Initial turning distance (path to Δψ = 10° with 10° rudder): paper model
+/// 1.78 L starboard, 1.71 L port, ±0.01 L.
+#[test]
+fn initial_turning_distance_matches_the_paper_model() {
+    let v = model_vessel();
+    for (side, expect) in [(Side::Starboard, 1.78), (Side::Port, 1.71)] {
+        let m = zigzag(&v, 10.0, 10.0, side, None);
+        let d = get(&m, "initial_turning_distance_L");
+        println!("{side:?}: initial turning distance {d:.4} L (paper {expect} L)");
+        assert!((d - expect).abs() <= 0.01, "{side:?} {d}");
+        // The 10/10 zig-zag's second execute is at Δψ = 10°: the same instant.
+        assert!(get(&m, "initial_turning_time_s") > 0.0);
+    }
+}
+
+/// Against the MARIN free-running tests (SIMMAN 2008, full-scale equivalent,
+/// 15.5 kn). The MMG model with the published coefficients is known to
+/// under-predict the 10°/10° overshoots (Yasukawa & Yoshimura 2015 discuss
+/// it); we hold the sign of that bias and a bound of 9° on it. The 20°/20°
+/// overshoots are predicted within 2.5°.
+#[test]
+fn overshoots_against_marin_free_running_measurements() {
+    let v = model_vessel();
+    let cases = [
+        (10.0, Side::Starboard, 8.07, 22.03),
+        (10.0, Side::Port, 9.36, 15.14),
+        (20.0, Side::Starboard, 12.67, 15.93),
+        (20.0, Side::Port, 15.63, 12.77),
+    ];
+    for (d, side, first, second) in cases {
+        let m = zigzag(&v, d, d, side, None);
+        let (a, b) = (get(&m, "first_overshoot_deg"), get(&m, "second_overshoot_deg"));
+        println!(
+            "{d}/{d} {side:?}-first vs MARIN: first {a:.2}° vs {first}° ({:+.2}°), second {b:.2}° vs {second}° ({:+.2}°)",
+            a - first,
+            b - second
+        );
+        if d == 10.0 {
+            assert!(
+                a < first && b < second,
+                "the known under-prediction of the 10/10 overshoots"
+            );
+            assert!(first - a <= 9.0 && second - b <= 9.0);
+        } else {
+            assert!((a - first).abs() <= 2.5 && (b - second).abs() <= 2.5);
+        }
+    }
+}
+
+/// Halving the default step changes the overshoots by < 0.01°.
+#[test]
+fn overshoots_converge_in_the_time_step() {
+    let v = model_vessel();
+    let dt = seatrial::sim::DEFAULT_STEP_L_OVER_U;
+    for (d, side) in [
+        (10.0, Side::Starboard),
+        (10.0, Side::Port),
+        (20.0, Side::Starboard),
+        (20.0, Side::Port),
+    ] {
+        let a = zigzag(&v, d, d, side, Some(dt));
+        let b = zigzag(&v, d, d, side, Some(dt / 2.0));
+        for k in ["first_overshoot_deg", "second_overshoot_deg", "third_overshoot_deg"] {
+            let (x, y) = (get(&a, k), get(&b, k));
+            assert!((x - y).abs() < 0.01, "{d}/{d} {side:?} {k}: {x} vs {y}");
+        }
+        let (x, y) = (
+            get(&a, "initial_turning_distance_L"),
+            get(&b, "initial_turning_distance_L"),
+        );
+        assert!((x - y).abs() < 1e-3, "{x} vs {y}");
+        let (x, y) = (get(&a, "period_s"), get(&b, "period_s"));
+        assert!((x - y).abs() < 0.05, "{x} vs {y}");
+    }
+}
+
+/// Executes are located inside the step: at each execute the heading change
+/// equals ±ψc to well within the step's heading change.
+#[test]
+fn executes_fire_at_the_check_angle() {
+    let v = model_vessel();
+    let model = ShipModel::new(&v);
+    let spec = TrialSpec {
+        name: "zz".into(),
+        manoeuvre: Manoeuvre::Zigzag {
+            rudder_rad: 10f64.to_radians(),
+            check_rad: 10f64.to_radians(),
+            executes: 5,
+        },
+        side: Side::Starboard,
+        time_limit_s: None,
+    };
+    let r = run_trial(&model, &spec, MODEL_SPEED, None, &Options::default()).unwrap();
+    let track = r.track.unwrap();
+    assert_eq!(track.fired.len(), 5);
+    for (k, f) in track.fired.iter().enumerate().skip(1) {
+        let dpsi = track.samples[f.sample].state.psi.to_degrees();
+        let expect = if k % 2 == 1 { 10.0 } else { -10.0 };
+        assert!((dpsi - expect).abs() < 1e-6, "execute {}: Δψ = {dpsi}", k + 1);
+    }
+}
+
+/// A zig-zag whose rudder and check angles differ (10°/5°) works as well, and
+/// its overshoots are measured beyond 5°.
+#[test]
+fn any_rudder_and_check_angle_pair() {
+    let v = model_vessel();
+    let m = zigzag(&v, 10.0, 5.0, Side::Starboard, None);
+    let a = get(&m, "first_overshoot_deg");
+    assert!(a > 0.0 && a < 10.0, "{a}");
+}
+
+/// Mirror symmetry of the zig-zag: with the asymmetric terms made equal, the
+/// port-first zig-zag mirrors the starboard-first one.
+#[test]
+fn mirror_symmetric_zigzag() {
+    let mut v = model_vessel();
+    v.propeller.wake_c2_minus = v.propeller.wake_c2_plus;
+    v.rudder.gamma_minus = v.rudder.gamma_plus;
+    let s = zigzag(&v, 10.0, 10.0, Side::Starboard, None);
+    let p = zigzag(&v, 10.0, 10.0, Side::Port, None);
+    for (k, m) in s.iter() {
+        let (x, y) = (m.clone().unwrap(), p.value(k).unwrap());
+        assert!((x - y).abs() <= 1e-9 * x.abs().max(1.0), "{k}: {x} vs {y}");
+    }
+}
+
+/// The standard programme on the KVLCC2 passes every judged criterion (the
+/// measured ship passes them all), with stopping not run.
+#[test]
+fn check_programme_on_kvlcc2_passes() {
+    let v = Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).unwrap();
+    let r = check_vessel(&v, 0, &Options::default());
+    assert!(r.error.is_none());
+    assert_eq!(r.trials.len(), 6);
+    use seatrial::criteria::Status;
+    let judged: Vec<_> = r.criteria.iter().filter(|c| c.status != Status::NotRun).collect();
+    assert_eq!(
+        judged.len(),
+        2 * 2 * (2 + 1 + 2 + 1),
+        "both standards × both sides × six criteria"
+    );
+    assert!(judged.iter().all(|c| c.status == Status::Pass), "{:#?}", judged);
+    assert!(r.pass());
+    let not_run: Vec<_> = r.criteria.iter().filter(|c| c.status == Status::NotRun).collect();
+    assert_eq!(not_run.len(), 2);
+    assert!(not_run.iter().all(|c| c.quantity == "track_reach_L"));
+}
+
+/// The deliberately failing small-rudder variant fails the yaw-checking and
+/// initial-turning criteria while its turning circle still passes.
+#[test]
+fn small_rudder_fails_the_right_criteria() {
+    let v = Vessel::load(Path::new("trials/vessels/kvlcc2-small-rudder.toml")).unwrap();
+    let r = check_vessel(&v, 0, &Options::default());
+    use seatrial::criteria::{Standard, Status};
+    let status = |id: &str, side: Side| {
+        r.criteria
+            .iter()
+            .find(|c| c.id == id && c.side == Some(side) && c.standard == Standard::Msc137)
+            .unwrap_or_else(|| panic!("{id}"))
+            .status
+    };
+    for side in [Side::Starboard, Side::Port] {
+        assert_eq!(status("MSC.137/5.3.1/advance", side), Status::Pass);
+        assert_eq!(status("MSC.137/5.3.1/tactical_diameter", side), Status::Pass);
+        assert_eq!(status("MSC.137/5.3.2/initial_turning_distance", side), Status::Fail);
+        assert_eq!(status("MSC.137/5.3.3.2/second_overshoot", side), Status::Fail);
+    }
+    assert_eq!(status("MSC.137/5.3.3.1/first_overshoot", Side::Port), Status::Fail);
+    assert!(!r.pass());
+}
