@@ -3,9 +3,11 @@
 
 use crate::criteria::{self, Judged, Selection, Verdict};
 use crate::error::{Error, InputError};
-use crate::physics::{ShipModel, State};
-use crate::sim::{self, Settings, track::Track};
-use crate::trial::{self, Manoeuvre, Metrics, TrialFile, TrialSpec, turning, zigzag};
+use crate::physics::ShipModel;
+use crate::physics::stability::{self, LinearStability};
+use crate::sim::{self, Settings, Start, track::Track};
+use crate::trial::spiral::SpiralPoint;
+use crate::trial::{self, Manoeuvre, Metrics, TrialFile, TrialSpec, pullout, spiral, turning, zigzag};
 use crate::units::KNOT_M_S;
 use crate::vessel::Vessel;
 
@@ -51,6 +53,8 @@ pub struct TrialResult {
     pub track: Option<Track>,
     /// Path of the written CSV track relative to the output root, when written.
     pub track_csv: Option<String>,
+    /// The steps of a spiral trial.
+    pub spiral: Option<Vec<SpiralPoint>>,
 }
 
 /// Everything known about one vessel after its trials.
@@ -68,6 +72,17 @@ pub struct VesselResult {
     pub criteria: Vec<Verdict>,
     /// An input error or a diverged simulation that stopped this vessel.
     pub error: Option<InputError>,
+    /// Linear course-stability indices at the approach (advisory).
+    pub stability: Option<CourseStability>,
+}
+
+/// Linear course stability at the approach (advisory; IMO sets no limit).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CourseStability {
+    /// From the hull derivatives alone.
+    pub hull_only: LinearStability,
+    /// Hull, rudder and propeller linearised at the approach.
+    pub whole_ship: LinearStability,
 }
 
 impl VesselResult {
@@ -106,21 +121,19 @@ pub fn run_trial(
     };
     let l_over_u = l / approach_speed_m_s;
     let dt = opts.step_l_over_u * l_over_u;
-    let initial = State {
-        u: approach_speed_m_s,
-        ..State::default()
-    };
+    let start = Start::approach(approach_speed_m_s, rps);
     let settings = |default_l_over_u: f64| Settings {
         dt_s: dt,
         time_limit_s: spec.time_limit_s.unwrap_or(default_l_over_u * l_over_u),
         approach_speed_m_s,
     };
+    let mut spiral_points = None;
     let (time_limit, metrics, track) = match spec.manoeuvre {
         Manoeuvre::Turning { rudder_rad } => {
             let program = turning::plan(rudder_rad, spec.side);
             let set = settings(turning::DEFAULT_TIME_LIMIT_L_OVER_U);
             let mut stop = turning::stop_rule(spec.side, l, approach_speed_m_s);
-            let track = sim::run(model, initial, rps, &program, &set, &mut stop)?;
+            let track = sim::run(model, &start, &program, &set, &mut stop)?;
             let m = turning::measure(&track, spec.side, model, set.time_limit_s);
             (set.time_limit_s, m, track)
         }
@@ -132,9 +145,18 @@ pub fn run_trial(
             let program = zigzag::plan(rudder_rad, check_rad, spec.side, executes);
             let set = settings(zigzag::DEFAULT_TIME_LIMIT_L_OVER_U);
             let mut stop = zigzag::stop_rule(executes);
-            let track = sim::run(model, initial, rps, &program, &set, &mut stop)?;
+            let track = sim::run(model, &start, &program, &set, &mut stop)?;
             let m = zigzag::measure(&track, spec.side, check_rad, executes, l, set.time_limit_s);
             (set.time_limit_s, m, track)
+        }
+        Manoeuvre::Spiral { .. } => {
+            let (points, m, track) = spiral::run(model, &start, dt, spec.side)?;
+            spiral_points = Some(points);
+            (spiral::STEP_LIMIT_L_OVER_U * l_over_u, m, track)
+        }
+        Manoeuvre::PullOut { rudder_rad } => {
+            let (m, track) = pullout::run(model, &start, dt, rudder_rad, spec.side)?;
+            (pullout::PHASE_LIMIT_L_OVER_U * l_over_u, m, track)
         }
     };
     Ok(TrialResult {
@@ -147,6 +169,7 @@ pub fn run_trial(
         metrics,
         track: opts.keep_tracks.then_some(track),
         track_csv: None,
+        spiral: spiral_points,
     })
 }
 
@@ -190,6 +213,12 @@ pub fn run_specs(
     opts: &Options,
 ) -> VesselResult {
     let model = ShipModel::new(vessel);
+    let stability = propeller_rps
+        .or_else(|| model.self_propulsion_rps(speed_m_s))
+        .map(|n| CourseStability {
+            hull_only: stability::hull_only(&model),
+            whole_ship: stability::whole_ship(&model, speed_m_s, n),
+        });
     let mut out = VesselResult {
         index,
         file: vessel.file.clone(),
@@ -197,6 +226,7 @@ pub fn run_specs(
         trials: Vec::new(),
         criteria: Vec::new(),
         error: None,
+        stability,
     };
     for spec in specs {
         match run_trial(&model, spec, speed_m_s, propeller_rps, opts) {
@@ -220,6 +250,7 @@ pub fn failed(file: &str, index: usize, e: &Error) -> VesselResult {
         trials: Vec::new(),
         criteria: Vec::new(),
         error: Some(error_record(e, file, "")),
+        stability: None,
     }
 }
 

@@ -708,3 +708,46 @@ fn a751_alone_decides_when_selected() {
         .assert()
         .code(1);
 }
+
+#[test]
+fn course_stability_trials_run_and_are_advisory() {
+    let out = seatrial()
+        .args([
+            "run",
+            "trials/kvlcc2-model-course-stability.toml",
+            "--format",
+            "json",
+            "--no-tracks",
+        ])
+        .assert()
+        .code(0)
+        .get_output()
+        .stdout
+        .clone();
+    let j = json_of(&out);
+    let v = &j["vessels"][0];
+    assert_eq!(
+        v["criteria"].as_array().unwrap().len(),
+        0,
+        "no IMO limit on course stability"
+    );
+    assert_eq!(v["course_stability"]["advisory"], true);
+    assert_eq!(v["course_stability"]["hull_only"]["stable"], false);
+    let t = &v["trials"];
+    assert_eq!(t[0]["name"], "spiral-starboard");
+    assert!(t[0]["spiral_points"].as_array().unwrap().len() > 20);
+    assert!(t[1]["metrics"]["residual_yaw_rate_deg_s"].is_f64());
+    assert!(t[1].get("spiral_points").is_none());
+}
+
+#[test]
+fn bad_course_stability_input() {
+    bad_trial(
+        "[[trial]]\nkind = \"spiral\"\nrudder_deg = 20\n",
+        &["`trial[0].rudder_deg`", "max_deg"],
+    );
+    bad_trial(
+        "[[trial]]\nkind = \"pull-out\"\ntime_limit_s = 100\n",
+        &["`trial[0].time_limit_s`", "remove `time_limit_s`"],
+    );
+}

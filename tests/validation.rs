@@ -272,7 +272,7 @@ fn bundled_trial_files_load() {
 /// limit of the simulated turn: a long run without a stop rule ends there.
 #[test]
 fn steady_turn_is_the_limit_of_the_simulation() {
-    use seatrial::physics::{Controls, State};
+    use seatrial::physics::Controls;
     use seatrial::sim::{self, Settings};
     let v = model_vessel();
     let model = ShipModel::new(&v);
@@ -283,12 +283,9 @@ fn steady_turn_is_the_limit_of_the_simulation() {
         time_limit_s: 150.0 * l_over_u,
         approach_speed_m_s: MODEL_SPEED,
     };
-    let init = State {
-        u: MODEL_SPEED,
-        ..State::default()
-    };
+    let init = sim::Start::approach(MODEL_SPEED, n);
     let program = seatrial::trial::turning::plan(35f64.to_radians(), Side::Starboard);
-    let track = sim::run(&model, init, n, &program, &settings, &mut |_: &sim::track::Track| false).unwrap();
+    let track = sim::run(&model, &init, &program, &settings, &mut |_: &sim::track::Track| false).unwrap();
     let last = track.last();
     let steady = model
         .steady_turn(
@@ -306,4 +303,36 @@ fn steady_turn_is_the_limit_of_the_simulation() {
     let m = turn(&v, MODEL_SPEED, Side::Starboard, None);
     let d = 2.0 * steady.speed() / steady.r / v.length_pp_m;
     assert!((get(&m, "steady_turning_diameter_L") - d).abs() < 1e-9);
+}
+
+/// Linear course-stability index C' = Y'_v (N'_r − m'x'_G) − N'_v (Y'_r − m' − m'_x):
+/// the KVLCC2 hull alone is course-unstable (C' ≈ −0.013, issue #3), and the
+/// whole ship with rudder and propeller linearised at the approach is close to
+/// marginal (≈ 0).
+#[test]
+fn linear_course_stability_index() {
+    use seatrial::physics::stability;
+    let v = model_vessel();
+    let model = ShipModel::new(&v);
+    let hull = stability::hull_only(&model);
+    let n = model.self_propulsion_rps(MODEL_SPEED).unwrap();
+    let ship = stability::whole_ship(&model, MODEL_SPEED, n);
+    println!(
+        "hull only C' = {:.5}; whole ship C' = {:.5} (Y'_v {:.4}, Y'_r {:.4}, N'_v {:.4}, N'_r {:.4})",
+        hull.index, ship.index, ship.y_v, ship.y_r, ship.n_v, ship.n_r
+    );
+    assert!((hull.index - -0.013).abs() < 0.001, "{}", hull.index);
+    assert!(!hull.stable());
+    assert!(
+        ship.index.abs() < 0.01,
+        "whole-ship index {} is not near marginal",
+        ship.index
+    );
+    // With a vanishing rudder the whole-ship derivatives reduce to the hull's.
+    let mut tiny = v.clone();
+    tiny.rudder.area_m2 = 1e-12;
+    let m2 = ShipModel::new(&tiny);
+    let s2 = stability::whole_ship(&m2, MODEL_SPEED, n);
+    assert!((s2.y_v - v.hull.Y_v).abs() < 1e-6 && (s2.n_r - v.hull.N_r).abs() < 1e-6);
+    assert!((s2.index - hull.index).abs() < 1e-6);
 }

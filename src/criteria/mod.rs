@@ -208,6 +208,8 @@ pub fn evaluate(results: &[Judged], max_rudder_deg: f64, selection: Selection) -
                         "L",
                     ));
                 }
+                // Course-stability trials are advisory: IMO sets no limit.
+                Manoeuvre::Spiral { .. } | Manoeuvre::PullOut { .. } => {}
                 Manoeuvre::Zigzag {
                     rudder_rad, check_rad, ..
                 } => {

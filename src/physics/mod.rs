@@ -7,6 +7,7 @@
 pub mod hull;
 pub mod propeller;
 pub mod rudder;
+pub mod stability;
 
 use crate::vessel::Vessel;
 use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};

@@ -70,6 +70,8 @@ pub struct Form {
     pub criteria_notes: Vec<String>,
     /// Trial figure tables.
     pub figures: Vec<FigureTable>,
+    /// Course-stability lines (advisory).
+    pub stability: Vec<String>,
     /// Error that stopped the vessel, if any.
     pub error: Option<String>,
     /// `PASS`, `FAIL` or `NOT EVALUATED`.
@@ -103,6 +105,7 @@ pub fn build(v: &VesselResult) -> Form {
         criteria: Vec::new(),
         criteria_notes: Vec::new(),
         figures: Vec::new(),
+        stability: Vec::new(),
         error: v.error.as_ref().map(|e| e.to_string()),
         result,
     };
@@ -153,6 +156,16 @@ pub fn build(v: &VesselResult) -> Form {
         num(ves.propeller.diameter_m)
     );
     criteria_rows(&v.criteria, &mut form);
+    if let Some(st) = &v.stability {
+        let word = |s: &crate::physics::stability::LinearStability| if s.stable() { "stable" } else { "unstable" };
+        form.stability.push(format!(
+            "linear index C' = Y'v(N'r − m'x'G) − N'v(Y'r − m' − m'x): hull only {:+.4} ({}), whole ship at the approach {:+.4} ({}); advisory, IMO sets no limit",
+            st.hull_only.index,
+            word(&st.hull_only),
+            st.whole_ship.index,
+            word(&st.whole_ship)
+        ));
+    }
     form.figures = figure_tables(&v.trials);
     form
 }

@@ -4,6 +4,8 @@
 use crate::criteria::Verdict;
 use crate::error::InputError;
 use crate::evaluate::VesselResult;
+use crate::physics::stability::LinearStability;
+use crate::trial::spiral::SpiralPoint;
 use crate::units::to_kn;
 use indexmap::IndexMap;
 use serde::Serialize;
@@ -26,7 +28,36 @@ struct VesselJson<'a> {
     error: Option<&'a InputError>,
     trials: Vec<TrialJson<'a>>,
     criteria: &'a [Verdict],
+    course_stability: Option<StabilityJson>,
     pass: bool,
+}
+
+#[derive(Serialize)]
+struct IndexJson {
+    index: f64,
+    stable: bool,
+    y_v: f64,
+    y_r: f64,
+    n_v: f64,
+    n_r: f64,
+}
+
+#[derive(Serialize)]
+struct StabilityJson {
+    advisory: bool,
+    hull_only: IndexJson,
+    whole_ship: IndexJson,
+}
+
+fn index_json(s: &LinearStability) -> IndexJson {
+    IndexJson {
+        index: s.index,
+        stable: s.stable(),
+        y_v: s.y_v,
+        y_r: s.y_r,
+        n_v: s.n_v,
+        n_r: s.n_r,
+    }
 }
 
 #[derive(Serialize)]
@@ -43,6 +74,8 @@ struct TrialJson<'a> {
     metrics: IndexMap<&'static str, Option<f64>>,
     undetermined: IndexMap<&'static str, &'a str>,
     track_csv: Option<&'a str>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    spiral_points: Option<&'a [SpiralPoint]>,
 }
 
 /// The JSON document for a set of vessel results (pretty-printed, newline-terminated).
@@ -97,10 +130,16 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
                     metrics,
                     undetermined,
                     track_csv: t.track_csv.as_deref(),
+                    spiral_points: t.spiral.as_deref(),
                 }
             })
             .collect(),
         criteria: &v.criteria,
+        course_stability: v.stability.as_ref().map(|s| StabilityJson {
+            advisory: true,
+            hull_only: index_json(&s.hull_only),
+            whole_ship: index_json(&s.whole_ship),
+        }),
         pass: v.pass(),
     }
 }

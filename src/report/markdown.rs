@@ -62,6 +62,13 @@ fn render(f: &Form) -> String {
             o.push('\n');
         }
     }
+    if !f.stability.is_empty() {
+        let _ = writeln!(o, "## Course stability (advisory)\n");
+        for s in &f.stability {
+            let _ = writeln!(o, "- {}", esc(s));
+        }
+        o.push('\n');
+    }
     if let Some(e) = &f.error {
         let _ = writeln!(o, "**Error:** {}\n", esc(e));
     }

@@ -45,6 +45,9 @@ fn render(f: &Form) -> String {
             let _ = writeln!(o, "  note: {n}");
         }
     }
+    for s in &f.stability {
+        let _ = writeln!(o, "\n  course stability: {s}");
+    }
     if let Some(e) = &f.error {
         let _ = writeln!(o, "\nerror: {e}");
     }

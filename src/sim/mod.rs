@@ -34,6 +34,31 @@ pub struct Settings {
     pub approach_speed_m_s: f64,
 }
 
+/// The state a run starts from: the ship's motion and the controls in force.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Start {
+    /// Motion and position at t = 0.
+    pub state: State,
+    /// Rudder angle at t = 0 [rad] (the order is the same until a program changes it).
+    pub rudder_rad: f64,
+    /// Propeller revolutions [1/s].
+    pub propeller_rps: f64,
+}
+
+impl Start {
+    /// Straight steady approach at `speed_m_s` on heading 0 at the origin, rudder amidships.
+    pub fn approach(speed_m_s: f64, propeller_rps: f64) -> Start {
+        Start {
+            state: State {
+                u: speed_m_s,
+                ..State::default()
+            },
+            rudder_rad: 0.0,
+            propeller_rps,
+        }
+    }
+}
+
 /// Decides when a manoeuvre is complete, looking at the track so far.
 pub trait StopRule {
     /// True when the run may end.
@@ -81,22 +106,21 @@ fn heading_reached(change_rad: f64, dpsi: f64) -> bool {
 /// or the time limit is reached. Errors when the state diverges.
 pub fn run(
     model: &ShipModel,
-    initial: State,
-    propeller_rps: f64,
+    start: &Start,
     program: &Program,
     settings: &Settings,
     stop: &mut dyn StopRule,
 ) -> Result<Track, Error> {
     let rate = model.vessel().rudder.rate_rad_s;
     let mut rudder = RateLimited {
-        value: 0.0,
-        order: 0.0,
+        value: start.rudder_rad,
+        order: start.rudder_rad,
         rate,
     };
-    let mut rps = propeller_rps;
+    let mut rps = start.propeller_rps;
     let mut t = 0.0_f64;
-    let mut state = initial;
-    let psi0 = initial.psi;
+    let mut state = start.state;
+    let psi0 = start.state.psi;
     let mut next = 0usize;
     let dt = settings.dt_s;
     let limit = settings.time_limit_s;

@@ -161,6 +161,21 @@ impl Track {
         0.5 * h * s
     }
 
+    /// Append a run that started where this one ended, shifting its times so
+    /// that it follows on (its first sample, the same instant, is dropped).
+    pub fn append(&mut self, next: &Track) {
+        let t0 = self.last().t;
+        let n0 = self.samples.len();
+        self.samples
+            .extend(next.samples.iter().skip(1).map(|s| Sample { t: s.t + t0, ..*s }));
+        self.fired.extend(next.fired.iter().map(|f| Fired {
+            order: f.order,
+            t: f.t + t0,
+            sample: (f.sample + n0).saturating_sub(1),
+        }));
+        self.end = next.end;
+    }
+
     /// The last sample.
     pub fn last(&self) -> &Sample {
         self.samples.last().expect("a track has at least its initial sample")

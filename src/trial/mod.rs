@@ -3,7 +3,10 @@
 //! and its `measure` (trial figures from the track, as IMO/ITTC define them).
 
 pub mod metrics;
+pub mod pullout;
 mod schema;
+pub mod settle;
+pub mod spiral;
 pub mod turning;
 pub mod zigzag;
 
@@ -63,6 +66,16 @@ pub enum Manoeuvre {
         /// Number of executes, the first included (≥ 2).
         executes: u32,
     },
+    /// Direct spiral from hard over on the first side to the other and back (advisory).
+    Spiral {
+        /// Hard-over angle [rad].
+        rudder_rad: f64,
+    },
+    /// Pull-out from a steady turn at `rudder_rad` (advisory).
+    PullOut {
+        /// Rudder angle of the steady turn [rad].
+        rudder_rad: f64,
+    },
 }
 
 impl Manoeuvre {
@@ -71,13 +84,18 @@ impl Manoeuvre {
         match self {
             Manoeuvre::Turning { .. } => "turning",
             Manoeuvre::Zigzag { .. } => "zigzag",
+            Manoeuvre::Spiral { .. } => "spiral",
+            Manoeuvre::PullOut { .. } => "pull-out",
         }
     }
 
     /// The rudder angle [rad].
     pub fn rudder_rad(&self) -> f64 {
         match *self {
-            Manoeuvre::Turning { rudder_rad } | Manoeuvre::Zigzag { rudder_rad, .. } => rudder_rad,
+            Manoeuvre::Turning { rudder_rad }
+            | Manoeuvre::Zigzag { rudder_rad, .. }
+            | Manoeuvre::Spiral { rudder_rad }
+            | Manoeuvre::PullOut { rudder_rad } => rudder_rad,
         }
     }
 
@@ -86,6 +104,8 @@ impl Manoeuvre {
     pub fn base_name(&self) -> String {
         match *self {
             Manoeuvre::Turning { rudder_rad } => format!("turning-{}", fmt_deg(rudder_rad.to_degrees())),
+            Manoeuvre::Spiral { .. } => "spiral".to_string(),
+            Manoeuvre::PullOut { rudder_rad } => format!("pull-out-{}", fmt_deg(rudder_rad.to_degrees())),
             Manoeuvre::Zigzag {
                 rudder_rad, check_rad, ..
             } => format!(
@@ -226,21 +246,44 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             }
         };
         let manoeuvre = match t.kind {
-            TrialKindName::Turning => {
+            TrialKindName::Turning | TrialKindName::PullOut | TrialKindName::Spiral => {
+                let what = match t.kind {
+                    TrialKindName::Turning => "a turning circle",
+                    TrialKindName::PullOut => "a pull-out",
+                    _ => "a spiral",
+                };
                 for (field, given) in [("check_deg", t.check_deg.is_some()), ("executes", t.executes.is_some())] {
                     if given {
                         c.error(
                             &format!("{k}.{field}"),
-                            format!("`{field}` applies to a zig-zag, not to a turning circle"),
+                            format!("`{field}` applies to a zig-zag, not to {what}"),
                         );
                     }
+                }
+                if t.kind != TrialKindName::Turning && t.time_limit_s.is_some() {
+                    c.error(
+                        &format!("{k}.time_limit_s"),
+                        format!("{what} holds each phase until it settles (at most a fixed multiple of L/U); remove `time_limit_s`"),
+                    );
+                }
+                if t.kind == TrialKindName::Spiral && t.rudder_deg.is_some() {
+                    c.error(
+                        &format!("{k}.rudder_deg"),
+                        "a spiral always starts from the rudder's max_deg; remove `rudder_deg`",
+                    );
+                    continue;
                 }
                 let deg = t.rudder_deg.unwrap_or(35f64.min(max_deg));
                 if !c.range(&format!("{k}.rudder_deg"), deg, Open(0.0), Free, "deg") || !max_err(&mut c, deg) {
                     continue;
                 }
-                Manoeuvre::Turning {
-                    rudder_rad: deg.to_radians(),
+                let rudder_rad = deg.to_radians();
+                match t.kind {
+                    TrialKindName::Turning => Manoeuvre::Turning { rudder_rad },
+                    TrialKindName::PullOut => Manoeuvre::PullOut { rudder_rad },
+                    _ => Manoeuvre::Spiral {
+                        rudder_rad: max_deg.to_radians(),
+                    },
                 }
             }
             TrialKindName::Zigzag => {

@@ -34,6 +34,10 @@ pub enum TrialKindName {
     Turning,
     /// Zig-zag δ/ψc.
     Zigzag,
+    /// Direct (Dieudonné) spiral.
+    Spiral,
+    /// Pull-out from a steady turn.
+    PullOut,
 }
 
 /// `side = "port" | "starboard" | "both"`.

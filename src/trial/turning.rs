@@ -3,12 +3,13 @@
 //! Program: rudder to δ on the chosen side at t = 0, held. The run ends once the
 //! heading has changed 360° and the turn has settled: the nondimensional yaw and
 //! surge accelerations |ṙ|·L²/U² and |u̇|·L/U² both stay below
-//! [`SETTLED_ACCELERATION`] for one L/U of time; the steady figures are then
+//! [`SETTLED_ACCELERATION`](super::settle::SETTLED_ACCELERATION) for one L/U of time; the steady figures are then
 //! those of the exact equilibrium turn (see [`measure`]). Figures are of the midship
 //! point, in the frame of the original heading, from the position at the order.
 
+use super::settle::{Settle, steady_state};
 use super::{Metrics, Side};
-use crate::physics::{Controls, ShipModel, State};
+use crate::physics::{ShipModel, State};
 use crate::sim::program::{Action, Program, Trigger};
 use crate::sim::track::{Component, End, Track};
 use crate::units::{KNOT_M_S, to_deg};
@@ -17,9 +18,6 @@ use std::f64::consts::PI;
 /// Default time limit as a multiple of L/U (the KVLCC2 needs about 20 L/U for
 /// 360° and about 35 L/U to settle; slow-turning ships get twice that).
 pub const DEFAULT_TIME_LIMIT_L_OVER_U: f64 = 80.0;
-
-/// Bound on the nondimensional accelerations for a settled turn.
-pub const SETTLED_ACCELERATION: f64 = 1e-3;
 
 /// The program: rudder to `rudder_rad` to the given side at t = 0.
 pub fn plan(rudder_rad: f64, side: Side) -> Program {
@@ -33,24 +31,11 @@ pub fn plan(rudder_rad: f64, side: Side) -> Program {
 
 /// The stop rule: 360° of heading change, then settled for one L/U.
 pub fn stop_rule(side: Side, length_m: f64, speed0_m_s: f64) -> impl FnMut(&Track) -> bool {
-    let window = length_m / speed0_m_s;
-    let mut since: Option<f64> = None;
+    let mut settle = Settle::new(length_m, length_m / speed0_m_s);
     move |track: &Track| {
         let s = track.last();
         let psi0 = track.samples[0].state.psi;
-        if side.sign() * (s.state.psi - psi0) < 2.0 * PI {
-            return false;
-        }
-        let u = s.state.speed();
-        let r_acc = s.deriv.r.abs() * length_m * length_m / (u * u);
-        let u_acc = s.deriv.u.abs() * length_m / (u * u);
-        if r_acc < SETTLED_ACCELERATION && u_acc < SETTLED_ACCELERATION {
-            let t0 = *since.get_or_insert(s.t);
-            s.t - t0 >= window
-        } else {
-            since = None;
-            false
-        }
+        side.sign() * (s.state.psi - psi0) >= 2.0 * PI && settle.update(s)
     }
 }
 
@@ -149,14 +134,7 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
         "steady_drift_deg",
         "steady_yaw_rate_deg_s",
     ];
-    let steady = (track.end == End::Complete).then(|| {
-        let last = track.last();
-        let controls = Controls {
-            rudder_rad: last.rudder_rad,
-            propeller_rps: last.propeller_rps,
-        };
-        model.steady_turn(&last.state, &controls).unwrap_or(last.state)
-    });
+    let steady = (track.end == End::Complete).then(|| steady_state(model, track.last()));
     if let Some(s) = steady {
         let u = s.speed();
         let d = 2.0 * u / s.r.abs();
