@@ -1,4 +1,5 @@
-//! One KVLCC2 35° turning circle at the default (converged) step, model scale.
+//! KVLCC2 benchmarks at the default (converged) step: one 35° turning circle,
+//! one 10°/10° zig-zag, and the whole `check` programme for one vessel.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use seatrial::evaluate::{Options, run_trial};
@@ -22,6 +23,23 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("self_propulsion_solve", |b| {
         b.iter(|| model.self_propulsion_rps(black_box(speed)))
+    });
+    let zz = seatrial::trial::TrialSpec {
+        name: "zigzag-10-10-starboard".into(),
+        manoeuvre: seatrial::trial::Manoeuvre::Zigzag {
+            rudder_rad: 10f64.to_radians(),
+            check_rad: 10f64.to_radians(),
+            executes: 5,
+        },
+        side: seatrial::trial::Side::Starboard,
+        time_limit_s: None,
+    };
+    c.bench_function("zigzag_10_10_kvlcc2", |b| {
+        b.iter(|| run_trial(black_box(&model), &zz, speed, rps, &opts).unwrap())
+    });
+    let full = seatrial::vessel::Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).expect("bundled vessel");
+    c.bench_function("check_programme_kvlcc2", |b| {
+        b.iter(|| seatrial::evaluate::check_vessel(black_box(&full), 0, &opts))
     });
 }
 

@@ -147,3 +147,52 @@ proptest! {
         prop_assert!(Vessel::from_source(&src).is_err());
     }
 }
+
+const TRIAL: &str = r#"vessel = "v.toml"
+
+[conditions]
+approach_speed_kn = 2.291793
+
+[[trial]]
+kind = "turning"
+rudder_deg = 35
+side = "both"
+
+[[trial]]
+kind = "zigzag"
+rudder_deg = 10
+check_deg = 10
+side = "port"
+executes = 5
+"#;
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// A mangled trial file either fails with located errors or runs to figures.
+    #[test]
+    fn mutated_trial_files_never_panic(muts in proptest::collection::vec(mutation(), 1..3)) {
+        let mut text = TRIAL.to_string();
+        for m in &muts {
+            text = apply(&text, m);
+        }
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("v.toml"), base()).unwrap();
+        let path = dir.path().join("t.toml");
+        std::fs::write(&path, &text).unwrap();
+        match seatrial::trial::load(&path) {
+            Err(Error::Input(errs)) => prop_assert!(errs.iter().all(|e| !e.message.is_empty())),
+            Err(other) => prop_assert!(false, "unexpected error kind {other}"),
+            Ok(tf) => {
+                let r = seatrial::evaluate::run_file(&tf, 0, &Options { keep_tracks: false, ..Options::default() });
+                for t in &r.trials {
+                    for (k, m) in t.metrics.iter() {
+                        if let Ok(x) = m {
+                            prop_assert!(x.is_finite(), "{} = {}", k, x);
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
