@@ -43,6 +43,22 @@ impl Fixture {
     }
 }
 
+/// Run a command, expect an exit status, and return its standard output.
+fn stdout_of(cmd: &mut Command, code: i32) -> Vec<u8> {
+    cmd.assert().code(code).get_output().stdout.clone()
+}
+
+/// The criterion with this id (the first one, i.e. starboard or the only one).
+fn criterion(j: &serde_json::Value, id: &str) -> serde_json::Value {
+    j["vessels"][0]["criteria"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == id)
+        .unwrap_or_else(|| panic!("criterion {id}"))
+        .clone()
+}
+
 fn json_of(out: &[u8]) -> serde_json::Value {
     serde_json::from_slice(out).expect("valid JSON on stdout")
 }
@@ -83,14 +99,12 @@ fn run_bundled_turning_passes_and_writes_tracks() {
 #[test]
 fn json_contract() {
     let out = tempfile::tempdir().unwrap();
-    let a = seatrial()
-        .args(["run", "trials/kvlcc2-model-turning.toml", "--format", "json", "--out"])
-        .arg(out.path())
-        .assert()
-        .code(0)
-        .get_output()
-        .stdout
-        .clone();
+    let a = stdout_of(
+        seatrial()
+            .args(["run", "trials/kvlcc2-model-turning.toml", "--format", "json", "--out"])
+            .arg(out.path()),
+        0,
+    );
     let j = json_of(&a);
     assert_eq!(j["pass"], true);
     let v = &j["vessels"][0];
@@ -168,14 +182,7 @@ fn short_time_limit_is_not_determined_and_exits_1() {
     let f = Fixture::new();
     f.vessel_with("name = \"KVLCC2\"", "name = \"KVLCC2\"");
     let t = f.trial("[[trial]]\nkind = \"turning\"\nside = \"starboard\"\ntime_limit_s = 250\n");
-    let out = seatrial()
-        .args(["run", "--format", "json", "--no-tracks"])
-        .arg(&t)
-        .assert()
-        .code(1)
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_of(seatrial().args(["run", "--format", "json", "--no-tracks"]).arg(&t), 1);
     let j = json_of(&out);
     let tr = &j["vessels"][0]["trials"][0];
     assert!(tr["metrics"]["tactical_diameter_L"].is_null());
@@ -185,13 +192,7 @@ fn short_time_limit_is_not_determined_and_exits_1() {
             .unwrap()
             .contains("180°")
     );
-    let td = j["vessels"][0]["criteria"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|c| c["id"] == "MSC.137/5.3.1/tactical_diameter")
-        .unwrap()
-        .clone();
+    let td = criterion(&j, "MSC.137/5.3.1/tactical_diameter");
     assert_eq!(td["status"], "not_determined");
     assert!(td["value"].is_null() && td["margin"].is_null());
     assert!(td["reason"].as_str().unwrap().contains("never reached 180°"));
@@ -203,14 +204,7 @@ fn a_turn_at_a_non_standard_angle_is_not_judged() {
     let f = Fixture::new();
     f.vessel_with("name = \"KVLCC2\"", "name = \"KVLCC2\"");
     let t = f.trial("[[trial]]\nkind = \"turning\"\nrudder_deg = 20\nside = \"port\"\n");
-    let out = seatrial()
-        .args(["run", "--format", "json", "--no-tracks"])
-        .arg(&t)
-        .assert()
-        .code(0)
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_of(seatrial().args(["run", "--format", "json", "--no-tracks"]).arg(&t), 0);
     let j = json_of(&out);
     assert_eq!(j["vessels"][0]["trials"][0]["name"], "turning-20-port");
     assert_eq!(j["vessels"][0]["criteria"].as_array().unwrap().len(), 0);
@@ -555,13 +549,10 @@ fn check_tracks_only_on_request() {
 
 #[test]
 fn check_markdown_report_snapshot() {
-    let out = seatrial()
-        .args(["check", "trials/vessels/kvlcc2.toml", "--format", "markdown"])
-        .assert()
-        .code(0)
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_of(
+        seatrial().args(["check", "trials/vessels/kvlcc2.toml", "--format", "markdown"]),
+        0,
+    );
     insta::assert_snapshot!("kvlcc2_check_markdown", String::from_utf8(out).unwrap());
 }
 
@@ -591,13 +582,10 @@ fn check_a_folder_and_a_bad_file_exit_2_but_run_the_rest() {
 
 #[test]
 fn zigzag_run_json() {
-    let out = seatrial()
-        .args(["run", "trials/kvlcc2-zigzag.toml", "--format", "json", "--no-tracks"])
-        .assert()
-        .code(0)
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_of(
+        seatrial().args(["run", "trials/kvlcc2-zigzag.toml", "--format", "json", "--no-tracks"]),
+        0,
+    );
     let j = json_of(&out);
     let t = &j["vessels"][0]["trials"];
     assert_eq!(t[0]["name"], "zigzag-10-10-starboard");
@@ -622,22 +610,9 @@ fn zigzag_that_cannot_finish_is_not_determined() {
     let t = f.trial(
         "[[trial]]\nkind = \"zigzag\"\nrudder_deg = 10\ncheck_deg = 10\nside = \"starboard\"\ntime_limit_s = 200\n",
     );
-    let out = seatrial()
-        .args(["run", "--format", "json", "--no-tracks"])
-        .arg(&t)
-        .assert()
-        .code(1)
-        .get_output()
-        .stdout
-        .clone();
+    let out = stdout_of(seatrial().args(["run", "--format", "json", "--no-tracks"]).arg(&t), 1);
     let j = json_of(&out);
-    let c = j["vessels"][0]["criteria"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .find(|c| c["id"] == "MSC.137/5.3.3.2/second_overshoot")
-        .unwrap()
-        .clone();
+    let c = criterion(&j, "MSC.137/5.3.3.2/second_overshoot");
     assert_eq!(c["status"], "not_determined");
     assert!(c["value"].is_null());
     assert!(c["reason"].as_str().unwrap().contains("time limit of 200.0 s"));
@@ -711,19 +686,16 @@ fn a751_alone_decides_when_selected() {
 
 #[test]
 fn course_stability_trials_run_and_are_advisory() {
-    let out = seatrial()
-        .args([
+    let out = stdout_of(
+        seatrial().args([
             "run",
             "trials/kvlcc2-model-course-stability.toml",
             "--format",
             "json",
             "--no-tracks",
-        ])
-        .assert()
-        .code(0)
-        .get_output()
-        .stdout
-        .clone();
+        ]),
+        0,
+    );
     let j = json_of(&out);
     let v = &j["vessels"][0];
     assert_eq!(

@@ -102,6 +102,86 @@ fn heading_reached(change_rad: f64, dpsi: f64) -> bool {
     }
 }
 
+/// Carries out a program: fires its orders in sequence and holds the actuators.
+struct Executor<'p> {
+    program: &'p Program,
+    next: usize,
+    psi0: f64,
+    rudder: RateLimited,
+    rps: f64,
+    /// Tolerance on time triggers [s].
+    eps_t: f64,
+}
+
+impl Executor<'_> {
+    fn pending(&self) -> Option<Trigger> {
+        self.program.orders.get(self.next).map(|o| o.trigger)
+    }
+
+    fn controls(&self) -> Controls {
+        Controls {
+            rudder_rad: self.rudder.value,
+            propeller_rps: self.rps,
+        }
+    }
+
+    fn sample(&self, t: f64, state: State, deriv: State) -> Sample {
+        Sample {
+            t,
+            state,
+            deriv,
+            rudder_rad: self.rudder.value,
+            rudder_order_rad: self.rudder.order,
+            propeller_rps: self.rps,
+        }
+    }
+
+    /// Fire every order whose trigger holds now; `located` says the step was
+    /// cut at the heading trigger of the next order, which is therefore due.
+    fn fire_due(&mut self, t: f64, state: &State, mut located: bool, sample: usize, fired: &mut Vec<Fired>) {
+        while let Some(o) = self.program.orders.get(self.next) {
+            let due = match o.trigger {
+                Trigger::AtTime { t_s } => t >= t_s - self.eps_t,
+                Trigger::HeadingChange { change_rad } => located || heading_reached(change_rad, state.psi - self.psi0),
+            };
+            if !due {
+                break;
+            }
+            located = false;
+            match o.action {
+                Action::Rudder { angle_rad } => self.rudder.order = angle_rad,
+                Action::Propeller { rps } => self.rps = rps,
+            }
+            fired.push(Fired {
+                order: self.next,
+                t,
+                sample,
+            });
+            self.next += 1;
+        }
+    }
+}
+
+/// Refuse states the model cannot stand behind: non-finite, runaway, or stopped.
+fn check_state(state: &State, t: f64, u0: f64, max_speed: f64) -> Result<(), Error> {
+    if !state.is_finite() {
+        return Err(Error::Diverged(format!("the state became non-finite at t = {t:.2} s")));
+    }
+    let speed = state.speed();
+    if speed > max_speed {
+        return Err(Error::Diverged(format!(
+            "runaway speed {speed:.2} m/s at t = {t:.2} s (approach {u0:.2} m/s)"
+        )));
+    }
+    if state.u <= 0.05 * u0 {
+        return Err(Error::Diverged(format!(
+            "surge speed fell to {:.3} m/s at t = {t:.2} s; the MMG polynomial hull model is valid ahead only",
+            state.u
+        )));
+    }
+    Ok(())
+}
+
 /// Run a program from a steady initial state until the stop rule is satisfied
 /// or the time limit is reached. Errors when the state diverges.
 pub fn run(
@@ -111,84 +191,58 @@ pub fn run(
     settings: &Settings,
     stop: &mut dyn StopRule,
 ) -> Result<Track, Error> {
-    let rate = model.vessel().rudder.rate_rad_s;
-    let mut rudder = RateLimited {
-        value: start.rudder_rad,
-        order: start.rudder_rad,
-        rate,
-    };
-    let mut rps = start.propeller_rps;
-    let mut t = 0.0_f64;
-    let mut state = start.state;
-    let psi0 = start.state.psi;
-    let mut next = 0usize;
     let dt = settings.dt_s;
     let limit = settings.time_limit_s;
     let u0 = settings.approach_speed_m_s;
-    let max_speed = (3.0 * u0).max(60.0 * crate::units::KNOT_M_S * model.vessel().scale_ratio.sqrt().recip());
-    let controls = |rudder: &RateLimited, rps: f64| Controls {
-        rudder_rad: rudder.value,
-        propeller_rps: rps,
+    let max_speed = (3.0 * u0).max(60.0 * crate::units::KNOT_M_S / model.vessel().scale_ratio.sqrt());
+    let mut ex = Executor {
+        program,
+        next: 0,
+        psi0: start.state.psi,
+        rudder: RateLimited {
+            value: start.rudder_rad,
+            order: start.rudder_rad,
+            rate: model.vessel().rudder.rate_rad_s,
+        },
+        rps: start.propeller_rps,
+        eps_t: 1e-9 * dt,
     };
+    let psi0 = ex.psi0;
+    let mut t = 0.0_f64;
+    let mut state = start.state;
     let mut track = Track {
         samples: Vec::with_capacity(512),
         fired: Vec::new(),
         end: End::TimeLimit,
     };
+    ex.fire_due(t, &state, false, 0, &mut track.fired);
+    let mut deriv = model.derivative(&state, &ex.controls());
+    track.samples.push(ex.sample(t, state, deriv));
 
-    let mut deriv = model.derivative(&state, &controls(&rudder, rps));
-    fire_due(
-        program,
-        &mut next,
-        t,
-        &state,
-        psi0,
-        dt,
-        &mut rudder,
-        &mut rps,
-        &mut track.fired,
-        0,
-        false,
-    );
-    track.samples.push(Sample {
-        t,
-        state,
-        deriv,
-        rudder_rad: rudder.value,
-        rudder_order_rad: rudder.order,
-        propeller_rps: rps,
-    });
-
-    loop {
-        if t >= limit - 1e-9 * dt {
-            track.end = End::TimeLimit;
-            break;
-        }
+    while t < limit - ex.eps_t {
+        // The step: at most dt, cut where the rudder reaches its order and at a timed order.
         let mut h = dt.min(limit - t);
-        let to_order = rudder.time_to_order();
+        let to_order = ex.rudder.time_to_order();
         if to_order > 0.0 && to_order < h {
             h = to_order;
         }
-        if let Some(o) = program.orders.get(next)
-            && let Trigger::AtTime { t_s } = o.trigger
+        if let Some(Trigger::AtTime { t_s }) = ex.pending()
             && t_s - t < h
         {
             h = (t_s - t).max(0.0);
         }
+        let (rudder, rps) = (ex.rudder, ex.rps);
         let mut new = rk4(model, &state, &deriv, &rudder, rps, h);
         let mut heading_event = false;
-        if let Some(o) = program.orders.get(next)
-            && let Trigger::HeadingChange { change_rad } = o.trigger
+        if let Some(Trigger::HeadingChange { change_rad }) = ex.pending()
             && heading_reached(change_rad, new.psi - psi0)
         {
             // Locate the crossing on the Hermite interpolant of ψ and redo the step to it.
-            let d_end = model.derivative(
-                &new,
-                &Controls {
-                    rudder_rad: rudder.value_after(h),
-                    propeller_rps: rps,
-                },
-            );
+            let end = Controls {
+                rudder_rad: rudder.value_after(h),
+                propeller_rps: rps,
+            };
+            let d_end = model.derivative(&new, &end);
             let seg = roots::Hermite::new(state.psi - psi0, deriv.psi, new.psi - psi0, d_end.psi, h);
             if let Some(tau) = seg.crossing(change_rad) {
                 h = tau;
@@ -198,7 +252,7 @@ pub fn run(
                 let miss = new.psi - psi0 - change_rad;
                 if miss != 0.0 && new.r != 0.0 {
                     let h2 = h - miss / new.r;
-                    if h2 > 0.0 && h2 <= settings.dt_s {
+                    if h2 > 0.0 && h2 <= dt {
                         h = h2;
                         new = rk4(model, &state, &deriv, &rudder, rps, h);
                     }
@@ -206,95 +260,22 @@ pub fn run(
             }
             heading_event = true;
         }
-        rudder.advance(h);
+        ex.rudder.advance(h);
         t += h;
-        if let Some(o) = program.orders.get(next)
-            && let Trigger::AtTime { t_s } = o.trigger
-            && (t - t_s).abs() <= 1e-9 * dt
+        if let Some(Trigger::AtTime { t_s }) = ex.pending()
+            && (t - t_s).abs() <= ex.eps_t
         {
             t = t_s;
         }
         state = new;
-        if !state.is_finite() {
-            return Err(Error::Diverged(format!("the state became non-finite at t = {t:.2} s")));
-        }
-        let speed = state.speed();
-        if speed > max_speed {
-            return Err(Error::Diverged(format!(
-                "runaway speed {speed:.2} m/s at t = {t:.2} s (approach {u0:.2} m/s)"
-            )));
-        }
-        if state.u <= 0.05 * u0 {
-            return Err(Error::Diverged(format!(
-                "surge speed fell to {:.3} m/s at t = {t:.2} s; the MMG polynomial hull model is valid ahead only",
-                state.u
-            )));
-        }
-        let index = track.samples.len();
-        fire_due(
-            program,
-            &mut next,
-            t,
-            &state,
-            psi0,
-            dt,
-            &mut rudder,
-            &mut rps,
-            &mut track.fired,
-            index,
-            heading_event,
-        );
-        deriv = model.derivative(&state, &controls(&rudder, rps));
-        track.samples.push(Sample {
-            t,
-            state,
-            deriv,
-            rudder_rad: rudder.value,
-            rudder_order_rad: rudder.order,
-            propeller_rps: rps,
-        });
+        check_state(&state, t, u0, max_speed)?;
+        ex.fire_due(t, &state, heading_event, track.samples.len(), &mut track.fired);
+        deriv = model.derivative(&state, &ex.controls());
+        track.samples.push(ex.sample(t, state, deriv));
         if stop.done(&track) {
             track.end = End::Complete;
             break;
         }
     }
     Ok(track)
-}
-
-/// Fire every order whose trigger holds now; `located` says the step was cut at
-/// the heading trigger of the next order, which is therefore due.
-#[allow(clippy::too_many_arguments)]
-fn fire_due(
-    program: &Program,
-    next: &mut usize,
-    t: f64,
-    state: &State,
-    psi0: f64,
-    dt: f64,
-    rudder: &mut RateLimited,
-    rps: &mut f64,
-    fired: &mut Vec<Fired>,
-    sample: usize,
-    mut located: bool,
-) {
-    while let Some(o) = program.orders.get(*next) {
-        let due = match o.trigger {
-            Trigger::AtTime { t_s } => t >= t_s - 1e-9 * dt,
-            Trigger::HeadingChange { change_rad } => located || heading_reached(change_rad, state.psi - psi0),
-        };
-        if !due {
-            break;
-        }
-        located = false;
-        match o.action {
-            Action::Rudder { angle_rad } => rudder.order = angle_rad,
-            Action::Propeller { rps: n } => *rps = n,
-        }
-        fired.push(Fired {
-            order: *next,
-            t,
-            sample,
-        });
-        *next += 1;
-    }
 }
