@@ -5,10 +5,11 @@ use crate::criteria::{self, Judged, Selection, Verdict};
 use crate::error::{Error, InputError};
 use crate::physics::ShipModel;
 use crate::physics::stability::{self, LinearStability};
-use crate::sim::{self, Settings, Start, track::Track};
+use crate::sim::{self, EngineResponse, Settings, Start, track::Track};
 use crate::trial::spiral::SpiralPoint;
-use crate::trial::{self, Manoeuvre, Metrics, TrialFile, TrialSpec, pullout, spiral, turning, zigzag};
+use crate::trial::{self, Manoeuvre, Metrics, TrialFile, TrialSpec, crash_stop, pullout, spiral, turning, zigzag};
 use crate::units::KNOT_M_S;
+use crate::vessel::Telegraph;
 use crate::vessel::Vessel;
 
 /// Options of an evaluation.
@@ -126,6 +127,7 @@ pub fn run_trial(
         dt_s: dt,
         time_limit_s: spec.time_limit_s.unwrap_or(default_l_over_u * l_over_u),
         approach_speed_m_s,
+        engine: Default::default(),
     };
     let mut spiral_points = None;
     let (time_limit, metrics, track) = match spec.manoeuvre {
@@ -153,6 +155,33 @@ pub fn run_trial(
             let (points, m, track) = spiral::run(model, &start, dt, spec.side)?;
             spiral_points = Some(points);
             (spiral::STEP_LIMIT_L_OVER_U * l_over_u, m, track)
+        }
+        Manoeuvre::CrashStop { rudder_rad } => {
+            let engine = v.engine.as_ref().ok_or_else(|| {
+                Error::input(
+                    v.file.clone(),
+                    "engine",
+                    "a crash stop needs an [engine] section, found none",
+                )
+            })?;
+            let astern = engine.rps(Telegraph::FullAstern, rps).ok_or_else(|| {
+                Error::input(
+                    v.file.clone(),
+                    "engine.full_astern_rps",
+                    "the engine has no astern capability; a crash stop needs `full_astern_rps`",
+                )
+            })?;
+            let low = model.low_speed(approach_speed_m_s, rps);
+            let program = crash_stop::plan(astern, spec.side.sign() * rudder_rad);
+            let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
+            set.engine = EngineResponse {
+                ramp_rps_per_s: engine.ramp_rps_per_s(rps),
+                lag_s: engine.time_constant_s,
+            };
+            let mut stop = crash_stop::stop_rule();
+            let track = sim::run(&low, &start, &program, &set, &mut stop)?;
+            let m = crash_stop::measure(&track, l, set.time_limit_s);
+            (set.time_limit_s, m, track)
         }
         Manoeuvre::PullOut { rudder_rad } => {
             let (m, track) = pullout::run(model, &start, dt, rudder_rad, spec.side)?;
@@ -183,18 +212,34 @@ pub fn run_file(tf: &TrialFile, index: usize, opts: &Options) -> VesselResult {
 /// [`trial::standard_programme`]) and judge every criterion; the stopping
 /// criterion is reported as `not_run` until the crash-stop trial exists.
 pub fn check_vessel(vessel: &Vessel, index: usize, opts: &Options) -> VesselResult {
-    let specs = trial::standard_programme(vessel.rudder.max_rad.to_degrees());
+    let mut specs = trial::standard_programme(vessel.rudder.max_rad.to_degrees());
+    let stop_missing = match &vessel.engine {
+        None => Some("the vessel file has no [engine]: the full-astern stopping trial cannot be run"),
+        Some(e) if e.full_astern.is_none() => Some("the engine has no astern capability (no `full_astern_rps`)"),
+        Some(_) if vessel.propeller.rotation.is_none() => {
+            Some("the [[propeller]] has no `rotation`, which the lateral force astern needs")
+        }
+        Some(_) => None,
+    };
+    if stop_missing.is_none() {
+        specs.push(TrialSpec {
+            name: "crash-stop".into(),
+            manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
+            side: trial::Side::Starboard,
+            time_limit_s: None,
+        });
+    }
     let mut out = run_specs(vessel, &specs, vessel.test_speed_m_s, None, index, opts);
-    if out.error.is_none() {
+    if let (None, Some(why)) = (&out.error, stop_missing) {
         for &standard in opts.standards.standards() {
             out.criteria.push(criteria::not_run(
                 standard,
                 "5.3.4",
                 "crash-stop",
                 "track_reach_L",
-                criteria::limits::TRACK_REACH_L,
+                vessel.track_reach_limit_l,
                 "L",
-                "the full-astern stopping trial is not implemented yet; it does not affect the exit status",
+                &format!("{why}; it does not affect the exit status"),
             ));
         }
         // MSC.137(76) first, then A.751(18); clause order within each (stable).
@@ -278,5 +323,10 @@ pub fn judge_all(vessel: &Vessel, trials: &[TrialResult], standards: Selection) 
             l_over_v_s: vessel.ship_l_over_v_s(t.approach_speed_m_s),
         })
         .collect();
-    criteria::evaluate(&judged, vessel.rudder.max_rad.to_degrees(), standards)
+    criteria::evaluate(
+        &judged,
+        vessel.rudder.max_rad.to_degrees(),
+        vessel.track_reach_limit_l,
+        standards,
+    )
 }

@@ -238,12 +238,12 @@ fn bad_vessel(from: &str, to: &str, expect: &[&str]) {
 
 #[test]
 fn toml_syntax_error() {
-    bad_vessel("beam_m = 58.0", "beam_m = 58.0 ]", &["vessel.toml:18:15"]);
+    bad_vessel("beam_m = 58.0", "beam_m = 58.0 ]", &["vessel.toml:19:15"]);
 }
 
 #[test]
 fn missing_required_key() {
-    bad_vessel("beam_m = 58.0", "", &["vessel.toml:16:1", "missing field `beam_m`"]);
+    bad_vessel("beam_m = 58.0", "", &["vessel.toml:17:1", "missing field `beam_m`"]);
 }
 
 #[test]
@@ -251,7 +251,7 @@ fn wrong_type() {
     bad_vessel(
         "beam_m = 58.0",
         "beam_m = \"wide\"",
-        &["vessel.toml:18:10", "`particulars.beam_m`", "expected f64", "\"wide\""],
+        &["vessel.toml:19:10", "`particulars.beam_m`", "expected f64", "\"wide\""],
     );
 }
 
@@ -261,7 +261,7 @@ fn unknown_key_with_suggestion() {
         "length_pp_m = 320.0",
         "lenght_pp_m = 320.0",
         &[
-            "vessel.toml:17:1",
+            "vessel.toml:18:1",
             "unknown field `lenght_pp_m`",
             "did you mean `length_pp_m`?",
         ],
@@ -345,7 +345,7 @@ fn block_coefficient_out_of_range() {
         bad_vessel(
             "displacement_m3 = 312600.0",
             &format!("block_coefficient = {cb}"),
-            &["`particulars.block_coefficient`", "≤ 1", "vessel.toml:20:"],
+            &["`particulars.block_coefficient`", "≤ 1", "vessel.toml:21:"],
         );
     }
     bad_vessel(
@@ -486,7 +486,7 @@ fn check_kvlcc2_passes_with_appendix5_form() {
         .stdout(predicate::str::contains("L/V (ship scale) 40.1 s"))
         .stdout(predicate::str::contains("A_R/(L·T) 1.69 %"))
         .stdout(predicate::str::contains("5.3.3.2"))
-        .stdout(predicate::str::contains("NOT RUN"))
+        .stdout(predicate::str::contains("track reach (crash-stop)"))
         .stdout(predicate::str::contains("result: PASS"));
 }
 
@@ -544,7 +544,10 @@ fn check_tracks_only_on_request() {
         .assert()
         .code(0);
     let n = std::fs::read_dir(out.join("kvlcc2-model")).unwrap().count();
-    assert_eq!(n, 6, "turning, 10/10 and 20/20 zig-zags, both sides");
+    assert_eq!(
+        n, 7,
+        "turning, 10/10 and 20/20 zig-zags, both sides, and the crash stop"
+    );
 }
 
 #[test]

@@ -282,6 +282,7 @@ fn steady_turn_is_the_limit_of_the_simulation() {
         dt_s: 0.1 * l_over_u,
         time_limit_s: 150.0 * l_over_u,
         approach_speed_m_s: MODEL_SPEED,
+        engine: Default::default(),
     };
     let init = sim::Start::approach(MODEL_SPEED, n);
     let program = seatrial::trial::turning::plan(35f64.to_radians(), Side::Starboard);

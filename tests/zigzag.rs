@@ -187,25 +187,24 @@ fn mirror_symmetric_zigzag() {
 }
 
 /// The standard programme on the KVLCC2 passes every judged criterion (the
-/// measured ship passes them all), with stopping not run.
+/// measured ship passes them all), the crash stop included.
 #[test]
 fn check_programme_on_kvlcc2_passes() {
     let v = Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).unwrap();
     let r = check_vessel(&v, 0, &Options::default());
     assert!(r.error.is_none());
-    assert_eq!(r.trials.len(), 6);
+    assert_eq!(r.trials.len(), 7);
     use seatrial::criteria::Status;
-    let judged: Vec<_> = r.criteria.iter().filter(|c| c.status != Status::NotRun).collect();
     assert_eq!(
-        judged.len(),
-        2 * 2 * (2 + 1 + 2 + 1),
-        "both standards × both sides × six criteria"
+        r.criteria.len(),
+        2 * (2 * (2 + 1 + 2 + 1) + 1),
+        "both standards × (both sides × six criteria + the stopping criterion)"
     );
-    assert!(judged.iter().all(|c| c.status == Status::Pass), "{:#?}", judged);
+    assert!(r.criteria.iter().all(|c| c.status == Status::Pass), "{:#?}", r.criteria);
     assert!(r.pass());
-    let not_run: Vec<_> = r.criteria.iter().filter(|c| c.status == Status::NotRun).collect();
-    assert_eq!(not_run.len(), 2);
-    assert!(not_run.iter().all(|c| c.quantity == "track_reach_L"));
+    let stop: Vec<_> = r.criteria.iter().filter(|c| c.quantity == "track_reach_L").collect();
+    assert_eq!(stop.len(), 2);
+    assert!(stop.iter().all(|c| c.side.is_none() && c.limit == 20.0));
 }
 
 /// The deliberately failing small-rudder variant fails the yaw-checking and

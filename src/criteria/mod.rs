@@ -178,8 +178,15 @@ fn near(a_rad: f64, b_deg: f64) -> bool {
 /// - §5.3.2 initial turning: a zig-zag with 10° rudder (the distance to Δψ = 10° is the same as in
 ///   the standard initial-turning test, which is the 10°/10° zig-zag up to its second execute);
 /// - §5.3.3.1/§5.3.3.2 first and second overshoot: 10°/10° zig-zag;
-/// - §5.3.3.3 first overshoot: 20°/20° zig-zag.
-pub fn evaluate(results: &[Judged], max_rudder_deg: f64, selection: Selection) -> Vec<Verdict> {
+/// - §5.3.3.3 first overshoot: 20°/20° zig-zag;
+/// - §5.3.4 track reach: crash stop with the rudder amidships, against 15 L or
+///   the vessel's Administration-approved limit (at most 20 L).
+pub fn evaluate(
+    results: &[Judged],
+    max_rudder_deg: f64,
+    track_reach_limit_l: f64,
+    selection: Selection,
+) -> Vec<Verdict> {
     let mut out = Vec::new();
     for &standard in selection.standards() {
         for j in results {
@@ -210,6 +217,27 @@ pub fn evaluate(results: &[Judged], max_rudder_deg: f64, selection: Selection) -
                 }
                 // Course-stability trials are advisory: IMO sets no limit.
                 Manoeuvre::Spiral { .. } | Manoeuvre::PullOut { .. } => {}
+                Manoeuvre::CrashStop { rudder_rad } => {
+                    if rudder_rad != 0.0 {
+                        continue;
+                    }
+                    let mut v = judge(
+                        standard,
+                        "5.3.4",
+                        trial,
+                        "track_reach_L",
+                        metrics,
+                        track_reach_limit_l,
+                        "L",
+                    );
+                    v.side = None;
+                    if track_reach_limit_l > limits::TRACK_REACH_L && v.reason.is_none() {
+                        v.reason = Some(format!(
+                            "limit {track_reach_limit_l} L approved by the Administration for a ship of large displacement (vessel file; standard 15 L, at most 20 L)"
+                        ));
+                    }
+                    out.push(v);
+                }
                 Manoeuvre::Zigzag {
                     rudder_rad, check_rad, ..
                 } => {

@@ -4,7 +4,9 @@
 //! that one evaluation of the right-hand side is a handful of multiplications,
 //! one `exp`, four square roots, one `atan2` and two `sin`/`cos` pairs.
 
+pub mod four_quadrant;
 pub mod hull;
+pub mod lowspeed;
 pub mod propeller;
 pub mod rudder;
 pub mod stability;
@@ -87,9 +89,37 @@ pub struct Forces {
     pub rudder_normal: f64,
 }
 
+/// Which force model a run uses; one per run, recorded in the output.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Regime {
+    /// The MMG standard method (polynomial hull, first-quadrant propeller):
+    /// ahead at moderate drift, the standard turning and zig-zag trials.
+    Mmg,
+    /// Low speed and astern: cross-flow hull, four-quadrant propeller scaled to
+    /// the ship's K_T at the approach, reversed-race rudder inflow, propeller
+    /// lateral force astern (crash stop, stopping, sternway).
+    LowSpeed {
+        /// Factor on the four-quadrant thrust curve, K_T,ship(J₀)/K_T,4Q(J₀).
+        kt_scale: f64,
+        /// +1 right-handed, −1 left-handed, 0 unknown (no lateral force).
+        rotation_sign: f64,
+    },
+}
+
+impl Regime {
+    /// `"mmg"` or `"low-speed"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Regime::Mmg => "mmg",
+            Regime::LowSpeed { .. } => "low-speed",
+        }
+    }
+}
+
 /// A vessel prepared for fast evaluation of the equations of motion.
 #[derive(Debug, Clone)]
 pub struct ShipModel {
+    regime: Regime,
     vessel: Vessel,
     l: f64,
     half_rho_l_d: f64,
@@ -126,6 +156,7 @@ impl ShipModel {
         let p = &vessel.propeller;
         let r = &vessel.rudder;
         ShipModel {
+            regime: Regime::Mmg,
             vessel: vessel.clone(),
             l,
             half_rho_l_d: 0.5 * rho * l * d,
@@ -144,6 +175,32 @@ impl ShipModel {
         }
     }
 
+    /// The same ship in the low-speed regime, with the four-quadrant propeller
+    /// scaled to give the ship's own K_T at the approach advance ratio
+    /// J₀ = u₀(1 − w_P0)/(n₀D), so that the approach is an equilibrium in both.
+    pub fn low_speed(&self, approach_speed_m_s: f64, approach_rps: f64) -> ShipModel {
+        let p = &self.vessel.propeller;
+        let j0 = approach_speed_m_s * (1.0 - p.wake_fraction) / (approach_rps * p.diameter_m);
+        let kt_scale = four_quadrant::scale_to(propeller::kt(p, j0), j0);
+        let rotation_sign = match p.rotation {
+            Some(crate::vessel::Rotation::Right) => 1.0,
+            Some(crate::vessel::Rotation::Left) => -1.0,
+            None => 0.0,
+        };
+        ShipModel {
+            regime: Regime::LowSpeed {
+                kt_scale,
+                rotation_sign,
+            },
+            ..self.clone()
+        }
+    }
+
+    /// The force model in use.
+    pub fn regime(&self) -> Regime {
+        self.regime
+    }
+
     /// The vessel this model was built from.
     pub fn vessel(&self) -> &Vessel {
         &self.vessel
@@ -154,9 +211,60 @@ impl ShipModel {
         self.l
     }
 
-    /// Total forces at a state and controls (first-quadrant MMG: u > 0, n > 0).
+    /// Total forces at a state and controls, in the model's regime.
     #[inline]
     pub fn forces(&self, s: &State, c: &Controls) -> Forces {
+        match self.regime {
+            Regime::Mmg => self.forces_mmg(s, c),
+            Regime::LowSpeed {
+                kt_scale,
+                rotation_sign,
+            } => self.forces_low_speed(s, c, kt_scale, rotation_sign),
+        }
+    }
+
+    /// Low-speed and astern forces (reference page `low-speed-astern-twin-wind.md`
+    /// §1–§3): finite at U = 0 and for any sign of u and n.
+    fn forces_low_speed(&self, s: &State, c: &Controls, kt_scale: f64, rotation_sign: f64) -> Forces {
+        let v = &self.vessel;
+        let (rho, l, d) = (v.water_density_kg_m3, self.l, v.draught_m);
+        let p = &v.propeller;
+        let r = &v.rudder;
+        let (xh, yh, nh) = lowspeed::hull_forces(&v.low_speed, rho, l, d, s.u, s.v, s.r);
+        // Wake only with headway, from the inflow angle in velocity form (no division by U).
+        let u_p = if s.u > 0.0 {
+            let beta_p = (-(s.v + p.x_l * l * s.r)).atan2(s.u);
+            s.u * propeller::one_minus_wake(p, beta_p)
+        } else {
+            s.u
+        };
+        let n = c.propeller_rps;
+        let thrust = four_quadrant::thrust(u_p, n, self.diameter, rho, kt_scale);
+        let x_p = if n >= 0.0 {
+            (1.0 - p.thrust_deduction) * thrust
+        } else {
+            thrust
+        };
+        let (yp, np) = lowspeed::propeller_side_force(rho, l, d, s.u, n, self.diameter);
+        let u_r = lowspeed::rudder_inflow(s.u, u_p, thrust, n, rho, self.diameter, self.eta, r.epsilon, r.kappa);
+        let lat = s.v + r.l_r_l * l * s.r;
+        let gamma = if lat > 0.0 { r.gamma_minus } else { r.gamma_plus };
+        let v_r = -gamma * lat;
+        let (sd, cd) = c.rudder_rad.sin_cos();
+        // F_N = ½ρA_R f_α U_R² sin(δ − atan2(v_R, u_R)), without the angle.
+        let f_n = self.half_rho_ar_fa * (u_r * u_r + v_r * v_r).sqrt() * (u_r * sd - v_r * cd);
+        Forces {
+            x: xh + x_p - (1.0 - r.t_r) * f_n * sd,
+            y: yh + rotation_sign * yp - (1.0 + r.a_h) * f_n * cd,
+            n: nh + rotation_sign * np - self.rudder_lever * f_n * cd,
+            thrust,
+            rudder_normal: f_n,
+        }
+    }
+
+    /// MMG standard forces (first quadrant: u > 0, n > 0).
+    #[inline]
+    fn forces_mmg(&self, s: &State, c: &Controls) -> Forces {
         let v = &self.vessel;
         let speed = s.speed();
         let inv_u = 1.0 / speed;

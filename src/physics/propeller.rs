@@ -29,6 +29,7 @@ mod tests {
             wake_c2_plus: 1.6,
             wake_c2_minus: 1.1,
             kt: [0.2931, -0.2753, -0.1385],
+            rotation: None,
         }
     }
 

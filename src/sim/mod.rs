@@ -14,7 +14,7 @@ pub mod track;
 
 use crate::error::Error;
 use crate::physics::{Controls, ShipModel, State};
-use actuator::RateLimited;
+use actuator::{Engine, RateLimited};
 use program::{Action, Program, Trigger};
 use track::{End, Fired, Sample, Track};
 
@@ -32,6 +32,51 @@ pub struct Settings {
     pub time_limit_s: f64,
     /// Approach speed [m/s], for divergence checks.
     pub approach_speed_m_s: f64,
+    /// How the engine answers a telegraph order.
+    pub engine: EngineResponse,
+}
+
+/// The engine's answer to a telegraph order: a linear ramp of the revolutions
+/// and an optional first-order lag.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EngineResponse {
+    /// Ramp rate [1/s²]; infinite for an instant change.
+    pub ramp_rps_per_s: f64,
+    /// Lag [s]; 0 for none.
+    pub lag_s: f64,
+}
+
+impl Default for EngineResponse {
+    fn default() -> Self {
+        EngineResponse {
+            ramp_rps_per_s: f64::INFINITY,
+            lag_s: 0.0,
+        }
+    }
+}
+
+/// What the simulator needs of a force model.
+pub trait Dynamics {
+    /// Time derivative of the state at the given controls.
+    fn derivative(&self, s: &State, c: &Controls) -> State;
+    /// Steering gear rate [rad/s].
+    fn rudder_rate_rad_s(&self) -> f64;
+    /// Whether the model is valid ahead only (the run stops with an error when
+    /// the surge speed falls below 5 % of the approach).
+    fn ahead_only(&self) -> bool;
+}
+
+impl Dynamics for ShipModel {
+    #[inline]
+    fn derivative(&self, s: &State, c: &Controls) -> State {
+        ShipModel::derivative(self, s, c)
+    }
+    fn rudder_rate_rad_s(&self) -> f64 {
+        self.vessel().rudder.rate_rad_s
+    }
+    fn ahead_only(&self) -> bool {
+        self.regime() == crate::physics::Regime::Mmg
+    }
 }
 
 /// The state a run starts from: the ship's motion and the controls in force.
@@ -72,12 +117,12 @@ impl<F: FnMut(&Track) -> bool> StopRule for F {
 }
 
 /// One RK4 step of length `h` from `s` (whose derivative is `k1`), with the
-/// rudder moving as `rudder` says and the propeller at `rps`.
+/// rudder and the engine moving as their actuators say.
 #[inline]
-fn rk4(model: &ShipModel, s: &State, k1: &State, rudder: &RateLimited, rps: f64, h: f64) -> State {
+fn rk4<D: Dynamics + ?Sized>(model: &D, s: &State, k1: &State, rudder: &RateLimited, engine: &Engine, h: f64) -> State {
     let c = |t: f64| Controls {
         rudder_rad: rudder.value_after(t),
-        propeller_rps: rps,
+        propeller_rps: engine.value_after(t),
     };
     let c_half = c(0.5 * h);
     let k2 = model.derivative(&s.add_scaled(k1, 0.5 * h), &c_half);
@@ -108,7 +153,7 @@ struct Executor<'p> {
     next: usize,
     psi0: f64,
     rudder: RateLimited,
-    rps: f64,
+    engine: Engine,
     /// Tolerance on time triggers [s].
     eps_t: f64,
 }
@@ -121,7 +166,7 @@ impl Executor<'_> {
     fn controls(&self) -> Controls {
         Controls {
             rudder_rad: self.rudder.value,
-            propeller_rps: self.rps,
+            propeller_rps: self.engine.value,
         }
     }
 
@@ -132,7 +177,7 @@ impl Executor<'_> {
             deriv,
             rudder_rad: self.rudder.value,
             rudder_order_rad: self.rudder.order,
-            propeller_rps: self.rps,
+            propeller_rps: self.engine.value,
         }
     }
 
@@ -150,7 +195,10 @@ impl Executor<'_> {
             located = false;
             match o.action {
                 Action::Rudder { angle_rad } => self.rudder.order = angle_rad,
-                Action::Propeller { rps } => self.rps = rps,
+                Action::Propeller { rps } => {
+                    self.engine = Engine::steady(rps, self.engine.command.rate, self.engine.lag_s)
+                }
+                Action::Engine { rps } => self.engine.order(rps),
             }
             fired.push(Fired {
                 order: self.next,
@@ -163,7 +211,7 @@ impl Executor<'_> {
 }
 
 /// Refuse states the model cannot stand behind: non-finite, runaway, or stopped.
-fn check_state(state: &State, t: f64, u0: f64, max_speed: f64) -> Result<(), Error> {
+fn check_state(state: &State, t: f64, u0: f64, max_speed: f64, ahead_only: bool) -> Result<(), Error> {
     if !state.is_finite() {
         return Err(Error::Diverged(format!("the state became non-finite at t = {t:.2} s")));
     }
@@ -173,7 +221,7 @@ fn check_state(state: &State, t: f64, u0: f64, max_speed: f64) -> Result<(), Err
             "runaway speed {speed:.2} m/s at t = {t:.2} s (approach {u0:.2} m/s)"
         )));
     }
-    if state.u <= 0.05 * u0 {
+    if ahead_only && state.u <= 0.05 * u0 {
         return Err(Error::Diverged(format!(
             "surge speed fell to {:.3} m/s at t = {t:.2} s; the MMG polynomial hull model is valid ahead only",
             state.u
@@ -184,8 +232,8 @@ fn check_state(state: &State, t: f64, u0: f64, max_speed: f64) -> Result<(), Err
 
 /// Run a program from a steady initial state until the stop rule is satisfied
 /// or the time limit is reached. Errors when the state diverges.
-pub fn run(
-    model: &ShipModel,
+pub fn run<D: Dynamics + ?Sized>(
+    model: &D,
     start: &Start,
     program: &Program,
     settings: &Settings,
@@ -194,7 +242,8 @@ pub fn run(
     let dt = settings.dt_s;
     let limit = settings.time_limit_s;
     let u0 = settings.approach_speed_m_s;
-    let max_speed = (3.0 * u0).max(60.0 * crate::units::KNOT_M_S / model.vessel().scale_ratio.sqrt());
+    let max_speed = 3.0 * u0;
+    let ahead_only = model.ahead_only();
     let mut ex = Executor {
         program,
         next: 0,
@@ -202,9 +251,13 @@ pub fn run(
         rudder: RateLimited {
             value: start.rudder_rad,
             order: start.rudder_rad,
-            rate: model.vessel().rudder.rate_rad_s,
+            rate: model.rudder_rate_rad_s(),
         },
-        rps: start.propeller_rps,
+        engine: Engine::steady(
+            start.propeller_rps,
+            settings.engine.ramp_rps_per_s,
+            settings.engine.lag_s,
+        ),
         eps_t: 1e-9 * dt,
     };
     let psi0 = ex.psi0;
@@ -222,17 +275,28 @@ pub fn run(
     while t < limit - ex.eps_t {
         // The step: at most dt, cut where the rudder reaches its order and at a timed order.
         let mut h = dt.min(limit - t);
-        let to_order = ex.rudder.time_to_order();
-        if to_order > 0.0 && to_order < h {
-            h = to_order;
+        for to_order in [ex.rudder.time_to_order(), ex.engine.time_to_order()] {
+            if to_order > 0.0 && to_order < h {
+                h = to_order;
+            }
+        }
+        // The force models switch at n = 0 (thrust deduction, race direction): cut the
+        // step where the revolutions pass through zero, so no step straddles the switch.
+        let (n_now, n_end) = (ex.engine.value, ex.engine.value_after(h));
+        if n_now != 0.0
+            && n_now.signum() != n_end.signum()
+            && let Some(t0) = roots::bisect_secant(|t| ex.engine.value_after(t), 0.0, h, 1e-12 * h)
+            && t0 > 0.0
+        {
+            h = t0;
         }
         if let Some(Trigger::AtTime { t_s }) = ex.pending()
             && t_s - t < h
         {
             h = (t_s - t).max(0.0);
         }
-        let (rudder, rps) = (ex.rudder, ex.rps);
-        let mut new = rk4(model, &state, &deriv, &rudder, rps, h);
+        let (rudder, engine) = (ex.rudder, ex.engine);
+        let mut new = rk4(model, &state, &deriv, &rudder, &engine, h);
         let mut heading_event = false;
         if let Some(Trigger::HeadingChange { change_rad }) = ex.pending()
             && heading_reached(change_rad, new.psi - psi0)
@@ -240,13 +304,13 @@ pub fn run(
             // Locate the crossing on the Hermite interpolant of ψ and redo the step to it.
             let end = Controls {
                 rudder_rad: rudder.value_after(h),
-                propeller_rps: rps,
+                propeller_rps: engine.value_after(h),
             };
             let d_end = model.derivative(&new, &end);
             let seg = roots::Hermite::new(state.psi - psi0, deriv.psi, new.psi - psi0, d_end.psi, h);
             if let Some(tau) = seg.crossing(change_rad) {
                 h = tau;
-                new = rk4(model, &state, &deriv, &rudder, rps, h);
+                new = rk4(model, &state, &deriv, &rudder, &engine, h);
                 // One Newton correction on the RK4 solution itself, so the order fires
                 // at the trigger heading to round-off rather than to the interpolation error.
                 let miss = new.psi - psi0 - change_rad;
@@ -254,13 +318,14 @@ pub fn run(
                     let h2 = h - miss / new.r;
                     if h2 > 0.0 && h2 <= dt {
                         h = h2;
-                        new = rk4(model, &state, &deriv, &rudder, rps, h);
+                        new = rk4(model, &state, &deriv, &rudder, &engine, h);
                     }
                 }
             }
             heading_event = true;
         }
         ex.rudder.advance(h);
+        ex.engine.advance(h);
         t += h;
         if let Some(Trigger::AtTime { t_s }) = ex.pending()
             && (t - t_s).abs() <= ex.eps_t
@@ -268,7 +333,7 @@ pub fn run(
             t = t_s;
         }
         state = new;
-        check_state(&state, t, u0, max_speed)?;
+        check_state(&state, t, u0, max_speed, ahead_only)?;
         ex.fire_due(t, &state, heading_event, track.samples.len(), &mut track.fired);
         deriv = model.derivative(&state, &ex.controls());
         track.samples.push(ex.sample(t, state, deriv));

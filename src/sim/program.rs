@@ -31,9 +31,15 @@ pub enum Action {
         /// Ordered angle [rad].
         angle_rad: f64,
     },
-    /// Set the propeller revolutions [1/s].
+    /// Set the propeller revolutions [1/s] at once (a controllable test input).
     Propeller {
         /// Revolutions [1/s].
+        rps: f64,
+    },
+    /// A telegraph order: the engine ramps to these revolutions [1/s] at its
+    /// reversal rate, through its lag.
+    Engine {
+        /// Ordered revolutions [1/s].
         rps: f64,
     },
 }

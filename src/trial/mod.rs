@@ -2,6 +2,7 @@
 //! with its `plan` (a [`Program`](crate::sim::program::Program) and a stop rule)
 //! and its `measure` (trial figures from the track, as IMO/ITTC define them).
 
+pub mod crash_stop;
 pub mod metrics;
 pub mod pullout;
 mod schema;
@@ -76,6 +77,11 @@ pub enum Manoeuvre {
         /// Rudder angle of the steady turn [rad].
         rudder_rad: f64,
     },
+    /// Full-astern stopping test with the rudder held at `rudder_rad` (0: amidships).
+    CrashStop {
+        /// Rudder angle held during the stop [rad], ≥ 0 (to the trial's side).
+        rudder_rad: f64,
+    },
 }
 
 impl Manoeuvre {
@@ -86,6 +92,7 @@ impl Manoeuvre {
             Manoeuvre::Zigzag { .. } => "zigzag",
             Manoeuvre::Spiral { .. } => "spiral",
             Manoeuvre::PullOut { .. } => "pull-out",
+            Manoeuvre::CrashStop { .. } => "crash-stop",
         }
     }
 
@@ -95,7 +102,8 @@ impl Manoeuvre {
             Manoeuvre::Turning { rudder_rad }
             | Manoeuvre::Zigzag { rudder_rad, .. }
             | Manoeuvre::Spiral { rudder_rad }
-            | Manoeuvre::PullOut { rudder_rad } => rudder_rad,
+            | Manoeuvre::PullOut { rudder_rad }
+            | Manoeuvre::CrashStop { rudder_rad } => rudder_rad,
         }
     }
 
@@ -105,6 +113,8 @@ impl Manoeuvre {
         match *self {
             Manoeuvre::Turning { rudder_rad } => format!("turning-{}", fmt_deg(rudder_rad.to_degrees())),
             Manoeuvre::Spiral { .. } => "spiral".to_string(),
+            Manoeuvre::CrashStop { rudder_rad: 0.0 } => "crash-stop".to_string(),
+            Manoeuvre::CrashStop { rudder_rad } => format!("crash-stop-rudder-{}", fmt_deg(rudder_rad.to_degrees())),
             Manoeuvre::PullOut { rudder_rad } => format!("pull-out-{}", fmt_deg(rudder_rad.to_degrees())),
             Manoeuvre::Zigzag {
                 rudder_rad, check_rad, ..
@@ -246,6 +256,53 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             }
         };
         let manoeuvre = match t.kind {
+            TrialKindName::CrashStop => {
+                for (field, given) in [("check_deg", t.check_deg.is_some()), ("executes", t.executes.is_some())] {
+                    if given {
+                        c.error(
+                            &format!("{k}.{field}"),
+                            format!("`{field}` applies to a zig-zag, not to a crash stop"),
+                        );
+                    }
+                }
+                let deg = t.rudder_deg.unwrap_or(0.0);
+                if !c.range(&format!("{k}.rudder_deg"), deg, Closed(0.0), Free, "deg") || !max_err(&mut c, deg) {
+                    continue;
+                }
+                match &vessel.engine {
+                    None => {
+                        c.error(
+                            &k,
+                            format!(
+                                "a crash stop needs an [engine] in the vessel file {}, found none",
+                                vessel.file
+                            ),
+                        );
+                        continue;
+                    }
+                    Some(e) if e.full_astern.is_none() => {
+                        c.error(
+                            &k,
+                            format!("the engine of {} has no astern capability (no `full_astern_rps`); a crash stop needs it", vessel.file),
+                        );
+                        continue;
+                    }
+                    _ => {}
+                }
+                if vessel.propeller.rotation.is_none() {
+                    c.error(
+                        &k,
+                        format!(
+                            "a crash stop needs `rotation = \"right\" | \"left\"` in the [[propeller]] of {}",
+                            vessel.file
+                        ),
+                    );
+                    continue;
+                }
+                Manoeuvre::CrashStop {
+                    rudder_rad: deg.to_radians(),
+                }
+            }
             TrialKindName::Turning | TrialKindName::PullOut | TrialKindName::Spiral => {
                 let what = match t.kind {
                     TrialKindName::Turning => "a turning circle",
@@ -320,14 +377,23 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 }
             }
         };
-        let sides: &[Side] = match t.side.unwrap_or(SideSpec::Both) {
+        let default_side = if t.kind == TrialKindName::CrashStop {
+            SideSpec::Starboard
+        } else {
+            SideSpec::Both
+        };
+        let sides: &[Side] = match t.side.unwrap_or(default_side) {
             SideSpec::Both => &[Side::Starboard, Side::Port],
             SideSpec::Starboard => &[Side::Starboard],
             SideSpec::Port => &[Side::Port],
         };
         for &side in sides {
             let base = t.name.clone().unwrap_or_else(|| manoeuvre.base_name());
-            let name = format!("{base}-{}", side.as_str());
+            let name = match manoeuvre {
+                // A crash stop with the rudder amidships has no side.
+                Manoeuvre::CrashStop { rudder_rad: 0.0 } => base,
+                _ => format!("{base}-{}", side.as_str()),
+            };
             if trials.iter().any(|x: &TrialSpec| x.name == name) {
                 c.error(
                     &format!("{k}.kind"),

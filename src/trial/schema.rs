@@ -38,6 +38,8 @@ pub enum TrialKindName {
     Spiral,
     /// Pull-out from a steady turn.
     PullOut,
+    /// Full-astern stopping test.
+    CrashStop,
 }
 
 /// `side = "port" | "starboard" | "both"`.

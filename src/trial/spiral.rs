@@ -83,6 +83,7 @@ pub fn run(
             dt_s,
             time_limit_s: STEP_LIMIT_L_OVER_U * l_over_u,
             approach_speed_m_s: u0,
+            engine: Default::default(),
         };
         let mut settle = Settle::with_tolerance(l, l_over_u, SETTLED_ACCELERATION_FINE);
         let min_t = 2.0 * l_over_u;

@@ -8,7 +8,8 @@ use crate::error::Error;
 use crate::input::Source;
 use std::path::Path;
 
-pub use schema::VesselFile;
+pub use crate::physics::lowspeed::LowSpeedHull;
+pub use schema::{Rotation, VesselFile};
 pub use validate::{Bound, Checker};
 
 /// Nondimensional MMG hull coefficients (Yasukawa & Yoshimura 2015 notation).
@@ -60,6 +61,110 @@ pub struct Propeller {
     pub wake_c2_minus: f64,
     /// K_T(J) = k0 + k1 J + k2 J²
     pub kt: [f64; 3],
+    /// Sense of rotation going ahead (needed for the lateral force astern).
+    pub rotation: Option<Rotation>,
+}
+
+/// Revolutions of a telegraph order.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Rps {
+    /// The solved approach (self-propulsion) revolutions; full ahead only.
+    SelfPropulsion,
+    /// Revolutions per second.
+    Value(f64),
+    /// A multiple of full ahead.
+    OfFullAhead(f64),
+}
+
+/// Telegraph orders.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Telegraph {
+    /// Full ahead.
+    FullAhead,
+    /// Half ahead.
+    HalfAhead,
+    /// Slow ahead.
+    SlowAhead,
+    /// Stop (zero revolutions).
+    Stop,
+    /// Slow astern.
+    SlowAstern,
+    /// Half astern.
+    HalfAstern,
+    /// Full astern.
+    FullAstern,
+}
+
+impl Telegraph {
+    /// The order's name in files and messages, e.g. `full_astern`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Telegraph::FullAhead => "full_ahead",
+            Telegraph::HalfAhead => "half_ahead",
+            Telegraph::SlowAhead => "slow_ahead",
+            Telegraph::Stop => "stop",
+            Telegraph::SlowAstern => "slow_astern",
+            Telegraph::HalfAstern => "half_astern",
+            Telegraph::FullAstern => "full_astern",
+        }
+    }
+}
+
+/// The engine: telegraph revolutions and the reversal behaviour.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Engine {
+    /// Full ahead.
+    pub full_ahead: Rps,
+    /// Half ahead.
+    pub half_ahead: Option<Rps>,
+    /// Slow ahead.
+    pub slow_ahead: Option<Rps>,
+    /// Slow astern.
+    pub slow_astern: Option<Rps>,
+    /// Half astern.
+    pub half_astern: Option<Rps>,
+    /// Full astern; `None` for an engine without astern capability.
+    pub full_astern: Option<Rps>,
+    /// Emergency full ahead to full astern [s].
+    pub reversal_time_s: f64,
+    /// First-order shaft lag after the ramp [s] (0: none).
+    pub time_constant_s: f64,
+}
+
+impl Engine {
+    /// The revolutions [1/s] of an order, given the solved approach
+    /// revolutions; `None` when the engine has no such order.
+    pub fn rps(&self, order: Telegraph, self_propulsion_rps: f64) -> Option<f64> {
+        let full = match self.full_ahead {
+            Rps::SelfPropulsion | Rps::OfFullAhead(_) => self_propulsion_rps,
+            Rps::Value(v) => v,
+        };
+        let resolve = |r: Rps| match r {
+            Rps::SelfPropulsion => self_propulsion_rps,
+            Rps::Value(v) => v,
+            Rps::OfFullAhead(k) => k * full,
+        };
+        match order {
+            Telegraph::FullAhead => Some(full),
+            Telegraph::Stop => Some(0.0),
+            Telegraph::HalfAhead => self.half_ahead.map(resolve),
+            Telegraph::SlowAhead => self.slow_ahead.map(resolve),
+            Telegraph::SlowAstern => self.slow_astern.map(resolve),
+            Telegraph::HalfAstern => self.half_astern.map(resolve),
+            Telegraph::FullAstern => self.full_astern.map(resolve),
+        }
+    }
+
+    /// Ramp rate [1/s²]: the full range (full ahead to full astern, or to stop
+    /// without astern) in `reversal_time_s`.
+    pub fn ramp_rps_per_s(&self, self_propulsion_rps: f64) -> f64 {
+        let fa = self.rps(Telegraph::FullAhead, self_propulsion_rps).unwrap_or(0.0);
+        let fas = self
+            .rps(Telegraph::FullAstern, self_propulsion_rps)
+            .unwrap_or(0.0)
+            .min(0.0);
+        (fa - fas).abs() / self.reversal_time_s
+    }
 }
 
 /// A rudder behind the propeller.
@@ -128,6 +233,14 @@ pub struct Vessel {
     pub propeller: Propeller,
     /// The rudder.
     pub rudder: Rudder,
+    /// The engine, when described.
+    pub engine: Option<Engine>,
+    /// Low-speed hull parameters (used for crash stops).
+    pub low_speed: LowSpeedHull,
+    /// Which low-speed parameters were defaulted, and to what rule.
+    pub low_speed_defaults: Vec<String>,
+    /// Stopping track-reach limit [L] (15 unless the Administration allows up to 20).
+    pub track_reach_limit_l: f64,
 }
 
 impl Vessel {
@@ -164,6 +277,19 @@ impl Vessel {
         v.rudder.area_m2 *= k * k;
         v.rudder.span_m *= k;
         v.rudder.rate_rad_s /= sk;
+        v
+    }
+
+    /// The left-handed (or right-handed) copy of this ship: its exact mirror
+    /// image — rotation reversed and the swirl asymmetries C2⁺↔C2⁻, γ_R⁺↔γ_R⁻ swapped.
+    pub fn mirrored(&self) -> Vessel {
+        let mut v = self.clone();
+        std::mem::swap(&mut v.propeller.wake_c2_plus, &mut v.propeller.wake_c2_minus);
+        std::mem::swap(&mut v.rudder.gamma_plus, &mut v.rudder.gamma_minus);
+        v.propeller.rotation = self.propeller.rotation.map(|r| match r {
+            Rotation::Right => Rotation::Left,
+            Rotation::Left => Rotation::Right,
+        });
         v
     }
 

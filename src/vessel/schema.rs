@@ -19,6 +19,8 @@ pub struct VesselFile {
     /// Rudders (exactly one for now).
     #[serde(default)]
     pub rudder: Vec<RudderSection>,
+    /// Engine and telegraph (needed for stopping trials).
+    pub engine: Option<EngineSection>,
 }
 
 /// `[vessel]`
@@ -33,6 +35,10 @@ pub struct VesselSection {
     /// Model scale λ (1 for a full-scale description).
     #[serde(default = "one")]
     pub scale_ratio: f64,
+    /// Stopping track-reach limit [L] approved by the Administration for a ship of
+    /// large displacement (MSC.137(76) §5.3.4: 15 L, at most 20 L).
+    #[serde(default = "fifteen", rename = "track_reach_limit_L")]
+    pub track_reach_limit_l: f64,
 }
 
 /// `[particulars]`
@@ -100,6 +106,23 @@ pub struct HullSection {
     pub N_vvr: f64,
     pub N_vrr: f64,
     pub N_rrr: f64,
+    /// Low-speed and astern hull parameters (defaults: the reference page's combination rule).
+    pub low_speed: Option<LowSpeedSection>,
+}
+
+/// `[hull.low_speed]`: the cross-flow hull model used for crash stops.
+#[allow(non_snake_case)]
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct LowSpeedSection {
+    /// X'_0 astern; default 1.5 × X'_0 ahead (= −1.5 R'_0, the Esso Osaka ratio).
+    pub X0A: Option<f64>,
+    /// Cross-flow drag coefficient; default Hoerner's C_D at B/2T.
+    pub C_D: Option<f64>,
+    /// Yaw factor of the sway cross-flow integral; default 1 (strip theory).
+    pub C_rY: Option<f64>,
+    /// Yaw factor of the yaw cross-flow integral; default 1 (strip theory).
+    pub C_rN: Option<f64>,
 }
 
 /// `[[propeller]]`
@@ -124,6 +147,58 @@ pub struct PropellerSection {
     pub wake_C2_minus: f64,
     /// Open-water thrust coefficient K_T = k0 + k1 J + k2 J².
     pub kt: [f64; 3],
+    /// Sense of rotation going ahead, seen from astern: `"right"` (clockwise) or
+    /// `"left"`; needed for the lateral force when working astern.
+    pub rotation: Option<Rotation>,
+}
+
+/// Sense of rotation of a propeller going ahead, seen from astern.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Rotation {
+    /// Clockwise (right-handed).
+    Right,
+    /// Anticlockwise (left-handed).
+    Left,
+}
+
+/// Revolutions of a telegraph order: a number [1/s], `"self-propulsion"` (full
+/// ahead only: the solved approach revolutions), or `{ of_full_ahead = r }`.
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[serde(untagged)]
+pub enum RpsSpec {
+    /// Revolutions per second.
+    Rps(f64),
+    /// `"self-propulsion"`.
+    Named(String),
+    /// A multiple of full ahead.
+    OfFullAhead {
+        /// The multiple (negative for astern).
+        of_full_ahead: f64,
+    },
+}
+
+/// `[engine]`: the A.601 wheelhouse-poster telegraph and the reversal time.
+#[derive(Debug, Clone, Deserialize, Serialize)]
+#[serde(deny_unknown_fields)]
+pub struct EngineSection {
+    /// Full ahead.
+    pub full_ahead_rps: RpsSpec,
+    /// Half ahead.
+    pub half_ahead_rps: Option<RpsSpec>,
+    /// Slow ahead.
+    pub slow_ahead_rps: Option<RpsSpec>,
+    /// Slow astern (negative).
+    pub slow_astern_rps: Option<RpsSpec>,
+    /// Half astern (negative).
+    pub half_astern_rps: Option<RpsSpec>,
+    /// Full astern (negative); absent for an engine without astern capability.
+    pub full_astern_rps: Option<RpsSpec>,
+    /// Emergency full ahead to full astern [s] (A.601 poster).
+    pub reversal_time_s: f64,
+    /// Optional first-order shaft lag [s] after the linear ramp.
+    #[serde(default)]
+    pub time_constant_s: f64,
 }
 
 /// `[[rudder]]`
@@ -164,6 +239,9 @@ pub struct RudderSection {
     pub rate_deg_s: f64,
 }
 
+fn fifteen() -> f64 {
+    15.0
+}
 fn one() -> f64 {
     1.0
 }

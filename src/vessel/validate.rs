@@ -1,10 +1,12 @@
 //! Physical-range validation of vessel files. The ranges are documented in the
 //! README ("Vessel file"); a value outside them is refused, never clamped.
 
+use super::schema::RpsSpec;
 use super::schema::VesselFile;
-use super::{MmgHull, Propeller, Rudder, Vessel};
+use super::{Engine, LowSpeedHull, MmgHull, Propeller, Rps, Rudder, Vessel};
 use crate::error::{Error, InputError};
 use crate::input::Source;
+use crate::physics::lowspeed::hoerner_cd;
 use crate::units::{KNOT_M_S, deg};
 
 /// Collects located errors while checking values against their ranges.
@@ -355,6 +357,50 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             "deg/s",
         );
     }
+    c.range(
+        "vessel.track_reach_limit_L",
+        f.vessel.track_reach_limit_l,
+        Closed(15.0),
+        Closed(20.0),
+        "L",
+    );
+    let engine = f.engine.as_ref().and_then(|e| engine(e, c));
+    let ls = h.low_speed.as_ref();
+    let mut defaults = Vec::new();
+    let x0f = -h.resistance;
+    let x0a = match ls.and_then(|l| l.X0A) {
+        Some(v) => {
+            c.range("hull.low_speed.X0A", v, Open(-1.0), Open(0.0), "");
+            v
+        }
+        None => {
+            defaults.push("X0A = 1.5 × X0F = −1.5 R'_0 (Esso Osaka ratio)".to_string());
+            1.5 * x0f
+        }
+    };
+    let cd = match ls.and_then(|l| l.C_D) {
+        Some(v) => {
+            c.range("hull.low_speed.C_D", v, Open(0.0), Open(5.0), "");
+            v
+        }
+        None => {
+            let b2t = p.beam_m / (2.0 * p.draught_m);
+            defaults.push(format!("C_D = Hoerner at B/2T = {b2t:.3}"));
+            hoerner_cd(b2t)
+        }
+    };
+    let mut factor = |name: &str, v: Option<f64>| match v {
+        Some(v) => {
+            c.range(&format!("hull.low_speed.{name}"), v, Open(0.0), Closed(5.0), "");
+            v
+        }
+        None => {
+            defaults.push(format!("{name} = 1 (strip theory)"));
+            1.0
+        }
+    };
+    let c_ry = factor("C_rY", ls.and_then(|l| l.C_rY));
+    let c_rn = factor("C_rN", ls.and_then(|l| l.C_rN));
     if !c.ok() {
         return None;
     }
@@ -403,6 +449,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             wake_c2_plus: pr.wake_C2_plus,
             wake_c2_minus: pr.wake_C2_minus,
             kt: pr.kt,
+            rotation: pr.rotation,
         },
         rudder: Rudder {
             area_m2: ru.area_m2,
@@ -420,5 +467,111 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             max_rad: deg(ru.max_deg),
             rate_rad_s: deg(ru.rate_deg_s),
         },
+        engine,
+        low_speed: LowSpeedHull {
+            X0F: x0f,
+            X0A: x0a,
+            X_vr: h.X_vr,
+            Y_v: h.Y_v,
+            Y_r: h.Y_r,
+            N_v: h.N_v,
+            N_r: h.N_r,
+            C_D: cd,
+            C_rY: c_ry,
+            C_rN: c_rn,
+        },
+        low_speed_defaults: defaults,
+        track_reach_limit_l: f.vessel.track_reach_limit_l,
+    })
+}
+
+fn rps_spec(c: &mut Checker, field: &str, spec: &RpsSpec, astern: bool) -> Option<Rps> {
+    let sign_ok = |v: f64| if astern { v < 0.0 } else { v > 0.0 };
+    let want = if astern {
+        "negative (astern)"
+    } else {
+        "positive (ahead)"
+    };
+    match spec {
+        RpsSpec::Rps(v) => {
+            if !v.is_finite() || !sign_ok(*v) || v.abs() > 1000.0 {
+                c.error(
+                    field,
+                    format!("expected a {want} number of revolutions per second, at most 1000 in size, found {v}"),
+                );
+                return None;
+            }
+            Some(Rps::Value(*v))
+        }
+        RpsSpec::Named(name) => {
+            if name == "self-propulsion" && field.ends_with("full_ahead_rps") {
+                Some(Rps::SelfPropulsion)
+            } else {
+                c.error(
+                    field,
+                    format!("expected a number, {{ of_full_ahead = … }} or (for full ahead only) \"self-propulsion\", found \"{name}\""),
+                );
+                None
+            }
+        }
+        RpsSpec::OfFullAhead { of_full_ahead: k } => {
+            if !k.is_finite() || !sign_ok(*k) || k.abs() > 2.0 {
+                c.error(
+                    field,
+                    format!("expected a {want} multiple of full ahead, at most 2 in size, found {k}"),
+                );
+                return None;
+            }
+            Some(Rps::OfFullAhead(*k))
+        }
+    }
+}
+
+fn engine(e: &super::schema::EngineSection, c: &mut Checker) -> Option<Engine> {
+    let full_ahead = match &e.full_ahead_rps {
+        RpsSpec::OfFullAhead { .. } => {
+            c.error(
+                "engine.full_ahead_rps",
+                "full ahead cannot be a multiple of itself; give a number or \"self-propulsion\"",
+            );
+            None
+        }
+        spec => rps_spec(c, "engine.full_ahead_rps", spec, false),
+    };
+    let mut opt = |name: &str, spec: &Option<RpsSpec>, astern: bool| {
+        spec.as_ref()
+            .and_then(|s| rps_spec(c, &format!("engine.{name}_rps"), s, astern))
+    };
+    let half_ahead = opt("half_ahead", &e.half_ahead_rps, false);
+    let slow_ahead = opt("slow_ahead", &e.slow_ahead_rps, false);
+    let slow_astern = opt("slow_astern", &e.slow_astern_rps, true);
+    let half_astern = opt("half_astern", &e.half_astern_rps, true);
+    let full_astern = opt("full_astern", &e.full_astern_rps, true);
+    let ok_t = c.range(
+        "engine.reversal_time_s",
+        e.reversal_time_s,
+        Open(0.0),
+        Closed(3600.0),
+        "s",
+    );
+    let ok_l = c.range(
+        "engine.time_constant_s",
+        e.time_constant_s,
+        Closed(0.0),
+        Closed(600.0),
+        "s",
+    );
+    if !(ok_t && ok_l) {
+        return None;
+    }
+    Some(Engine {
+        full_ahead: full_ahead?,
+        half_ahead,
+        slow_ahead,
+        slow_astern,
+        half_astern,
+        full_astern,
+        reversal_time_s: e.reversal_time_s,
+        time_constant_s: e.time_constant_s,
     })
 }

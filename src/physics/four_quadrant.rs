@@ -1,0 +1,104 @@
+//! Four-quadrant open-water propeller thrust: the Wageningen B4-70 (P/D 1.0)
+//! Fourier model, valid for any sign of the revolutions and the advance speed
+//! (reference page `low-speed-astern-twin-wind.md` §1a).
+//!
+//! Coefficients: NTNU-MCS/MarPowSim `thrusterInit.m` (credited there to Smogeli
+//! 2006), from the MARIN four-quadrant B-series tests. P/D 1.0 is the reference
+//! page's inference (it reproduces the Oosterveld & van Oossanen B4-70 polynomial).
+
+use std::f64::consts::PI;
+
+/// A_T,k for k = 0..20.
+pub const A_T: [f64; 21] = [
+    2.5350e-2, 1.7820e-1, 1.4674e-2, 2.8054e-2, -1.6328e-2, -5.3041e-2, 6.0605e-4, 3.6823e-2, -2.5429e-3, -1.7680e-2,
+    2.7331e-3, 2.1436e-2, -2.4782e-3, 1.2317e-3, 5.0980e-3, 7.8076e-3, -3.7816e-3, 3.5353e-3, 5.3014e-3, 2.1940e-3,
+    -2.8306e-3,
+];
+
+/// B_T,k for k = 0..20.
+pub const B_T: [f64; 21] = [
+    0.0, -7.4777e-1, -1.3822e-2, 1.0077e-1, -1.1318e-2, 4.7186e-2, 1.0666e-2, -9.0239e-3, -7.8452e-3, 2.3941e-2,
+    8.0787e-3, -1.4942e-4, -3.1925e-3, 9.2620e-3, 1.5527e-3, -6.5683e-3, -6.1655e-4, 5.1033e-3, -6.0263e-4, -8.2244e-3,
+    -6.3789e-4,
+];
+
+/// C_T*(β) = Σ A_T,k cos kβ + B_T,k sin kβ, by the angle-addition recurrence
+/// (one `sin_cos` for all 21 harmonics).
+pub fn ct_star(beta: f64) -> f64 {
+    let (s1, c1) = beta.sin_cos();
+    let (mut c, mut s) = (1.0_f64, 0.0_f64);
+    let mut sum = 0.0;
+    for k in 0..21 {
+        sum += A_T[k] * c + B_T[k] * s;
+        let (cn, sn) = (c * c1 - s * s1, s * c1 + c * s1);
+        c = cn;
+        s = sn;
+    }
+    sum
+}
+
+/// Hydrodynamic advance angle β = atan2(V_A, 0.7 π n D) ∈ (−π, π].
+#[inline]
+pub fn advance_angle(v_a: f64, n: f64, d: f64) -> f64 {
+    v_a.atan2(0.7 * PI * n * d)
+}
+
+/// Open-water thrust [N] at advance speed `v_a` [m/s] and revolutions `n` [1/s],
+/// multiplied by `scale` (see [`scale_to`]).
+#[inline]
+pub fn thrust(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> f64 {
+    let vr = 0.7 * PI * n * d;
+    scale * ct_star(v_a.atan2(vr)) * 0.5 * rho * (v_a * v_a + vr * vr) * 0.25 * PI * d * d
+}
+
+/// K_T of the Fourier model at advance ratio J = V_A/(nD) for n > 0:
+/// K_T = C_T* (π/8)(J² + 0.49 π²).
+pub fn kt(j: f64) -> f64 {
+    ct_star(j.atan2(0.7 * PI)) * PI / 8.0 * (j * j + 0.49 * PI * PI)
+}
+
+/// The factor that makes the four-quadrant curve give the ship's own first-
+/// quadrant K_T at the approach advance ratio J₀, used in every quadrant for the
+/// whole run so that the approach stays in equilibrium.
+pub fn scale_to(kt_ship_at_j0: f64, j0: f64) -> f64 {
+    kt_ship_at_j0 / kt(j0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // "Test this" values of the reference page §1a.
+    #[test]
+    fn reference_values() {
+        assert!((ct_star(0.0) - 0.2344).abs() < 5e-4, "{}", ct_star(0.0));
+        assert!((kt(0.0) - 0.4451).abs() < 5e-4, "{}", kt(0.0));
+        assert!((kt(0.0) / ct_star(0.0) - 1.8991).abs() < 1e-3);
+        let c180 = ct_star(PI);
+        assert!((c180 - -0.1828).abs() < 5e-4, "{c180}");
+        assert!((c180 * 1.8991 - -0.347).abs() < 1e-3);
+        assert!((ct_star(PI / 2.0) - -0.770).abs() < 1e-3, "{}", ct_star(PI / 2.0));
+        // Zero thrust at β = 25.0°, J = 0.7π tan 25° = 1.03.
+        let zero = crate::sim::roots::bisect_secant(ct_star, 0.3, 0.6, 1e-12).unwrap();
+        assert!((zero.to_degrees() - 25.0).abs() < 0.1, "{}", zero.to_degrees());
+        assert!((0.7 * PI * zero.tan() - 1.03).abs() < 0.01);
+    }
+
+    #[test]
+    fn series_matches_direct_sum() {
+        for b in [-3.0, -1.2, 0.0, 0.4, 2.9] {
+            let direct: f64 = (0..21)
+                .map(|k| A_T[k] * (k as f64 * b).cos() + B_T[k] * (k as f64 * b).sin())
+                .sum();
+            assert!((ct_star(b) - direct).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn thrust_is_continuous_through_zero_revolutions() {
+        let a = thrust(1.0, 1e-9, 0.2, 1025.0, 1.0);
+        let b = thrust(1.0, -1e-9, 0.2, 1025.0, 1.0);
+        assert!((a - b).abs() < 1e-6, "{a} {b}");
+        assert!(a < 0.0, "a locked propeller in a flow drags");
+    }
+}

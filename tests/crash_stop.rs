@@ -1,0 +1,350 @@
+//! Crash stop and the low-speed, astern physics: the MSC/Circ.1053 Appendix 3
+//! straight-track closed forms, continuity through u = 0 and n = 0, sternway,
+//! engine reversal timing, propeller-rotation mirror symmetry, and the KVLCC2
+//! crash stop with its stated assumptions.
+
+use seatrial::evaluate::{Options, run_trial};
+use seatrial::physics::{Controls, ShipModel, State};
+use seatrial::sim::program::{Action, Program, Trigger};
+use seatrial::sim::{self, Dynamics, Settings, Start};
+use seatrial::trial::{Manoeuvre, Metrics, Side, TrialSpec, crash_stop};
+use seatrial::vessel::Vessel;
+use std::path::Path;
+
+fn kvlcc2() -> Vessel {
+    Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).unwrap()
+}
+
+fn crash(v: &Vessel) -> (Metrics, sim::track::Track) {
+    let model = ShipModel::new(v);
+    let spec = TrialSpec {
+        name: "crash-stop".into(),
+        manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
+        side: Side::Starboard,
+        time_limit_s: None,
+    };
+    let r = run_trial(&model, &spec, v.test_speed_m_s, None, &Options::default()).unwrap();
+    (r.metrics, r.track.unwrap())
+}
+
+fn get(m: &Metrics, k: &str) -> f64 {
+    m.value(k).unwrap_or_else(|| panic!("{k}: {:?}", m.get(k)))
+}
+
+/// The hull reduced to R = kV² and mass M = m + m_x, with the thrust [N] given
+/// directly as the control (the `propeller_rps` slot carries it in this test).
+struct StraightLine {
+    mass: f64,
+    k: f64,
+}
+
+impl Dynamics for StraightLine {
+    fn derivative(&self, s: &State, c: &Controls) -> State {
+        State {
+            u: (-self.k * s.u * s.u.abs() + c.propeller_rps) / self.mass,
+            v: 0.0,
+            r: 0.0,
+            x: s.u,
+            y: 0.0,
+            psi: 0.0,
+        }
+    }
+    fn rudder_rate_rad_s(&self) -> f64 {
+        1.0
+    }
+    fn ahead_only(&self) -> bool {
+        false
+    }
+}
+
+const M: f64 = 2.0e8;
+const V0: f64 = 7.5;
+const K: f64 = 2.0e6 / (V0 * V0);
+const TA: f64 = 1.5e6;
+
+fn straight_stop(program: &Program) -> Metrics {
+    let model = StraightLine { mass: M, k: K };
+    let settings = Settings {
+        dt_s: 4.0,
+        time_limit_s: 5000.0,
+        approach_speed_m_s: V0,
+        engine: Default::default(),
+    };
+    let track = sim::run(
+        &model,
+        &Start::approach(V0, 0.0),
+        program,
+        &settings,
+        &mut crash_stop::stop_rule(),
+    )
+    .unwrap();
+    crash_stop::measure(&track, 100.0, 5000.0)
+}
+
+/// MSC/Circ.1053 Appendix 3: constant astern thrust T_a from t = 0 stops in
+/// s = (M/2k) ln(1 + kV₀²/T_a) after t = (M/√(kT_a)) atan(V₀√(k/T_a)); to 1e-4.
+#[test]
+fn appendix3_constant_astern_thrust() {
+    let p = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Propeller { rps: -TA });
+    let m = straight_stop(&p);
+    let s = M / (2.0 * K) * (1.0 + K * V0 * V0 / TA).ln();
+    let t = M / (K * TA).sqrt() * (V0 * (K / TA).sqrt()).atan();
+    let (sm, tm) = (get(&m, "track_reach_m"), get(&m, "time_to_stop_s"));
+    println!("Appendix 3: s {sm:.3} m vs {s:.3} m, t {tm:.3} s vs {t:.3} s");
+    assert!((sm - s).abs() / s < 1e-4);
+    assert!((tm - t).abs() / t < 1e-4);
+    assert!((get(&m, "head_reach_m") - s).abs() / s < 1e-4);
+}
+
+/// With t_r of coasting first: s₁ = (M/k) ln(1 + kV₀t_r/M), V₁ = V₀/(1 + kV₀t_r/M),
+/// then s₂ = (M/2k) ln(1 + kV₁²/T_a); to 1e-4.
+#[test]
+fn appendix3_coasting_then_astern() {
+    let tr = 120.0;
+    let p = Program::new()
+        .then(Trigger::AtTime { t_s: 0.0 }, Action::Propeller { rps: 0.0 })
+        .then(Trigger::AtTime { t_s: tr }, Action::Propeller { rps: -TA });
+    let m = straight_stop(&p);
+    let s1 = M / K * (1.0 + K * V0 * tr / M).ln();
+    let v1 = V0 / (1.0 + K * V0 * tr / M);
+    let s2 = M / (2.0 * K) * (1.0 + K * v1 * v1 / TA).ln();
+    let t2 = M / (K * TA).sqrt() * (v1 * (K / TA).sqrt()).atan();
+    let (sm, tm) = (get(&m, "track_reach_m"), get(&m, "time_to_stop_s"));
+    println!("Appendix 3 with coasting: s {sm:.3} m vs {:.3} m", s1 + s2);
+    assert!((sm - (s1 + s2)).abs() / (s1 + s2) < 1e-4);
+    assert!((tm - (tr + t2)).abs() / (tr + t2) < 1e-4);
+}
+
+/// Coasting (engine stopped, pure resistance): V(t) = V₀/(1 + kV₀t/M) at every instant.
+#[test]
+fn coasting_speed_decay_matches_closed_form() {
+    let model = StraightLine { mass: M, k: K };
+    let p = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Propeller { rps: 0.0 });
+    let settings = Settings {
+        dt_s: 4.0,
+        time_limit_s: 1000.0,
+        approach_speed_m_s: V0,
+        engine: Default::default(),
+    };
+    let track = sim::run(
+        &model,
+        &Start::approach(V0, 0.0),
+        &p,
+        &settings,
+        &mut |_: &sim::track::Track| false,
+    )
+    .unwrap();
+    for s in &track.samples {
+        let v = V0 / (1.0 + K * V0 * s.t / M);
+        assert!((s.state.u - v).abs() < 1e-6 * V0, "t {}: {} vs {v}", s.t, s.state.u);
+    }
+}
+
+#[test]
+fn kvlcc2_crash_stop_figures() {
+    let (m, track) = crash(&kvlcc2());
+    let (tr, hr, lat, t, dpsi) = (
+        get(&m, "track_reach_L"),
+        get(&m, "head_reach_L"),
+        get(&m, "lateral_deviation_L"),
+        get(&m, "time_to_stop_s"),
+        get(&m, "heading_change_deg"),
+    );
+    println!(
+        "KVLCC2 crash stop (R'_0 0.022): track reach {tr:.2} L, head reach {hr:.2} L, lateral {lat:.2} L (max {:.2} L), {t:.0} s, heading {dpsi:+.1}°",
+        get(&m, "max_lateral_deviation_L")
+    );
+    // A straight-line estimate with these inputs gives a head reach of about 5.8 L (issue #4);
+    // the curved track shortens it. Outside 5–20 L would be a bug.
+    assert!(hr > 4.5 && hr < 5.8, "{hr}");
+    assert!(tr >= hr && tr < 20.0);
+    // Right-handed propeller astern: the stern goes to port, the head to starboard.
+    assert!(dpsi > 0.0, "{dpsi}");
+    assert!(get(&m, "lateral_offset_to_starboard_L") > 0.0);
+    // The model is the low-speed regime, ends at u = 0, and the revolutions went astern.
+    assert!(track.last().propeller_rps < 0.0);
+    assert!(track.samples.iter().all(|s| s.state.is_finite()));
+}
+
+/// Sensitivity: the full-scale R'_0 = 0.00725 of estimation.md §8 (ITTC-1957, Watanabe form
+/// factor, Denny–Mumford wetted surface). The straight-line estimate is 13–18 L; the curved
+/// track shortens it.
+#[test]
+fn kvlcc2_crash_stop_with_full_scale_resistance() {
+    let mut v = kvlcc2();
+    v.hull.r0 = 0.007251;
+    v.low_speed.X0F = -0.007251;
+    v.low_speed.X0A = 1.5 * -0.007251;
+    let (m, _) = crash(&v);
+    let (tr, hr) = (get(&m, "track_reach_L"), get(&m, "head_reach_L"));
+    println!(
+        "KVLCC2 crash stop (R'_0 0.00725): track reach {tr:.2} L, head reach {hr:.2} L, {:.0} s",
+        get(&m, "time_to_stop_s")
+    );
+    assert!(hr > 8.0 && hr < 18.0, "{hr}");
+    assert!(tr < 20.0);
+}
+
+/// A left-handed copy of the ship is its exact mirror image.
+#[test]
+fn left_handed_copy_mirrors_the_crash_stop() {
+    let v = kvlcc2();
+    let (a, _) = crash(&v);
+    let (b, _) = crash(&v.mirrored());
+    for k in ["track_reach_L", "head_reach_L", "lateral_deviation_L", "time_to_stop_s"] {
+        assert!(
+            (get(&a, k) - get(&b, k)).abs() < 1e-9 * get(&a, k).abs().max(1.0),
+            "{k}"
+        );
+    }
+    assert!((get(&a, "heading_change_deg") + get(&b, "heading_change_deg")).abs() < 1e-9);
+    assert!((get(&a, "lateral_offset_to_starboard_L") + get(&b, "lateral_offset_to_starboard_L")).abs() < 1e-12);
+}
+
+/// The engine ramp reaches zero and full astern when the reversal time implies:
+/// full ahead n₀ → −n₀ in 120 s passes zero at 60 s and arrives at 120 s.
+#[test]
+fn engine_reversal_timing_in_the_crash_stop() {
+    let (_, track) = crash(&kvlcc2());
+    let n0 = track.samples[0].propeller_rps;
+    let zero = track
+        .samples
+        .windows(2)
+        .find(|w| w[0].propeller_rps > 0.0 && w[1].propeller_rps <= 0.0)
+        .map(|w| w[0].t + (w[1].t - w[0].t) * w[0].propeller_rps / (w[0].propeller_rps - w[1].propeller_rps))
+        .unwrap();
+    assert!((zero - 60.0).abs() < 1e-6, "zero at {zero}");
+    let full = track
+        .samples
+        .iter()
+        .find(|s| s.propeller_rps <= -n0 * (1.0 - 1e-12))
+        .unwrap();
+    assert!((full.t - 120.0).abs() < 1e-6, "full astern at {}", full.t);
+}
+
+/// Forces of the low-speed model are continuous across u = 0 and across n = 0,
+/// also with the sign of zero flipped, to 1e-4 of the approach resistance
+/// (the reference's two astern rudder-inflow branches are joined continuously,
+/// see `lowspeed::rudder_inflow`) — except at n = 0, where the thrust deduction
+/// switches off (X_P = (1 − t_P)T ahead, T astern, reference §1a): a jump of
+/// t_P × the locked-propeller drag, bounded here at 1 % of the approach resistance.
+#[test]
+fn low_speed_forces_are_continuous() {
+    let v = kvlcc2();
+    let mmg = ShipModel::new(&v);
+    let n0 = mmg.self_propulsion_rps(v.test_speed_m_s).unwrap();
+    let model = mmg.low_speed(v.test_speed_m_s, n0);
+    let resistance = 0.022 * 0.5 * 1025.0 * 320.0 * 20.8 * v.test_speed_m_s.powi(2);
+    let f = |u: f64, vv: f64, r: f64, n: f64, d: f64| {
+        model.forces(
+            &State {
+                u,
+                v: vv,
+                r,
+                ..State::default()
+            },
+            &Controls {
+                rudder_rad: d,
+                propeller_rps: n,
+            },
+        )
+    };
+    for (vv, r, d) in [(0.0, 0.0, 0.0), (0.05, 0.0005, 0.0), (-0.05, 0.0003, 0.1)] {
+        for n in [n0, -n0, 1e-12, -1e-12] {
+            // Sweep u from +2 to −1 m/s: neighbouring values 1e-7 m/s apart across zero.
+            for (a, b) in [(1e-7, 0.0), (0.0, -0.0), (-0.0, -1e-7)] {
+                let (fa, fb) = (f(a, vv, r, n, d), f(b, vv, r, n, d));
+                let bound = 1e-4 * resistance;
+                for (x, y) in [(fa.x, fb.x), (fa.y, fb.y), (fa.n / 320.0, fb.n / 320.0)] {
+                    assert!((x - y).abs() < bound, "u {a}→{b}, n {n}, v {vv}: {x} vs {y}");
+                }
+            }
+        }
+        // Across n = 0 at several speeds, including the sign of zero.
+        for u in [2.0, 0.5, 0.0, -0.0, -1.0] {
+            let (fa, fb) = (f(u, vv, r, 1e-9, d), f(u, vv, r, -1e-9, d));
+            let (f0p, f0m) = (f(u, vv, r, 0.0, d), f(u, vv, r, -0.0, d));
+            let bound = 0.01 * resistance;
+            for (x, y) in [(fa.x, fb.x), (fa.y, fb.y), (fa.n / 320.0, fb.n / 320.0), (f0p.x, f0m.x)] {
+                assert!((x - y).abs() < bound, "n through 0 at u {u}, v {vv}: {x} vs {y}");
+            }
+        }
+    }
+    // With δ = 0 and v = r = 0 going astern the rudder gives no side force at all.
+    let g = f(-1.0, 0.0, 0.0, -n0, 0.0);
+    assert_eq!(g.rudder_normal, 0.0);
+    let g = f(-0.0, 0.0, 0.0, -n0, -0.0);
+    assert_eq!(g.rudder_normal.abs(), 0.0);
+}
+
+/// Under continued astern power the ship runs through zero speed without NaN
+/// and gathers sternway; with the propeller side force off (rotation unknown)
+/// and δ = 0 the track stays exactly straight.
+#[test]
+fn gathers_sternway_through_zero_speed() {
+    let mut v = kvlcc2();
+    v.propeller.rotation = None;
+    let mmg = ShipModel::new(&v);
+    let n0 = mmg.self_propulsion_rps(v.test_speed_m_s).unwrap();
+    let model = mmg.low_speed(v.test_speed_m_s, n0);
+    let engine = v.engine.as_ref().unwrap();
+    let settings = Settings {
+        dt_s: 8.0,
+        time_limit_s: 1500.0,
+        approach_speed_m_s: v.test_speed_m_s,
+        engine: sim::EngineResponse {
+            ramp_rps_per_s: engine.ramp_rps_per_s(n0),
+            lag_s: 0.0,
+        },
+    };
+    let p = crash_stop::plan(-n0, 0.0);
+    let track = sim::run(
+        &model,
+        &Start::approach(v.test_speed_m_s, n0),
+        &p,
+        &settings,
+        &mut |_: &sim::track::Track| false,
+    )
+    .unwrap();
+    let last = track.last();
+    assert!(track.samples.iter().all(|s| s.state.is_finite()));
+    assert!(last.state.u < -0.3, "sternway {}", last.state.u);
+    assert!(
+        track
+            .samples
+            .iter()
+            .all(|s| s.state.v == 0.0 && s.state.r == 0.0 && s.state.y == 0.0)
+    );
+}
+
+/// Halving the step changes the crash-stop reaches by < 0.001 L.
+#[test]
+fn crash_stop_converges_in_the_time_step() {
+    let v = kvlcc2();
+    let model = ShipModel::new(&v);
+    let spec = TrialSpec {
+        name: "crash-stop".into(),
+        manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
+        side: Side::Starboard,
+        time_limit_s: None,
+    };
+    let run = |step: f64| {
+        let opts = Options {
+            step_l_over_u: step,
+            keep_tracks: false,
+            ..Options::default()
+        };
+        run_trial(&model, &spec, v.test_speed_m_s, None, &opts).unwrap().metrics
+    };
+    let dt = seatrial::sim::DEFAULT_STEP_L_OVER_U;
+    let (a, b) = (run(dt), run(dt / 2.0));
+    for k in ["track_reach_L", "head_reach_L", "lateral_deviation_L"] {
+        assert!(
+            (get(&a, k) - get(&b, k)).abs() < 1e-3,
+            "{k}: {} vs {}",
+            get(&a, k),
+            get(&b, k)
+        );
+    }
+    assert!((get(&a, "heading_change_deg") - get(&b, "heading_change_deg")).abs() < 0.01);
+}
