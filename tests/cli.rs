@@ -726,3 +726,69 @@ fn bad_course_stability_input() {
         &["`trial[0].time_limit_s`", "remove `time_limit_s`"],
     );
 }
+
+#[test]
+fn crash_stop_run_and_bad_engine_input() {
+    let out = stdout_of(
+        seatrial().args([
+            "run",
+            "trials/kvlcc2-crash-stop.toml",
+            "--format",
+            "json",
+            "--no-tracks",
+        ]),
+        0,
+    );
+    let j = json_of(&out);
+    let t = &j["vessels"][0]["trials"][0];
+    assert_eq!(t["name"], "crash-stop");
+    assert!(t["metrics"]["track_reach_L"].as_f64().unwrap() > 4.0);
+    let c = criterion(&j, "MSC.137/5.3.4/track_reach");
+    assert!(c["side"].is_null());
+    assert_eq!(c["limit"], 20.0);
+    // An engine without astern capability.
+    let f = Fixture::new();
+    f.vessel_with("full_astern_rps = { of_full_ahead = -1.0 }  # [A]", "");
+    let t = f.trial("[[trial]]\nkind = \"crash-stop\"\n");
+    seatrial()
+        .args(["run", "--no-tracks"])
+        .arg(&t)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("`trial[0]`"))
+        .stderr(predicate::str::contains("no astern capability"));
+    // Reversal time ≤ 0.
+    bad_vessel(
+        "reversal_time_s = 120.0",
+        "reversal_time_s = 0",
+        &["`engine.reversal_time_s`", "found 0"],
+    );
+    bad_vessel(
+        "full_astern_rps = { of_full_ahead = -1.0 }",
+        "full_astern_rps = 1.5",
+        &["`engine.full_astern_rps`", "negative (astern)"],
+    );
+    bad_vessel(
+        "track_reach_limit_L = 20.0",
+        "track_reach_limit_L = 25.0",
+        &["`vessel.track_reach_limit_L`", "≤ 20"],
+    );
+    // Approach speed 0 for a crash stop.
+    bad_trial(
+        "[conditions]\napproach_speed_kn = 0\n[[trial]]\nkind = \"crash-stop\"\n",
+        &["`conditions.approach_speed_kn`", "found 0"],
+    );
+}
+
+#[test]
+fn check_without_engine_reports_stopping_not_run() {
+    let f = Fixture::new();
+    let text = std::fs::read_to_string("trials/vessels/kvlcc2.toml").unwrap();
+    let cut = text.find("[engine]").unwrap();
+    let v = f.write("vessel.toml", &text[..cut]);
+    let out = stdout_of(seatrial().arg("check").arg(&v).args(["--format", "json"]), 0);
+    let j = json_of(&out);
+    let c = criterion(&j, "MSC.137/5.3.4/track_reach");
+    assert_eq!(c["status"], "not_run");
+    assert!(c["reason"].as_str().unwrap().contains("no [engine]"));
+}

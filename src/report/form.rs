@@ -38,6 +38,9 @@ pub struct CriterionRow {
     pub port: String,
     /// Starboard cell.
     pub stbd: String,
+    /// The criterion comes from one trial without a side (the crash stop): the
+    /// `port` cell holds its value.
+    pub single: bool,
 }
 
 /// A table of trial figures, port and starboard side by side.
@@ -51,6 +54,8 @@ pub struct FigureTable {
     pub rows: Vec<(String, &'static str, String, String)>,
     /// Reasons for undetermined figures and track paths.
     pub notes: Vec<String>,
+    /// One trial without a side (the crash stop): the port slot holds the values.
+    pub single: bool,
 }
 
 /// Everything a vessel report shows.
@@ -210,6 +215,7 @@ fn criteria_rows(verdicts: &[Verdict], form: &mut Form) {
             limit: format!("≤ {} {}", num(any.limit), any.unit),
             port: cell(p),
             stbd: cell(s),
+            single: lone.is_some(),
         });
     }
 }
@@ -227,8 +233,15 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
         .into_iter()
         .map(|(name, ts)| {
             let first = ts[0];
-            let port = ts.iter().find(|t| t.spec.side == Side::Port);
-            let stbd = ts.iter().find(|t| t.spec.side == Side::Starboard);
+            let single = ts.len() == 1 && base_name(&first.spec.name) == first.spec.name;
+            let (port, stbd) = if single {
+                (ts.first(), None)
+            } else {
+                (
+                    ts.iter().find(|t| t.spec.side == Side::Port),
+                    ts.iter().find(|t| t.spec.side == Side::Starboard),
+                )
+            };
             let mut notes = Vec::new();
             let mut rows = Vec::new();
             for (key, _) in first.metrics.iter() {
@@ -236,7 +249,11 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
                 let mut cell = |t: Option<&&TrialResult>| match t.map(|t| (t.spec.side, t.metrics.get(key))) {
                     Some((_, Some(Ok(x)))) => num(*x),
                     Some((side, Some(Err(why)))) => {
-                        let note = format!("{}: {why}", side.as_str());
+                        let note = if single {
+                            why.clone()
+                        } else {
+                            format!("{}: {why}", side.as_str())
+                        };
                         if !notes.contains(&note) {
                             notes.push(note);
                         }
@@ -250,7 +267,11 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
             }
             for t in &ts {
                 if let Some(p) = &t.track_csv {
-                    notes.push(format!("track ({}): {p}", t.spec.side.as_str()));
+                    if single {
+                        notes.push(format!("track: {p}"));
+                    } else {
+                        notes.push(format!("track ({}): {p}", t.spec.side.as_str()));
+                    }
                 }
             }
             let side_word = if matches!(first.spec.manoeuvre, crate::trial::Manoeuvre::Zigzag { .. }) {
@@ -270,6 +291,7 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
                 ),
                 rows,
                 notes,
+                single,
             }
         })
         .collect()

@@ -51,7 +51,11 @@ fn render(f: &Form) -> String {
                 esc(&r.criterion),
                 r.limit,
                 r.port,
-                r.stbd
+                if r.single {
+                    "(one trial, no side)"
+                } else {
+                    r.stbd.as_str()
+                }
             );
         }
         o.push('\n');
@@ -82,10 +86,19 @@ fn render(f: &Form) -> String {
     }
     for t in &f.figures {
         let _ = writeln!(o, "### {}\n\n{}\n", t.name, esc(&t.subtitle));
-        let _ = writeln!(o, "| figure | unit | PORT | STBD |");
-        let _ = writeln!(o, "|---|---|---:|---:|");
+        if t.single {
+            let _ = writeln!(o, "| figure | unit | value |");
+            let _ = writeln!(o, "|---|---|---:|");
+        } else {
+            let _ = writeln!(o, "| figure | unit | PORT | STBD |");
+            let _ = writeln!(o, "|---|---|---:|---:|");
+        }
         for (label, unit, p, s) in &t.rows {
-            let _ = writeln!(o, "| {label} | {unit} | {p} | {s} |");
+            if t.single {
+                let _ = writeln!(o, "| {label} | {unit} | {p} |");
+            } else {
+                let _ = writeln!(o, "| {label} | {unit} | {p} | {s} |");
+            }
         }
         o.push('\n');
         for n in &t.notes {

@@ -20,9 +20,17 @@ fn render(f: &Form) -> String {
     }
     for t in &f.figures {
         let _ = writeln!(o, "\n{}: {}", t.name, t.subtitle);
-        let _ = writeln!(o, "  {:<34} {:>7} {:>12} {:>12}", "", "unit", "port", "starboard");
+        if t.single {
+            let _ = writeln!(o, "  {:<34} {:>7} {:>12}", "", "unit", "value");
+        } else {
+            let _ = writeln!(o, "  {:<34} {:>7} {:>12} {:>12}", "", "unit", "port", "starboard");
+        }
         for (label, unit, p, s) in &t.rows {
-            let _ = writeln!(o, "  {label:<34} {unit:>7} {p:>12} {s:>12}");
+            if t.single {
+                let _ = writeln!(o, "  {label:<34} {unit:>7} {p:>12}");
+            } else {
+                let _ = writeln!(o, "  {label:<34} {unit:>7} {p:>12} {s:>12}");
+            }
         }
         for n in &t.notes {
             let _ = writeln!(o, "  {n}");
@@ -35,10 +43,15 @@ fn render(f: &Form) -> String {
             "criteria", "clause", "", "limit", "port", "starboard"
         );
         for r in &f.criteria {
+            let cells = if r.single {
+                format!("{:^45}", r.port)
+            } else {
+                format!("{:>22} {:>22}", r.port, r.stbd)
+            };
             let _ = writeln!(
                 o,
-                "  {:<12} {:<8} {:<40} {:>11} {:>22} {:>22}",
-                r.standard, r.clause, r.criterion, r.limit, r.port, r.stbd
+                "  {:<12} {:<8} {:<40} {:>11} {cells}",
+                r.standard, r.clause, r.criterion, r.limit
             );
         }
         for n in &f.criteria_notes {
