@@ -1,5 +1,5 @@
 //! KVLCC2 benchmarks at the default (converged) step: one 35° turning circle,
-//! one 10°/10° zig-zag, and the whole `check` programme for one vessel.
+//! one 10°/10° zig-zag, one crash stop, and the whole `check` programme for one vessel.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use seatrial::evaluate::{Options, run_trial};
@@ -38,6 +38,16 @@ fn bench(c: &mut Criterion) {
         b.iter(|| run_trial(black_box(&model), &zz, speed, rps, &opts).unwrap())
     });
     let full = seatrial::vessel::Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).expect("bundled vessel");
+    let full_model = ShipModel::new(&full);
+    let crash = seatrial::trial::TrialSpec {
+        name: "crash-stop".into(),
+        manoeuvre: seatrial::trial::Manoeuvre::CrashStop { rudder_rad: 0.0 },
+        side: seatrial::trial::Side::Starboard,
+        time_limit_s: None,
+    };
+    c.bench_function("crash_stop_kvlcc2", |b| {
+        b.iter(|| run_trial(black_box(&full_model), &crash, full.test_speed_m_s, None, &opts).unwrap())
+    });
     c.bench_function("check_programme_kvlcc2", |b| {
         b.iter(|| seatrial::evaluate::check_vessel(black_box(&full), 0, &opts))
     });
