@@ -104,6 +104,11 @@ pub fn run_trial(
 ) -> Result<TrialResult, Error> {
     let v = model.vessel();
     let l = v.length_pp_m;
+    let (approach_speed_m_s, propeller_rps) = match spec.manoeuvre {
+        // A stopping run has its own approach speed, at its own self-propulsion point.
+        Manoeuvre::Stopping { approach_speed_m_s, .. } => (approach_speed_m_s, None),
+        _ => (approach_speed_m_s, propeller_rps),
+    };
     let (rps, solved) = match propeller_rps {
         Some(n) => (n, false),
         None => (
@@ -157,28 +162,23 @@ pub fn run_trial(
             (spiral::STEP_LIMIT_L_OVER_U * l_over_u, m, track)
         }
         Manoeuvre::CrashStop { rudder_rad } => {
-            let engine = v.engine.as_ref().ok_or_else(|| {
-                Error::input(
-                    v.file.clone(),
-                    "engine",
-                    "a crash stop needs an [engine] section, found none",
-                )
-            })?;
-            let astern = engine.rps(Telegraph::FullAstern, rps).ok_or_else(|| {
-                Error::input(
-                    v.file.clone(),
-                    "engine.full_astern_rps",
-                    "the engine has no astern capability; a crash stop needs `full_astern_rps`",
-                )
-            })?;
+            let (astern, response) = telegraph(model, Telegraph::FullAstern)?;
             let low = model.low_speed(approach_speed_m_s, rps);
             let program = crash_stop::plan(astern, spec.side.sign() * rudder_rad);
             let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
-            set.engine = EngineResponse {
-                ramp_rps_per_s: engine.ramp_rps_per_s(rps),
-                lag_s: engine.time_constant_s,
-            };
-            let mut stop = crash_stop::stop_rule();
+            set.engine = response;
+            let mut stop = crash_stop::stop_rule(astern, approach_speed_m_s);
+            let track = sim::run(&low, &start, &program, &set, &mut stop)?;
+            let m = crash_stop::measure(&track, l, set.time_limit_s);
+            (set.time_limit_s, m, track)
+        }
+        Manoeuvre::Stopping { order, .. } => {
+            let (n_order, response) = telegraph(model, order)?;
+            let low = model.low_speed(approach_speed_m_s, rps);
+            let program = crash_stop::plan(n_order, 0.0);
+            let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
+            set.engine = response;
+            let mut stop = crash_stop::stop_rule(n_order, approach_speed_m_s);
             let track = sim::run(&low, &start, &program, &set, &mut stop)?;
             let m = crash_stop::measure(&track, l, set.time_limit_s);
             (set.time_limit_s, m, track)
@@ -200,6 +200,39 @@ pub fn run_trial(
         track_csv: None,
         spiral: spiral_points,
     })
+}
+
+/// The revolutions of a telegraph order and the engine's response, with full
+/// ahead resolved at the vessel's test speed (the engine's full ahead does not
+/// change with the approach speed of a run).
+fn telegraph(model: &ShipModel, order: Telegraph) -> Result<(f64, EngineResponse), Error> {
+    let v = model.vessel();
+    let engine = v.engine.as_ref().ok_or_else(|| {
+        Error::input(
+            v.file.clone(),
+            "engine",
+            "a stopping trial needs an [engine] section, found none",
+        )
+    })?;
+    let n_full = model.self_propulsion_rps(v.test_speed_m_s).ok_or_else(|| {
+        Error::input(
+            v.file.clone(),
+            "propeller[0]",
+            "no self-propulsion point at the test speed for full ahead",
+        )
+    })?;
+    let n = engine.rps(order, n_full).ok_or_else(|| {
+        Error::input(
+            v.file.clone(),
+            "engine",
+            format!("the engine has no `{}` order (no astern capability?)", order.name()),
+        )
+    })?;
+    let response = EngineResponse {
+        ramp_rps_per_s: engine.ramp_rps_per_s(n_full),
+        lag_s: engine.time_constant_s,
+    };
+    Ok((n, response))
 }
 
 /// Run every trial of a trial file and judge the criteria.

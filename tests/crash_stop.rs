@@ -75,7 +75,7 @@ fn straight_stop(program: &Program) -> Metrics {
         &Start::approach(V0, 0.0),
         program,
         &settings,
-        &mut crash_stop::stop_rule(),
+        &mut crash_stop::stop_rule(-1.0, V0),
     )
     .unwrap();
     crash_stop::measure(&track, 100.0, 5000.0)
@@ -347,4 +347,38 @@ fn crash_stop_converges_in_the_time_step() {
         );
     }
     assert!((get(&a, "heading_change_deg") - get(&b, "heading_change_deg")).abs() < 0.01);
+}
+
+/// Stopping from several speeds (A.601 booklet) and coasting: reaches shrink with the
+/// approach speed; coasting with the engine stopped never stops (resistance ∝ u²) and is
+/// reported to half and a fifth of the approach speed, its half-speed time near the
+/// pure-resistance closed form M/(kV₀) (the stopped propeller adds drag: shorter).
+#[test]
+fn stopping_from_several_speeds_and_coasting() {
+    let tf = seatrial::trial::load(Path::new("trials/kvlcc2-stopping.toml")).unwrap();
+    let r = seatrial::evaluate::run_file(&tf, 0, &Options::default());
+    assert!(r.error.is_none(), "{:?}", r.error);
+    let names: Vec<&str> = r.trials.iter().map(|t| t.spec.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "stopping-full-astern-15.5kn",
+            "stopping-full-astern-10kn",
+            "stopping-full-astern-5kn",
+            "stopping-stop-15.5kn"
+        ]
+    );
+    let reach: Vec<f64> = r.trials[..3].iter().map(|t| get(&t.metrics, "track_reach_L")).collect();
+    assert!(reach[0] > reach[1] && reach[1] > reach[2], "{reach:?}");
+    let coast = &r.trials[3].metrics;
+    assert!(coast.get("track_reach_L").unwrap().is_err());
+    let v = &tf.vessel;
+    let mass =
+        v.water_density_kg_m3 * v.displacement_m3 + v.hull.m_x * 0.5 * v.water_density_kg_m3 * 320.0 * 320.0 * 20.8;
+    let k = v.hull.r0 * 0.5 * v.water_density_kg_m3 * 320.0 * 20.8;
+    let closed = mass / (k * v.test_speed_m_s);
+    let t_half = get(coast, "time_to_half_speed_s");
+    println!("coasting to half speed: {t_half:.0} s (pure resistance {closed:.0} s)");
+    assert!(t_half < closed && t_half > 0.8 * closed, "{t_half} vs {closed}");
+    assert!(r.criteria.is_empty(), "stopping runs judge no criterion");
 }

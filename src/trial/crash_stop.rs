@@ -24,9 +24,19 @@ pub fn plan(astern_rps: f64, rudder_rad: f64) -> Program {
         .then(Trigger::AtTime { t_s: 0.0 }, Action::Rudder { angle_rad: rudder_rad })
 }
 
-/// The stop rule: the surge speed has reached zero.
-pub fn stop_rule() -> impl FnMut(&Track) -> bool {
-    |track: &Track| track.last().state.u <= 0.0
+/// Coasting (no astern power) ends at this fraction of the approach speed: with
+/// resistance ∝ u² the ship only slows asymptotically and never stops.
+pub const COASTING_END_FRACTION: f64 = 0.2;
+
+/// The stop rule: the surge speed has reached zero; without astern power
+/// (`order_rps` ≥ 0), once it has fallen to [`COASTING_END_FRACTION`] of the approach.
+pub fn stop_rule(order_rps: f64, approach_speed_m_s: f64) -> impl FnMut(&Track) -> bool {
+    let floor = if order_rps < 0.0 {
+        0.0
+    } else {
+        COASTING_END_FRACTION * approach_speed_m_s
+    };
+    move |track: &Track| track.last().state.u <= floor
 }
 
 /// Measure the stopping figures from a track.
@@ -46,11 +56,35 @@ pub fn measure(track: &Track, length_m: f64, time_limit_s: f64) -> Metrics {
         "time_to_stop_s",
         "heading_change_deg",
     ];
+    let u0 = start.u;
+    for (frac, t_name, reach_name) in [
+        (0.5, "time_to_half_speed_s", "reach_to_half_speed_L"),
+        (COASTING_END_FRACTION, "time_to_fifth_speed_s", "reach_to_fifth_speed_L"),
+    ] {
+        match track.first_crossing(0, Component::U, -1.0, -frac * u0) {
+            Some((i, tau)) => {
+                m.set(t_name, track.samples[i].t + tau);
+                m.set(reach_name, track.path_length(0, i, tau) / l);
+            }
+            None => {
+                let why = format!("the surge speed did not fall to {frac} of the approach within {time_limit_s:.1} s");
+                m.undetermined(t_name, why.clone());
+                m.undetermined(reach_name, why);
+            }
+        }
+    }
     let Some((i, tau)) = track.first_crossing(0, Component::U, -1.0, 0.0) else {
-        let u_end = track.last().state.u;
-        let why = format!(
-            "the ship did not stop within the time limit of {time_limit_s:.1} s (surge speed still {u_end:.3} m/s)"
-        );
+        let last = track.last();
+        let u_end = last.state.u;
+        let why = if last.propeller_rps >= 0.0 && u_end <= COASTING_END_FRACTION * u0 * (1.0 + 1e-9) {
+            format!(
+                "without astern power the ship only slows asymptotically (resistance ∝ u²); the run ended at {COASTING_END_FRACTION} of the approach speed"
+            )
+        } else {
+            format!(
+                "the ship did not stop within the time limit of {time_limit_s:.1} s (surge speed still {u_end:.3} m/s)"
+            )
+        };
         for k in names {
             m.undetermined(k, why.clone());
         }

@@ -82,6 +82,14 @@ pub enum Manoeuvre {
         /// Rudder angle held during the stop [rad], ≥ 0 (to the trial's side).
         rudder_rad: f64,
     },
+    /// Stopping from a given speed with a telegraph order (A.601 booklet):
+    /// `stop` is coasting with the engine stopped; astern orders stop the ship.
+    Stopping {
+        /// The order given at t = 0.
+        order: crate::vessel::Telegraph,
+        /// Approach speed of this run [m/s].
+        approach_speed_m_s: f64,
+    },
 }
 
 impl Manoeuvre {
@@ -93,6 +101,7 @@ impl Manoeuvre {
             Manoeuvre::Spiral { .. } => "spiral",
             Manoeuvre::PullOut { .. } => "pull-out",
             Manoeuvre::CrashStop { .. } => "crash-stop",
+            Manoeuvre::Stopping { .. } => "stopping",
         }
     }
 
@@ -104,6 +113,7 @@ impl Manoeuvre {
             | Manoeuvre::Spiral { rudder_rad }
             | Manoeuvre::PullOut { rudder_rad }
             | Manoeuvre::CrashStop { rudder_rad } => rudder_rad,
+            Manoeuvre::Stopping { .. } => 0.0,
         }
     }
 
@@ -114,6 +124,14 @@ impl Manoeuvre {
             Manoeuvre::Turning { rudder_rad } => format!("turning-{}", fmt_deg(rudder_rad.to_degrees())),
             Manoeuvre::Spiral { .. } => "spiral".to_string(),
             Manoeuvre::CrashStop { rudder_rad: 0.0 } => "crash-stop".to_string(),
+            Manoeuvre::Stopping {
+                order,
+                approach_speed_m_s,
+            } => format!(
+                "stopping-{}-{}kn",
+                order.name().replace('_', "-"),
+                fmt_deg((crate::units::to_kn(approach_speed_m_s) * 100.0).round() / 100.0)
+            ),
             Manoeuvre::CrashStop { rudder_rad } => format!("crash-stop-rudder-{}", fmt_deg(rudder_rad.to_degrees())),
             Manoeuvre::PullOut { rudder_rad } => format!("pull-out-{}", fmt_deg(rudder_rad.to_degrees())),
             Manoeuvre::Zigzag {
@@ -255,7 +273,121 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 true
             }
         };
+        if t.kind == TrialKindName::Stopping {
+            let order = match t.engine.as_deref().unwrap_or("stop") {
+                "stop" => crate::vessel::Telegraph::Stop,
+                "slow_astern" => crate::vessel::Telegraph::SlowAstern,
+                "half_astern" => crate::vessel::Telegraph::HalfAstern,
+                "full_astern" => crate::vessel::Telegraph::FullAstern,
+                other => {
+                    let known = ["stop", "slow_astern", "half_astern", "full_astern"];
+                    let hint = crate::input::suggest(other, &known)
+                        .map(|s| format!("; did you mean `{s}`?"))
+                        .unwrap_or_default();
+                    c.error(
+                        &format!("{k}.engine"),
+                        format!(
+                            "expected one of `stop`, `slow_astern`, `half_astern`, `full_astern`, found `{other}`{hint}"
+                        ),
+                    );
+                    continue;
+                }
+            };
+            let engine_ok = match &vessel.engine {
+                None => {
+                    c.error(
+                        &k,
+                        format!(
+                            "a stopping trial needs an [engine] in the vessel file {}, found none",
+                            vessel.file
+                        ),
+                    );
+                    false
+                }
+                Some(e) if e.rps(order, 1.0).is_none() => {
+                    c.error(
+                        &format!("{k}.engine"),
+                        format!(
+                            "the engine of {} has no `{}` order (no astern capability?)",
+                            vessel.file,
+                            order.name()
+                        ),
+                    );
+                    false
+                }
+                Some(_) => true,
+            };
+            if order != crate::vessel::Telegraph::Stop && vessel.propeller.rotation.is_none() {
+                c.error(
+                    &k,
+                    format!(
+                        "an astern stopping trial needs `rotation` in the [[propeller]] of {}",
+                        vessel.file
+                    ),
+                );
+                continue;
+            }
+            for (field, given) in [
+                ("rudder_deg", t.rudder_deg.is_some()),
+                ("check_deg", t.check_deg.is_some()),
+                ("executes", t.executes.is_some()),
+                ("side", t.side.is_some()),
+            ] {
+                if given {
+                    c.error(
+                        &format!("{k}.{field}"),
+                        format!("`{field}` does not apply to a stopping trial"),
+                    );
+                }
+            }
+            let speeds: Vec<f64> = match &t.speeds_kn {
+                Some(v) if v.is_empty() => {
+                    c.error(
+                        &format!("{k}.speeds_kn"),
+                        "expected at least one speed, found an empty list",
+                    );
+                    continue;
+                }
+                Some(v) => v.clone(),
+                None => vec![crate::units::to_kn(
+                    conditions.approach_speed_m_s.unwrap_or(vessel.test_speed_m_s),
+                )],
+            };
+            if !engine_ok {
+                continue;
+            }
+            for kn in speeds {
+                if !c.range(&format!("{k}.speeds_kn"), kn, Open(0.0), Closed(60.0), "kn") {
+                    continue;
+                }
+                let m = Manoeuvre::Stopping {
+                    order,
+                    approach_speed_m_s: kn * KNOT_M_S,
+                };
+                let name = t
+                    .name
+                    .clone()
+                    .map_or_else(|| m.base_name(), |n| format!("{n}-{}kn", fmt_deg(kn)));
+                if trials.iter().any(|x: &TrialSpec| x.name == name) {
+                    c.error(
+                        &format!("{k}.speeds_kn"),
+                        format!("expected unique trial names, found `{name}` twice"),
+                    );
+                }
+                trials.push(TrialSpec {
+                    name,
+                    manoeuvre: m,
+                    side: Side::Starboard,
+                    time_limit_s: t.time_limit_s,
+                });
+            }
+            continue;
+        }
+        if t.engine.is_some() || t.speeds_kn.is_some() {
+            c.error(&k, "`engine` and `speeds_kn` apply to a stopping trial only");
+        }
         let manoeuvre = match t.kind {
+            TrialKindName::Stopping => unreachable!("handled above"),
             TrialKindName::CrashStop => {
                 for (field, given) in [("check_deg", t.check_deg.is_some()), ("executes", t.executes.is_some())] {
                     if given {
@@ -390,8 +522,8 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
         for &side in sides {
             let base = t.name.clone().unwrap_or_else(|| manoeuvre.base_name());
             let name = match manoeuvre {
-                // A crash stop with the rudder amidships has no side.
-                Manoeuvre::CrashStop { rudder_rad: 0.0 } => base,
+                // A crash stop with the rudder amidships, and a stopping run, have no side.
+                Manoeuvre::CrashStop { rudder_rad: 0.0 } | Manoeuvre::Stopping { .. } => base,
                 _ => format!("{base}-{}", side.as_str()),
             };
             if trials.iter().any(|x: &TrialSpec| x.name == name) {

@@ -40,6 +40,8 @@ pub enum TrialKindName {
     PullOut,
     /// Full-astern stopping test.
     CrashStop,
+    /// Stopping from several speeds with a telegraph order (coasting with `stop`).
+    Stopping,
 }
 
 /// `side = "port" | "starboard" | "both"`.
@@ -72,4 +74,8 @@ pub struct TrialRaw {
     pub side: Option<SideSpec>,
     /// Time limit [s].
     pub time_limit_s: Option<f64>,
+    /// Telegraph order of a stopping trial.
+    pub engine: Option<String>,
+    /// Approach speeds of a stopping trial [kn].
+    pub speeds_kn: Option<Vec<f64>>,
 }
