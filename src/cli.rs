@@ -5,11 +5,14 @@
 use crate::criteria::Selection;
 use crate::error::Error;
 use crate::evaluate::{self, Options, VesselResult};
+use crate::fleet;
 use crate::input::Source;
 use crate::report::{self, write_atomic};
 use crate::trial;
 use crate::vessel::Vessel;
 use clap::{Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
 /// Exit status: every judged criterion passed.
@@ -66,6 +69,9 @@ pub struct OutputArgs {
     /// Also write the Markdown report (Appendix 5 form) to this file (atomically).
     #[arg(long, value_name = "FILE")]
     pub report: Option<PathBuf>,
+    /// Also write JUnit XML (one testsuite per vessel, one testcase per criterion).
+    #[arg(long, value_name = "FILE")]
+    pub junit: Option<PathBuf>,
     /// Which standard(s) to judge.
     #[arg(long, value_enum, default_value_t = StandardArg::Both)]
     pub standard: StandardArg,
@@ -101,14 +107,48 @@ pub enum Command {
     /// seatrial check trials/vessels/kvlcc2.toml --report report.md
     Check {
         /// Vessel files, or folders whose *.toml files are vessel files.
-        #[arg(required = true)]
+        #[arg(required_unless_present = "fleet")]
         vessels: Vec<PathBuf>,
+        /// A fleet file: `[[member]] file = "…"` (relative to it), optional `speed_kn`.
+        #[arg(long, value_name = "FILE")]
+        fleet: Option<PathBuf>,
+        /// Worker threads (default: all cores). Results do not depend on it.
+        #[arg(long, short, value_name = "N")]
+        jobs: Option<usize>,
+        /// Check only shard K of N (contiguous blocks of the input order), e.g. 2/8.
+        #[arg(long, value_name = "K/N")]
+        shard: Option<crate::fleet::Shard>,
         /// Write CSV tracks under --out (off by default).
         #[arg(long)]
         tracks: bool,
         /// Output options.
         #[command(flatten)]
         output: OutputArgs,
+    },
+    /// Merge the JSON reports of shards into one JSON/JUnit/Markdown report,
+    /// in the input order (from each vessel's `index`), whatever the order of
+    /// the part files.
+    ///
+    /// Example: seatrial merge part*.json --junit results.xml --json results.json
+    Merge {
+        /// JSON reports written by `check --shard K/N --json FILE`.
+        #[arg(required = true)]
+        parts: Vec<PathBuf>,
+        /// Output format on standard output (text: the fleet summary).
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+        /// Write the merged JSON report to this file.
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
+        /// Write JUnit XML to this file.
+        #[arg(long, value_name = "FILE")]
+        junit: Option<PathBuf>,
+        /// Write the Markdown fleet summary to this file.
+        #[arg(long, value_name = "FILE")]
+        report: Option<PathBuf>,
+        /// Print nothing on standard output.
+        #[arg(long, short)]
+        quiet: bool,
     },
     /// Check a vessel or trial file without simulating.
     ///
@@ -155,12 +195,30 @@ where
         },
         Command::Check {
             vessels,
+            fleet,
+            jobs,
+            shard,
             tracks,
             output,
         } => match options(&output, tracks) {
-            Some(opts) => check(&vessels, tracks, &output, &opts),
+            Some(opts) => check(&vessels, fleet.as_deref(), jobs, shard, tracks, &output, &opts),
             None => EXIT_ERROR,
         },
+        Command::Merge {
+            parts,
+            format,
+            json,
+            junit,
+            report,
+            quiet,
+        } => merge(
+            &parts,
+            format,
+            json.as_deref(),
+            junit.as_deref(),
+            report.as_deref(),
+            quiet,
+        ),
         Command::Validate { file } => validate(&file),
     }
 }
@@ -183,18 +241,6 @@ fn options(output: &OutputArgs, keep_tracks: bool) -> Option<Options> {
     })
 }
 
-/// Write each kept track as `<out>/<folder>/<trial>.csv` and record its path.
-fn write_tracks(result: &mut VesselResult, out: &Path, folder: &str) -> Result<(), Error> {
-    for t in &mut result.trials {
-        if let Some(track) = t.track.take() {
-            let rel = format!("{folder}/{}.csv", t.spec.name);
-            write_atomic(&out.join(&rel), &report::csv::track_csv(&track))?;
-            t.track_csv = Some(rel);
-        }
-    }
-    Ok(())
-}
-
 fn stem(p: &Path) -> String {
     p.file_stem()
         .map_or_else(|| "run".into(), |s| s.to_string_lossy().into_owned())
@@ -209,93 +255,101 @@ fn run(trials: &Path, tracks: bool, output: &OutputArgs, opts: &Options) -> u8 {
         }
     };
     let mut result = evaluate::run_file(&tf, 0, opts);
-    if tracks && let Err(e) = write_tracks(&mut result, &output.out, &stem(trials)) {
+    if tracks && let Err(e) = fleet::write_tracks(&mut result, &output.out, &stem(trials)) {
         print_error(&e);
         return EXIT_ERROR;
     }
     emit(&[result], output)
 }
 
-/// Vessel files named on the command line: files as given, folders expanded to
-/// their `*.toml` files in name order.
-fn vessel_paths(inputs: &[PathBuf]) -> Vec<PathBuf> {
-    let mut out = Vec::new();
-    for p in inputs {
-        if p.is_dir() {
-            let mut files: Vec<PathBuf> = std::fs::read_dir(p)
-                .map(|rd| {
-                    rd.filter_map(|e| e.ok().map(|e| e.path()))
-                        .filter(|f| f.is_file() && f.extension().is_some_and(|x| x == "toml"))
-                        .collect()
-                })
-                .unwrap_or_default();
-            files.sort();
-            out.extend(files);
-        } else {
-            out.push(p.clone());
-        }
-    }
-    out
-}
-
-fn check(inputs: &[PathBuf], tracks: bool, output: &OutputArgs, opts: &Options) -> u8 {
-    let paths = vessel_paths(inputs);
-    if paths.is_empty() {
-        eprintln!(
-            "error: no vessel files found in {}",
-            inputs
-                .iter()
-                .map(|p| p.display().to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        );
-        return EXIT_ERROR;
-    }
-    let mut results = Vec::with_capacity(paths.len());
-    for (i, p) in paths.iter().enumerate() {
-        let mut r = match Vessel::load(p) {
-            Ok(v) => evaluate::check_vessel(&v, i, opts),
+#[allow(clippy::too_many_arguments)]
+fn check(
+    inputs: &[PathBuf],
+    fleet_file: Option<&Path>,
+    jobs: Option<usize>,
+    shard: Option<fleet::Shard>,
+    tracks: bool,
+    output: &OutputArgs,
+    opts: &Options,
+) -> u8 {
+    let mut members = fleet::expand(inputs);
+    if let Some(f) = fleet_file {
+        match fleet::read_fleet_file(f) {
+            Ok(m) => members.extend(m),
             Err(e) => {
                 print_error(&e);
-                evaluate::failed(&crate::input::display_path(p), i, &e)
+                return EXIT_ERROR;
             }
-        };
-        if tracks && let Err(e) = write_tracks(&mut r, &output.out, &stem(p)) {
-            print_error(&e);
-            return EXIT_ERROR;
         }
-        results.push(r);
+    }
+    if members.is_empty() {
+        let names: Vec<String> = inputs.iter().map(|p| p.display().to_string()).collect();
+        eprintln!("error: no vessel files found in {}", names.join(", "));
+        return EXIT_ERROR;
+    }
+    let range = shard.map_or(0..members.len(), |s| s.range(members.len()));
+    let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    let bar = if !output.quiet && std::io::stderr().is_terminal() {
+        let b = ProgressBar::new(range.len() as u64);
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} vessels  {per_sec}  ETA {eta}") {
+            b.set_style(style);
+        }
+        b
+    } else {
+        ProgressBar::hidden()
+    };
+    let track_out = tracks.then(|| fleet::TrackOutput {
+        out: output.out.clone(),
+    });
+    let results = fleet::check_all(&members, range, opts, jobs, track_out.as_ref(), &|| bar.inc(1));
+    bar.finish();
+    for r in &results {
+        if let Some(e) = &r.error
+            && r.vessel.is_none()
+        {
+            eprintln!("error: {e}");
+        }
     }
     emit(&results, output)
 }
 
 /// Print and write the reports of a set of results, and return the exit status.
 fn emit(results: &[VesselResult], output: &OutputArgs) -> u8 {
-    let doc = report::json::report(results);
-    let writes = [
-        (output.json.as_deref(), doc.clone()),
-        (output.report.as_deref(), report::markdown::report(results)),
-    ];
+    let json_text = report::json::report(results);
+    let doc: serde_json::Value = serde_json::from_str(&json_text).expect("our own JSON");
+    let markdown = || {
+        if results.len() > 1 {
+            format!(
+                "{}\n{}",
+                report::summary::markdown(&doc),
+                report::markdown::report(results)
+            )
+        } else {
+            report::markdown::report(results)
+        }
+    };
+    let mut writes: Vec<(&Path, String)> = Vec::new();
+    if let Some(p) = output.json.as_deref() {
+        writes.push((p, json_text.clone()));
+    }
+    if let Some(p) = output.junit.as_deref() {
+        writes.push((p, report::junit::report(&doc)));
+    }
+    if let Some(p) = output.report.as_deref() {
+        writes.push((p, markdown()));
+    }
     for (path, text) in writes {
-        if let Some(p) = path
-            && let Err(e) = write_atomic(p, text.as_bytes())
-        {
+        if let Err(e) = write_atomic(path, text.as_bytes()) {
             print_error(&e);
             return EXIT_ERROR;
         }
     }
     if !output.quiet {
         match output.format {
-            Format::Text => {
-                for (i, r) in results.iter().enumerate() {
-                    if i > 0 {
-                        println!();
-                    }
-                    print!("{}", report::text::vessel(r));
-                }
-            }
-            Format::Json => print!("{doc}"),
-            Format::Markdown => print!("{}", report::markdown::report(results)),
+            Format::Text if results.len() > 1 => print!("{}", report::summary::text(&doc)),
+            Format::Text => print!("{}", report::text::vessel(&results[0])),
+            Format::Json => print!("{json_text}"),
+            Format::Markdown => print!("{}", markdown()),
         }
     }
     for r in results {
@@ -306,6 +360,66 @@ fn emit(results: &[VesselResult], output: &OutputArgs) -> u8 {
         }
     }
     status(results)
+}
+
+fn merge(
+    parts: &[PathBuf],
+    format: Format,
+    json: Option<&Path>,
+    junit: Option<&Path>,
+    md: Option<&Path>,
+    quiet: bool,
+) -> u8 {
+    let mut texts = Vec::new();
+    for p in parts {
+        match std::fs::read_to_string(p) {
+            Ok(t) => texts.push((crate::input::display_path(p), t)),
+            Err(e) => {
+                eprintln!("error: {}: cannot read file ({e})", p.display());
+                return EXIT_ERROR;
+            }
+        }
+    }
+    let doc = match fleet::merge(&texts) {
+        Ok(d) => d,
+        Err(e) => {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    };
+    let mut json_text = serde_json::to_string_pretty(&doc).expect("serialisable");
+    json_text.push('\n');
+    let mut writes: Vec<(&Path, String)> = Vec::new();
+    if let Some(p) = json {
+        writes.push((p, json_text.clone()));
+    }
+    if let Some(p) = junit {
+        writes.push((p, report::junit::report(&doc)));
+    }
+    if let Some(p) = md {
+        writes.push((p, report::summary::markdown(&doc)));
+    }
+    for (path, text) in writes {
+        if let Err(e) = write_atomic(path, text.as_bytes()) {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    }
+    if !quiet {
+        match format {
+            Format::Json => print!("{json_text}"),
+            Format::Markdown => print!("{}", report::summary::markdown(&doc)),
+            Format::Text => print!("{}", report::summary::text(&doc)),
+        }
+    }
+    let vessels = doc["vessels"].as_array().cloned().unwrap_or_default();
+    if vessels.iter().any(|v| !v["error"].is_null()) {
+        EXIT_ERROR
+    } else if vessels.iter().all(|v| v["pass"] == serde_json::Value::Bool(true)) {
+        EXIT_PASS
+    } else {
+        EXIT_FAIL
+    }
 }
 
 /// The exit status of a set of results: 2 beats 1 beats 0.

@@ -12,6 +12,7 @@ pub mod cli;
 pub mod criteria;
 pub mod error;
 pub mod evaluate;
+pub mod fleet;
 pub mod input;
 pub mod physics;
 pub mod report;

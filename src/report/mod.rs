@@ -3,7 +3,9 @@
 pub mod csv;
 pub mod form;
 pub mod json;
+pub mod junit;
 pub mod markdown;
+pub mod summary;
 pub mod text;
 
 use crate::error::Error;

@@ -1,0 +1,270 @@
+//! Fleets: many vessels checked in parallel, in a stable order, with bounded
+//! memory (tracks are written and dropped by the worker), split into shards for
+//! existing schedulers, and merged back.
+
+use crate::error::{Error, InputError};
+use crate::evaluate::{self, Options, VesselResult};
+use crate::input::{Source, display_path};
+use crate::units::KNOT_M_S;
+use crate::vessel::Vessel;
+use rayon::prelude::*;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// One vessel of a fleet.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Member {
+    /// Path on disk.
+    pub path: PathBuf,
+    /// Test-speed override [kn] from a fleet file.
+    pub speed_kn: Option<f64>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FleetFile {
+    #[serde(default)]
+    member: Vec<MemberRaw>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MemberRaw {
+    file: String,
+    speed_kn: Option<f64>,
+}
+
+/// Read a fleet file: `[[member]] file = "…"` (relative to the fleet file's
+/// folder), with an optional `speed_kn` overriding the vessel's test speed.
+pub fn read_fleet_file(path: &Path) -> Result<Vec<Member>, Error> {
+    let src = Source::read(path)?;
+    let raw: FleetFile = src.parse()?;
+    let dir = path.parent().unwrap_or_else(|| Path::new("."));
+    let mut errors = Vec::new();
+    if raw.member.is_empty() {
+        errors.push(src.error_at("member", "expected at least one [[member]], found none"));
+    }
+    let mut out = Vec::new();
+    for (i, m) in raw.member.iter().enumerate() {
+        if let Some(kn) = m.speed_kn
+            && !(kn.is_finite() && kn > 0.0 && kn <= 60.0)
+        {
+            errors.push(src.error_at(
+                &format!("member[{i}].speed_kn"),
+                format!("expected a value > 0 and ≤ 60 kn, found {kn}"),
+            ));
+        }
+        out.push(Member {
+            path: dir.join(&m.file),
+            speed_kn: m.speed_kn,
+        });
+    }
+    if errors.is_empty() {
+        Ok(out)
+    } else {
+        Err(Error::Input(errors))
+    }
+}
+
+/// Vessel files named on the command line: files as given, folders expanded to
+/// their `*.toml` files in name order.
+pub fn expand(inputs: &[PathBuf]) -> Vec<Member> {
+    let mut out = Vec::new();
+    for p in inputs {
+        if p.is_dir() {
+            let mut files: Vec<PathBuf> = std::fs::read_dir(p)
+                .map(|rd| {
+                    rd.filter_map(|e| e.ok().map(|e| e.path()))
+                        .filter(|f| f.is_file() && f.extension().is_some_and(|x| x == "toml"))
+                        .collect()
+                })
+                .unwrap_or_default();
+            files.sort();
+            out.extend(files.into_iter().map(|path| Member { path, speed_kn: None }));
+        } else {
+            out.push(Member {
+                path: p.clone(),
+                speed_kn: None,
+            });
+        }
+    }
+    out
+}
+
+/// A shard `K/N` of the input order (1 ≤ K ≤ N): a contiguous block.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// This shard, 1-based.
+    pub k: usize,
+    /// Number of shards.
+    pub n: usize,
+}
+
+impl std::str::FromStr for Shard {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Shard, String> {
+        let (k, n) = s
+            .split_once('/')
+            .ok_or_else(|| format!("expected K/N such as 2/8, found `{s}`"))?;
+        let k: usize = k
+            .trim()
+            .parse()
+            .map_err(|_| format!("expected K/N such as 2/8, found `{s}`"))?;
+        let n: usize = n
+            .trim()
+            .parse()
+            .map_err(|_| format!("expected K/N such as 2/8, found `{s}`"))?;
+        if n == 0 || k == 0 || k > n {
+            return Err(format!("expected 1 ≤ K ≤ N, found {k}/{n}"));
+        }
+        Ok(Shard { k, n })
+    }
+}
+
+impl Shard {
+    /// The half-open range of indices of this shard among `len` inputs.
+    pub fn range(&self, len: usize) -> std::ops::Range<usize> {
+        ((self.k - 1) * len / self.n)..(self.k * len / self.n)
+    }
+}
+
+/// What to do with each vessel's tracks.
+#[derive(Debug, Clone)]
+pub struct TrackOutput {
+    /// Root folder (`--out`).
+    pub out: PathBuf,
+}
+
+/// Check every member (the slice `members[range]`, indices kept global) on a
+/// pool of `jobs` threads; results come back in input order whatever the
+/// thread count. `progress` is called once per finished vessel.
+pub fn check_all(
+    members: &[Member],
+    range: std::ops::Range<usize>,
+    opts: &Options,
+    jobs: usize,
+    tracks: Option<&TrackOutput>,
+    progress: &(dyn Fn() + Sync),
+) -> Vec<VesselResult> {
+    let work = |(i, m): (usize, &Member)| {
+        let r = check_member(i, m, opts, tracks);
+        progress();
+        r
+    };
+    let indexed: Vec<(usize, &Member)> = members.iter().enumerate().skip(range.start).take(range.len()).collect();
+    match rayon::ThreadPoolBuilder::new().num_threads(jobs.max(1)).build() {
+        Ok(pool) => pool.install(|| indexed.into_par_iter().map(work).collect()),
+        Err(_) => indexed.into_iter().map(work).collect(),
+    }
+}
+
+fn check_member(index: usize, m: &Member, opts: &Options, tracks: Option<&TrackOutput>) -> VesselResult {
+    let shown = display_path(&m.path);
+    let mut v = match Vessel::load(&m.path) {
+        Ok(v) => v,
+        Err(e) => return evaluate::failed(&shown, index, &e),
+    };
+    if let Some(kn) = m.speed_kn {
+        v.test_speed_m_s = kn * KNOT_M_S;
+    }
+    let mut r = evaluate::check_vessel(&v, index, opts);
+    if let Some(t) = tracks {
+        let folder = m
+            .path
+            .file_stem()
+            .map_or_else(|| format!("vessel-{index}"), |s| s.to_string_lossy().into_owned());
+        if let Err(e) = write_tracks(&mut r, &t.out, &folder) {
+            r.error = Some(InputError {
+                file: shown,
+                line: None,
+                column: None,
+                field: String::new(),
+                message: e.to_string(),
+            });
+        }
+    }
+    r
+}
+
+/// Write each kept track as `<out>/<folder>/<trial>.csv`, record its path, and
+/// drop it from memory.
+pub fn write_tracks(result: &mut VesselResult, out: &Path, folder: &str) -> Result<(), Error> {
+    for t in &mut result.trials {
+        if let Some(track) = t.track.take() {
+            let rel = format!("{folder}/{}.csv", t.spec.name);
+            crate::report::write_atomic(&out.join(&rel), &crate::report::csv::track_csv(&track))?;
+            t.track_csv = Some(rel);
+        }
+    }
+    Ok(())
+}
+
+/// Merge JSON reports (shards) into one document, restoring the input order
+/// from each vessel's `index` whatever order the parts come in. The result is
+/// byte-identical to the unsharded run's JSON.
+pub fn merge(parts: &[(String, String)]) -> Result<serde_json::Value, Error> {
+    let mut vessels: Vec<serde_json::Value> = Vec::new();
+    for (name, text) in parts {
+        let doc: serde_json::Value = serde_json::from_str(text).map_err(|e| {
+            Error::Input(vec![InputError {
+                file: name.clone(),
+                line: Some(e.line()),
+                column: Some(e.column()),
+                field: String::new(),
+                message: format!("not a seatrial JSON report: {e}"),
+            }])
+        })?;
+        let list = doc.get("vessels").and_then(|v| v.as_array()).ok_or_else(|| {
+            Error::input(
+                name.clone(),
+                "vessels",
+                "expected a seatrial JSON report with a `vessels` array",
+            )
+        })?;
+        for v in list {
+            if v.get("index").and_then(|i| i.as_u64()).is_none() {
+                return Err(Error::input(
+                    name.clone(),
+                    "vessels[].index",
+                    "expected an integer index on every vessel",
+                ));
+            }
+            vessels.push(v.clone());
+        }
+    }
+    vessels.sort_by_key(|v| v["index"].as_u64().unwrap_or(u64::MAX));
+    if let Some(w) = vessels.windows(2).find(|w| w[0]["index"] == w[1]["index"]) {
+        return Err(Error::input(
+            "merge",
+            "vessels[].index",
+            format!("index {} appears in more than one part", w[0]["index"]),
+        ));
+    }
+    let pass = vessels.iter().all(|v| v["pass"] == serde_json::Value::Bool(true));
+    let mut doc = serde_json::Map::new();
+    doc.insert("vessels".into(), serde_json::Value::Array(vessels));
+    doc.insert("pass".into(), serde_json::Value::Bool(pass));
+    Ok(serde_json::Value::Object(doc))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_partition_the_input() {
+        for len in [0, 1, 7, 20, 1000] {
+            for n in [1, 2, 3, 8] {
+                let mut covered = Vec::new();
+                for k in 1..=n {
+                    covered.extend(Shard { k, n }.range(len));
+                }
+                assert_eq!(covered, (0..len).collect::<Vec<_>>());
+            }
+        }
+        assert!("0/3".parse::<Shard>().is_err());
+        assert!("4/3".parse::<Shard>().is_err());
+        assert!("x".parse::<Shard>().is_err());
+        assert_eq!("2/8".parse::<Shard>().unwrap(), Shard { k: 2, n: 8 });
+    }
+}

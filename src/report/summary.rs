@@ -1,0 +1,127 @@
+//! Fleet summaries from the JSON document: one row per vessel (failures first)
+//! with each MSC.137(76) criterion's worst value over both sides and its
+//! status, then the totals — as a terminal table and as Markdown.
+
+use serde_json::Value;
+use std::fmt::Write;
+
+/// Columns: (criterion id, heading, unit).
+const COLUMNS: [(&str, &str); 7] = [
+    ("MSC.137/5.3.1/advance", "advance L"),
+    ("MSC.137/5.3.1/tactical_diameter", "TD L"),
+    ("MSC.137/5.3.2/initial_turning_distance", "init. turn L"),
+    ("MSC.137/5.3.3.1/first_overshoot", "1st OS 10/10°"),
+    ("MSC.137/5.3.3.2/second_overshoot", "2nd OS 10/10°"),
+    ("MSC.137/5.3.3.3/first_overshoot", "1st OS 20/20°"),
+    ("MSC.137/5.3.4/track_reach", "reach L"),
+];
+
+/// One vessel's row: name, file, result, cells.
+fn row(v: &Value) -> (u8, String, String, &'static str, Vec<String>) {
+    let name = v["vessel"].as_str().unwrap_or("-").to_string();
+    let file = v["file"].as_str().unwrap_or("").to_string();
+    if !v["error"].is_null() {
+        let msg = v["error"]["message"].as_str().unwrap_or("");
+        let line = v["error"]["line"].as_u64().map(|l| format!(":{l}")).unwrap_or_default();
+        return (0, name, format!("{file}{line}"), "ERROR", vec![msg.to_string()]);
+    }
+    let crit = v["criteria"].as_array().cloned().unwrap_or_default();
+    let cells = COLUMNS
+        .iter()
+        .map(|(id, _)| {
+            let hits: Vec<&Value> = crit.iter().filter(|c| c["id"] == *id).collect();
+            if hits.is_empty() {
+                return "-".to_string();
+            }
+            if hits.iter().any(|c| c["status"] == "not_determined") {
+                return "n/d FAIL".to_string();
+            }
+            if hits.iter().all(|c| c["status"] == "not_run") {
+                return "not run".to_string();
+            }
+            let worst = hits
+                .iter()
+                .filter_map(|c| c["value"].as_f64())
+                .fold(f64::NEG_INFINITY, f64::max);
+            let fail = hits.iter().any(|c| c["status"] == "fail");
+            format!("{worst:.2} {}", if fail { "FAIL" } else { "PASS" })
+        })
+        .collect();
+    let pass = v["pass"] == Value::Bool(true);
+    (
+        if pass { 2 } else { 1 },
+        name,
+        file,
+        if pass { "PASS" } else { "FAIL" },
+        cells,
+    )
+}
+
+fn sorted_rows(doc: &Value) -> Vec<(u8, String, String, &'static str, Vec<String>)> {
+    let mut rows: Vec<_> = doc["vessels"].as_array().into_iter().flatten().map(row).collect();
+    rows.sort_by_key(|r| r.0);
+    rows
+}
+
+fn totals(doc: &Value) -> String {
+    let vs = doc["vessels"].as_array().cloned().unwrap_or_default();
+    let errors = vs.iter().filter(|v| !v["error"].is_null()).count();
+    let pass = vs.iter().filter(|v| v["pass"] == Value::Bool(true)).count();
+    format!(
+        "{} vessels: {pass} pass, {} fail, {errors} not evaluated (input error or diverged)",
+        vs.len(),
+        vs.len() - pass - errors
+    )
+}
+
+/// The terminal summary table.
+pub fn text(doc: &Value) -> String {
+    let mut o = String::new();
+    let _ = write!(o, "{:<28} {:<7}", "vessel", "result");
+    for (_, h) in COLUMNS {
+        let _ = write!(o, " {h:>14}");
+    }
+    o.push('\n');
+    for (_, name, file, result, cells) in sorted_rows(doc) {
+        let shown: String = name.chars().take(28).collect();
+        let _ = write!(o, "{shown:<28} {result:<7}");
+        if result == "ERROR" {
+            let _ = write!(o, " {file}: {}", cells[0]);
+        } else {
+            for c in &cells {
+                let _ = write!(o, " {c:>14}");
+            }
+        }
+        o.push('\n');
+    }
+    let _ = writeln!(o, "\n{}", totals(doc));
+    o
+}
+
+/// The Markdown fleet summary.
+pub fn markdown(doc: &Value) -> String {
+    let mut o = String::from("# Fleet summary\n\n");
+    let _ = write!(o, "| vessel | file | result |");
+    for (_, h) in COLUMNS {
+        let _ = write!(o, " {h} |");
+    }
+    let _ = writeln!(o, "\n|---|---|---|{}", "---:|".repeat(COLUMNS.len()));
+    for (_, name, file, result, cells) in sorted_rows(doc) {
+        let esc = |s: &str| s.replace('|', "\\|");
+        let _ = write!(o, "| {} | {} | {result} |", esc(&name), esc(&file));
+        if result == "ERROR" {
+            let _ = write!(o, " {} |{}", esc(&cells[0]), " |".repeat(COLUMNS.len() - 1));
+        } else {
+            for c in &cells {
+                let _ = write!(o, " {c} |");
+            }
+        }
+        o.push('\n');
+    }
+    let _ = writeln!(
+        o,
+        "\n{}. Cells: the worse of port and starboard, MSC.137(76) status.\n",
+        totals(doc)
+    );
+    o
+}

@@ -1,0 +1,263 @@
+//! Fleet runs: determinism across thread counts and shards, a bad vessel that
+//! does not stop the others, JUnit that CI servers read, the progress bar only
+//! on a terminal.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use std::path::Path;
+
+fn seatrial() -> Command {
+    Command::cargo_bin("seatrial").expect("binary built")
+}
+
+fn read(p: &Path) -> String {
+    std::fs::read_to_string(p).unwrap()
+}
+
+/// A fleet folder: the bundled vessels, one corrupt file and a fleet file.
+fn fleet_dir() -> tempfile::TempDir {
+    let d = tempfile::tempdir().unwrap();
+    for f in ["kvlcc2.toml", "kvlcc2-model.toml", "kvlcc2-small-rudder.toml"] {
+        std::fs::copy(format!("trials/vessels/{f}"), d.path().join(f)).unwrap();
+    }
+    d
+}
+
+#[test]
+fn byte_identical_for_any_thread_count() {
+    let d = tempfile::tempdir().unwrap();
+    let mut outs = Vec::new();
+    for jobs in ["1", "2"] {
+        let (j, x) = (
+            d.path().join(format!("r{jobs}.json")),
+            d.path().join(format!("r{jobs}.xml")),
+        );
+        seatrial()
+            .args(["check", "trials/vessels/", "--quiet", "--jobs", jobs, "--json"])
+            .arg(&j)
+            .arg("--junit")
+            .arg(&x)
+            .assert()
+            .code(1);
+        outs.push((read(&j), read(&x)));
+    }
+    assert_eq!(outs[0], outs[1]);
+    let cwd = std::env::current_dir().unwrap();
+    for text in [&outs[0].0, &outs[0].1] {
+        assert!(!text.contains(cwd.to_str().unwrap()), "absolute path in output");
+        assert!(!text.contains("timestamp") && !text.contains("time=") && !text.contains("hostname"));
+    }
+}
+
+#[test]
+fn merged_shards_equal_the_unsharded_run() {
+    let d = tempfile::tempdir().unwrap();
+    let whole = d.path().join("whole.json");
+    let whole_xml = d.path().join("whole.xml");
+    seatrial()
+        .args(["check", "trials/vessels/", "--quiet", "--json"])
+        .arg(&whole)
+        .arg("--junit")
+        .arg(&whole_xml)
+        .assert()
+        .code(1);
+    let mut parts = Vec::new();
+    for k in 1..=3 {
+        let p = d.path().join(format!("part{k}.json"));
+        seatrial()
+            .args([
+                "check",
+                "trials/vessels/",
+                "--quiet",
+                "--shard",
+                &format!("{k}/3"),
+                "--json",
+            ])
+            .arg(&p)
+            .assert()
+            .code(predicate::in_iter([0, 1]));
+        parts.push(p);
+    }
+    let (mj, mx) = (d.path().join("m.json"), d.path().join("m.xml"));
+    // Parts in a scrambled order: the merge restores the input order from the indices.
+    seatrial()
+        .arg("merge")
+        .args([&parts[2], &parts[0], &parts[1]])
+        .arg("--quiet")
+        .arg("--json")
+        .arg(&mj)
+        .arg("--junit")
+        .arg(&mx)
+        .assert()
+        .code(1);
+    assert_eq!(read(&mj), read(&whole));
+    assert_eq!(read(&mx), read(&whole_xml));
+}
+
+#[test]
+fn corrupt_and_failing_vessels_in_one_fleet() {
+    let d = fleet_dir();
+    std::fs::write(
+        d.path().join("zz-corrupt.toml"),
+        "[vessel]\nname = \"broken\"\n[particulars\n",
+    )
+    .unwrap();
+    let xml = d.path().join("r.xml");
+    let out = seatrial()
+        .arg("check")
+        .arg(d.path())
+        .args(["--format", "json", "--junit"])
+        .arg(&xml)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("zz-corrupt.toml:3:"))
+        .get_output()
+        .stdout
+        .clone();
+    let j: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let v = j["vessels"].as_array().unwrap();
+    assert_eq!(v.len(), 4);
+    for (i, x) in v.iter().enumerate() {
+        assert_eq!(x["index"], i);
+    }
+    assert!(
+        v[..3].iter().all(|x| x["error"].is_null()),
+        "every other vessel evaluated"
+    );
+    assert_eq!(v[0]["pass"], true);
+    assert_eq!(
+        v[1]["pass"], false,
+        "folder order: kvlcc2-model, kvlcc2-small-rudder, kvlcc2, zz-corrupt"
+    );
+    assert_eq!(v[2]["pass"], true);
+    let e = &v[3]["error"];
+    assert!(e["file"].as_str().unwrap().ends_with("zz-corrupt.toml"));
+    assert_eq!(e["line"], 3);
+    // JUnit: the failing design's criteria are failures, the corrupt file an error.
+    let text = read(&xml);
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let suites: Vec<_> = doc
+        .root_element()
+        .children()
+        .filter(|n| n.has_tag_name("testsuite"))
+        .collect();
+    assert_eq!(suites.len(), 4);
+    let failing = suites[1];
+    assert!(failing.attribute("name").unwrap().contains("small-rudder"));
+    let failures: Vec<_> = failing.descendants().filter(|n| n.has_tag_name("failure")).collect();
+    assert!(!failures.is_empty());
+    assert!(
+        failures
+            .iter()
+            .all(|f| f.attribute("message").unwrap().contains("limit"))
+    );
+    assert_eq!(suites[3].descendants().filter(|n| n.has_tag_name("error")).count(), 1);
+}
+
+/// The JUnit XML parses with the reader CI tools use (quick-junit's) and keeps
+/// the counts: one testsuite per vessel, one testcase per criterion.
+#[test]
+fn junit_round_trips() {
+    let d = tempfile::tempdir().unwrap();
+    let (x, j) = (d.path().join("r.xml"), d.path().join("r.json"));
+    seatrial()
+        .args(["check", "trials/vessels/", "--quiet", "--junit"])
+        .arg(&x)
+        .arg("--json")
+        .arg(&j)
+        .assert()
+        .code(1);
+    let report = quick_junit::Report::deserialize_from_str(&read(&x)).expect("valid JUnit");
+    let json: serde_json::Value = serde_json::from_str(&read(&j)).unwrap();
+    let vessels = json["vessels"].as_array().unwrap();
+    assert_eq!(report.test_suites.len(), vessels.len());
+    for (s, v) in report.test_suites.iter().zip(vessels) {
+        assert_eq!(s.test_cases.len(), v["criteria"].as_array().unwrap().len());
+    }
+    assert_eq!(report.to_string().unwrap(), read(&x));
+}
+
+#[test]
+fn fleet_file_with_speed_override() {
+    let d = tempfile::tempdir().unwrap();
+    let vessels = std::fs::canonicalize("trials/vessels").unwrap();
+    let f = d.path().join("fleet.toml");
+    std::fs::write(
+        &f,
+        format!(
+            "[[member]]\nfile = \"{0}/kvlcc2.toml\"\n\n[[member]]\nfile = \"{0}/kvlcc2.toml\"\nspeed_kn = 12.0\n",
+            vessels.display()
+        ),
+    )
+    .unwrap();
+    let out = seatrial()
+        .args(["check", "--format", "json", "--fleet"])
+        .arg(&f)
+        .assert()
+        .code(0)
+        .get_output()
+        .stdout
+        .clone();
+    let j: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert_eq!(j["vessels"][0]["test_speed_kn"], 15.5);
+    assert!((j["vessels"][1]["test_speed_kn"].as_f64().unwrap() - 12.0).abs() < 1e-9);
+    std::fs::write(&f, "[[member]]\nfile = \"x.toml\"\nspeed_kn = -3\n").unwrap();
+    seatrial()
+        .args(["check", "--fleet"])
+        .arg(&f)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("fleet.toml:3:12"))
+        .stderr(predicate::str::contains("member[0].speed_kn"));
+}
+
+#[test]
+fn progress_bar_only_on_a_terminal() {
+    // Not a terminal (assert_cmd pipes stderr): no bar.
+    seatrial()
+        .args([
+            "check",
+            "trials/vessels/kvlcc2.toml",
+            "trials/vessels/kvlcc2-model.toml",
+        ])
+        .assert()
+        .code(0)
+        .stderr(predicate::str::contains("vessels").not());
+    // Under a pseudo-terminal (util-linux `script`), the bar is drawn.
+    if Path::new("/usr/bin/script").exists() {
+        let bin = assert_cmd::cargo::cargo_bin("seatrial");
+        let cmd = format!(
+            "{} check trials/vessels/kvlcc2.toml trials/vessels/kvlcc2-model.toml",
+            bin.display()
+        );
+        let out = std::process::Command::new("script")
+            .args(["-qec", &cmd, "/dev/null"])
+            .output()
+            .unwrap();
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(text.contains("2/2 vessels"), "{text}");
+        // --quiet hides it even on a terminal.
+        let out = std::process::Command::new("script")
+            .args(["-qec", &format!("{cmd} --quiet"), "/dev/null"])
+            .output()
+            .unwrap();
+        assert!(!String::from_utf8_lossy(&out.stdout).contains("vessels"));
+    }
+}
+
+#[test]
+fn bad_shard_and_merge_input() {
+    seatrial()
+        .args(["check", "trials/vessels/", "--shard", "4/3"])
+        .assert()
+        .code(2);
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("junk.json");
+    std::fs::write(&p, "{ not json").unwrap();
+    seatrial()
+        .arg("merge")
+        .arg(&p)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("junk.json:1:"));
+}
