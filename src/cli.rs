@@ -7,7 +7,7 @@ use crate::error::Error;
 use crate::evaluate::{self, Options, VesselResult};
 use crate::fleet;
 use crate::input::Source;
-use crate::report::{self, write_atomic};
+use crate::report::sink::{Prepared, Sink, Stdout, Targets};
 use crate::trial;
 use crate::vessel::Vessel;
 use clap::{Parser, Subcommand, ValueEnum};
@@ -259,7 +259,7 @@ fn run(trials: &Path, tracks: bool, output: &OutputArgs, opts: &Options) -> u8 {
         print_error(&e);
         return EXIT_ERROR;
     }
-    emit(&[result], output)
+    emit(std::iter::once(Ok(result)), output)
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -301,65 +301,69 @@ fn check(
     let track_out = tracks.then(|| fleet::TrackOutput {
         out: output.out.clone(),
     });
-    let results = fleet::check_all(&members, range, opts, jobs, track_out.as_ref(), &|| bar.inc(1));
-    bar.finish();
-    for r in &results {
-        if let Some(e) = &r.error
-            && r.vessel.is_none()
-        {
-            eprintln!("error: {e}");
+    // Chunks of the input order: each is checked and rendered in parallel, then
+    // streamed out and dropped, so memory does not grow with the fleet.
+    let outcome = (|| {
+        let mut sink = Sink::new(targets(output))?;
+        let forms = sink.wants_forms();
+        let chunk = 64 * jobs.max(1);
+        for start in range.clone().step_by(chunk) {
+            let end = (start + chunk).min(range.end);
+            let prepared = fleet::check_all_with(
+                &members,
+                start..end,
+                opts,
+                jobs,
+                track_out.as_ref(),
+                &|| bar.inc(1),
+                &|r| Prepared::new(r, forms),
+            );
+            for p in prepared {
+                sink.push_prepared(p)?;
+            }
         }
-    }
-    emit(&results, output)
+        bar.finish();
+        sink.finish()
+    })();
+    outcome.unwrap_or_else(|e| {
+        print_error(&e);
+        EXIT_ERROR
+    })
 }
 
-/// Print and write the reports of a set of results, and return the exit status.
-fn emit(results: &[VesselResult], output: &OutputArgs) -> u8 {
-    let json_text = report::json::report(results);
-    let doc: serde_json::Value = serde_json::from_str(&json_text).expect("our own JSON");
-    let markdown = || {
-        if results.len() > 1 {
-            format!(
-                "{}\n{}",
-                report::summary::markdown(&doc),
-                report::markdown::report(results)
-            )
-        } else {
-            report::markdown::report(results)
+fn targets(output: &OutputArgs) -> Targets<'_> {
+    Targets {
+        json: output.json.as_deref(),
+        junit: output.junit.as_deref(),
+        report: output.report.as_deref(),
+        stdout: stdout_target(output.format, output.quiet),
+    }
+}
+
+fn stdout_target(format: Format, quiet: bool) -> Stdout {
+    if quiet {
+        return Stdout::Quiet;
+    }
+    match format {
+        Format::Text => Stdout::Text,
+        Format::Json => Stdout::Json,
+        Format::Markdown => Stdout::Markdown,
+    }
+}
+
+/// Stream results to the reports and return the exit status.
+fn emit(results: impl Iterator<Item = Result<VesselResult, Error>>, output: &OutputArgs) -> u8 {
+    let outcome = (|| {
+        let mut sink = Sink::new(targets(output))?;
+        for r in results {
+            sink.push(r?)?;
         }
-    };
-    let mut writes: Vec<(&Path, String)> = Vec::new();
-    if let Some(p) = output.json.as_deref() {
-        writes.push((p, json_text.clone()));
-    }
-    if let Some(p) = output.junit.as_deref() {
-        writes.push((p, report::junit::report(&doc)));
-    }
-    if let Some(p) = output.report.as_deref() {
-        writes.push((p, markdown()));
-    }
-    for (path, text) in writes {
-        if let Err(e) = write_atomic(path, text.as_bytes()) {
-            print_error(&e);
-            return EXIT_ERROR;
-        }
-    }
-    if !output.quiet {
-        match output.format {
-            Format::Text if results.len() > 1 => print!("{}", report::summary::text(&doc)),
-            Format::Text => print!("{}", report::text::vessel(&results[0])),
-            Format::Json => print!("{json_text}"),
-            Format::Markdown => print!("{}", markdown()),
-        }
-    }
-    for r in results {
-        if let Some(e) = &r.error
-            && r.vessel.is_some()
-        {
-            eprintln!("error: {e}");
-        }
-    }
-    status(results)
+        sink.finish()
+    })();
+    outcome.unwrap_or_else(|e| {
+        print_error(&e);
+        EXIT_ERROR
+    })
 }
 
 fn merge(
@@ -387,39 +391,23 @@ fn merge(
             return EXIT_ERROR;
         }
     };
-    let mut json_text = serde_json::to_string_pretty(&doc).expect("serialisable");
-    json_text.push('\n');
-    let mut writes: Vec<(&Path, String)> = Vec::new();
-    if let Some(p) = json {
-        writes.push((p, json_text.clone()));
-    }
-    if let Some(p) = junit {
-        writes.push((p, report::junit::report(&doc)));
-    }
-    if let Some(p) = md {
-        writes.push((p, report::summary::markdown(&doc)));
-    }
-    for (path, text) in writes {
-        if let Err(e) = write_atomic(path, text.as_bytes()) {
-            print_error(&e);
-            return EXIT_ERROR;
+    let targets = Targets {
+        json,
+        junit,
+        report: md,
+        stdout: stdout_target(format, quiet),
+    };
+    let outcome = (|| {
+        let mut sink = Sink::new(targets)?;
+        for v in doc["vessels"].as_array().into_iter().flatten() {
+            sink.push_value(v)?;
         }
-    }
-    if !quiet {
-        match format {
-            Format::Json => print!("{json_text}"),
-            Format::Markdown => print!("{}", report::summary::markdown(&doc)),
-            Format::Text => print!("{}", report::summary::text(&doc)),
-        }
-    }
-    let vessels = doc["vessels"].as_array().cloned().unwrap_or_default();
-    if vessels.iter().any(|v| !v["error"].is_null()) {
+        sink.finish()
+    })();
+    outcome.unwrap_or_else(|e| {
+        print_error(&e);
         EXIT_ERROR
-    } else if vessels.iter().all(|v| v["pass"] == serde_json::Value::Bool(true)) {
-        EXIT_PASS
-    } else {
-        EXIT_FAIL
-    }
+    })
 }
 
 /// The exit status of a set of results: 2 beats 1 beats 0.

@@ -146,8 +146,22 @@ pub fn check_all(
     tracks: Option<&TrackOutput>,
     progress: &(dyn Fn() + Sync),
 ) -> Vec<VesselResult> {
+    check_all_with(members, range, opts, jobs, tracks, progress, &|r| r)
+}
+
+/// As [`check_all`], with `finish` applied to each result on the worker
+/// thread (e.g. to render its reports in parallel).
+pub fn check_all_with<T: Send>(
+    members: &[Member],
+    range: std::ops::Range<usize>,
+    opts: &Options,
+    jobs: usize,
+    tracks: Option<&TrackOutput>,
+    progress: &(dyn Fn() + Sync),
+    finish: &(dyn Fn(VesselResult) -> T + Sync),
+) -> Vec<T> {
     let work = |(i, m): (usize, &Member)| {
-        let r = check_member(i, m, opts, tracks);
+        let r = finish(check_member(i, m, opts, tracks));
         progress();
         r
     };

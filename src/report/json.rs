@@ -11,12 +11,6 @@ use indexmap::IndexMap;
 use serde::Serialize;
 
 #[derive(Serialize)]
-struct Report<'a> {
-    vessels: Vec<VesselJson<'a>>,
-    pass: bool,
-}
-
-#[derive(Serialize)]
 struct VesselJson<'a> {
     index: usize,
     vessel: Option<&'a str>,
@@ -80,13 +74,70 @@ struct TrialJson<'a> {
 
 /// The JSON document for a set of vessel results (pretty-printed, newline-terminated).
 pub fn report(vessels: &[VesselResult]) -> String {
-    let doc = Report {
-        vessels: vessels.iter().map(vessel).collect(),
-        pass: vessels.iter().all(|v| v.pass()),
-    };
-    let mut s = serde_json::to_string_pretty(&doc).expect("serialisable report");
-    s.push('\n');
-    s
+    let mut w = DocumentWriter::new(Vec::new()).expect("in-memory write");
+    for v in vessels {
+        w.push(&vessel_value(v)).expect("in-memory write");
+    }
+    String::from_utf8(w.finish().expect("in-memory write")).expect("UTF-8 JSON")
+}
+
+/// One vessel's entry of the document, as a JSON value (field order kept).
+pub fn vessel_value(v: &VesselResult) -> serde_json::Value {
+    serde_json::to_value(vessel(v)).expect("serialisable vessel")
+}
+
+/// Writes the document `{"vessels": [...], "pass": …}` one vessel at a time,
+/// byte for byte as `serde_json::to_string_pretty` would print the whole
+/// document, so a fleet never holds all its results and a merge of shards
+/// reproduces an unsharded run exactly.
+pub struct DocumentWriter<W: std::io::Write> {
+    out: W,
+    count: usize,
+    pass: bool,
+}
+
+impl<W: std::io::Write> DocumentWriter<W> {
+    /// Start a document.
+    pub fn new(mut out: W) -> std::io::Result<Self> {
+        out.write_all(b"{\n  \"vessels\": [")?;
+        Ok(DocumentWriter {
+            out,
+            count: 0,
+            pass: true,
+        })
+    }
+
+    /// Append one vessel (an entry as [`vessel_value`] makes it).
+    pub fn push(&mut self, v: &serde_json::Value) -> std::io::Result<()> {
+        let text = serde_json::to_string_pretty(v).map_err(std::io::Error::other)?;
+        self.push_rendered(&text, v["pass"] == serde_json::Value::Bool(true))
+    }
+
+    /// Append one vessel already rendered by `serde_json::to_string_pretty`.
+    pub fn push_rendered(&mut self, text: &str, pass: bool) -> std::io::Result<()> {
+        self.out.write_all(if self.count == 0 { b"\n" } else { b",\n" })?;
+        for (i, line) in text.lines().enumerate() {
+            if i > 0 {
+                self.out.write_all(b"\n")?;
+            }
+            self.out.write_all(b"    ")?;
+            self.out.write_all(line.as_bytes())?;
+        }
+        self.count += 1;
+        self.pass &= pass;
+        Ok(())
+    }
+
+    /// Close the document and return the writer.
+    pub fn finish(mut self) -> std::io::Result<W> {
+        if self.count > 0 {
+            self.out.write_all(b"\n  ]")?;
+        } else {
+            self.out.write_all(b"]")?;
+        }
+        write!(self.out, ",\n  \"pass\": {}\n}}\n", self.pass)?;
+        Ok(self.out)
+    }
 }
 
 fn vessel(v: &VesselResult) -> VesselJson<'_> {
@@ -141,5 +192,28 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
             whole_ship: index_json(&s.whole_ship),
         }),
         pass: v.pass(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn streamed_document_equals_pretty_printing_the_whole() {
+        let vessels: Vec<serde_json::Value> = vec![
+            serde_json::json!({"index": 0, "x": [1.5, null], "o": {"a": "b\nc"}, "pass": true}),
+            serde_json::json!({"index": 1, "x": [], "o": {}, "pass": false}),
+        ];
+        for n in 0..=2 {
+            let mut w = DocumentWriter::new(Vec::new()).unwrap();
+            for v in &vessels[..n] {
+                w.push(v).unwrap();
+            }
+            let streamed = String::from_utf8(w.finish().unwrap()).unwrap();
+            let whole =
+                serde_json::json!({"vessels": vessels[..n], "pass": vessels[..n].iter().all(|v| v["pass"] == true)});
+            assert_eq!(streamed, serde_json::to_string_pretty(&whole).unwrap() + "\n");
+        }
     }
 }

@@ -12,8 +12,21 @@ fn num(v: &Value) -> String {
 
 /// The JUnit XML of a JSON report.
 pub fn report(doc: &Value) -> String {
+    from_suites(doc["vessels"].as_array().into_iter().flatten().map(suite))
+}
+
+/// The JUnit XML of a sequence of testsuites.
+pub fn from_suites(suites: impl IntoIterator<Item = TestSuite>) -> String {
     let mut report = Report::new("seatrial");
-    for v in doc["vessels"].as_array().into_iter().flatten() {
+    for s in suites {
+        report.add_test_suite(s);
+    }
+    report.to_string().unwrap_or_default()
+}
+
+/// One vessel's testsuite, from its entry in the JSON document.
+pub fn suite(v: &Value) -> TestSuite {
+    {
         let file = v["file"].as_str().unwrap_or("");
         let name = v["vessel"].as_str().unwrap_or(file);
         let mut suite = TestSuite::new(format!("{} — {}", name, file));
@@ -75,7 +88,6 @@ pub fn report(doc: &Value) -> String {
             case.set_classname(c["standard"].as_str().unwrap_or(""));
             suite.add_test_case(case);
         }
-        report.add_test_suite(suite);
+        suite
     }
-    report.to_string().unwrap_or_default()
 }

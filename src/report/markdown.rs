@@ -6,17 +6,25 @@ use super::form::{self, Form};
 use crate::evaluate::VesselResult;
 use std::fmt::Write;
 
-/// The Markdown report of one or more vessels.
+/// The Markdown report of one or more vessels: their forms, then the legend.
 pub fn report(vessels: &[VesselResult]) -> String {
     let mut o = String::new();
     for (i, v) in vessels.iter().enumerate() {
         if i > 0 {
-            o.push_str("\n---\n\n");
+            o.push_str(SEPARATOR);
         }
-        o.push_str(&render(&form::build(v)));
+        o.push_str(&vessel(v));
     }
     o.push_str(LEGEND);
     o
+}
+
+/// The separator between two vessels' forms.
+pub const SEPARATOR: &str = "\n---\n\n";
+
+/// One vessel's Appendix 5 form, without the legend.
+pub fn vessel(v: &VesselResult) -> String {
+    render(&form::build(v))
 }
 
 fn esc(s: &str) -> String {
@@ -111,7 +119,8 @@ fn render(f: &Form) -> String {
     o
 }
 
-const LEGEND: &str = "\
+/// The legend that closes a Markdown report.
+pub const LEGEND: &str = "\
 ## Legend
 
 - PORT / STBD: the trial with the rudder put first to port / starboard. Cells read

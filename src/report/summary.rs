@@ -16,8 +16,11 @@ const COLUMNS: [(&str, &str); 7] = [
     ("MSC.137/5.3.4/track_reach", "reach L"),
 ];
 
-/// One vessel's row: name, file, result, cells.
-fn row(v: &Value) -> (u8, String, String, &'static str, Vec<String>) {
+/// One vessel's summary row: (sort key, name, file, result, cells).
+pub type Row = (u8, String, String, &'static str, Vec<String>);
+
+/// One vessel's row, from its entry in the JSON document.
+pub fn row(v: &Value) -> Row {
     let name = v["vessel"].as_str().unwrap_or("-").to_string();
     let file = v["file"].as_str().unwrap_or("").to_string();
     if !v["error"].is_null() {
@@ -57,25 +60,30 @@ fn row(v: &Value) -> (u8, String, String, &'static str, Vec<String>) {
     )
 }
 
-fn sorted_rows(doc: &Value) -> Vec<(u8, String, String, &'static str, Vec<String>)> {
-    let mut rows: Vec<_> = doc["vessels"].as_array().into_iter().flatten().map(row).collect();
+fn sorted_rows(rows: &[Row]) -> Vec<Row> {
+    let mut rows = rows.to_vec();
     rows.sort_by_key(|r| r.0);
     rows
 }
 
-fn totals(doc: &Value) -> String {
-    let vs = doc["vessels"].as_array().cloned().unwrap_or_default();
-    let errors = vs.iter().filter(|v| !v["error"].is_null()).count();
-    let pass = vs.iter().filter(|v| v["pass"] == Value::Bool(true)).count();
+fn totals(rows: &[Row]) -> String {
+    let errors = rows.iter().filter(|r| r.0 == 0).count();
+    let pass = rows.iter().filter(|r| r.0 == 2).count();
     format!(
         "{} vessels: {pass} pass, {} fail, {errors} not evaluated (input error or diverged)",
-        vs.len(),
-        vs.len() - pass - errors
+        rows.len(),
+        rows.len() - pass - errors
     )
 }
 
+/// The rows of a whole JSON document.
+pub fn rows(doc: &Value) -> Vec<Row> {
+    doc["vessels"].as_array().into_iter().flatten().map(row).collect()
+}
+
 /// The terminal summary table.
-pub fn text(doc: &Value) -> String {
+pub fn text(rows: &[Row]) -> String {
+    let doc = rows;
     let mut o = String::new();
     let _ = write!(o, "{:<28} {:<7}", "vessel", "result");
     for (_, h) in COLUMNS {
@@ -99,7 +107,8 @@ pub fn text(doc: &Value) -> String {
 }
 
 /// The Markdown fleet summary.
-pub fn markdown(doc: &Value) -> String {
+pub fn markdown(rows: &[Row]) -> String {
+    let doc = rows;
     let mut o = String::from("# Fleet summary\n\n");
     let _ = write!(o, "| vessel | file | result |");
     for (_, h) in COLUMNS {

@@ -1,0 +1,228 @@
+//! Streaming output of a set of vessel results: each result is turned into its
+//! JSON entry, JUnit testsuite, summary row and (when asked for) Markdown form
+//! as it arrives, and then dropped, so a fleet's memory does not grow with its
+//! results. Files are written atomically when the set is complete.
+
+use super::json::{DocumentWriter, vessel_value};
+use super::{junit, markdown, summary, text};
+use crate::error::Error;
+use crate::evaluate::VesselResult;
+use quick_junit::TestSuite;
+use std::io::{BufWriter, Write};
+use std::path::Path;
+
+/// What goes to standard output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stdout {
+    /// One vessel's table, or the fleet summary for several.
+    Text,
+    /// The JSON document.
+    Json,
+    /// The Markdown report.
+    Markdown,
+    /// Nothing.
+    Quiet,
+}
+
+/// Where the reports go.
+#[derive(Debug, Clone, Copy)]
+pub struct Targets<'a> {
+    /// `--json FILE`
+    pub json: Option<&'a Path>,
+    /// `--junit FILE`
+    pub junit: Option<&'a Path>,
+    /// `--report FILE`
+    pub report: Option<&'a Path>,
+    /// Standard output.
+    pub stdout: Stdout,
+}
+
+type FileDoc = DocumentWriter<BufWriter<tempfile::NamedTempFile>>;
+
+/// A result with its reports rendered (on a worker thread, see [`Prepared::new`]).
+pub struct Prepared {
+    result: VesselResult,
+    value: serde_json::Value,
+    pretty: String,
+    form: Option<String>,
+}
+
+impl Prepared {
+    /// Render a result's JSON entry (and its Markdown form when `forms`).
+    pub fn new(result: VesselResult, forms: bool) -> Prepared {
+        let value = vessel_value(&result);
+        let pretty = serde_json::to_string_pretty(&value).expect("serialisable vessel");
+        let form = forms.then(|| markdown::vessel(&result));
+        Prepared {
+            result,
+            value,
+            pretty,
+            form,
+        }
+    }
+}
+
+/// Collects the outputs of results pushed one at a time.
+pub struct Sink<'a> {
+    targets: Targets<'a>,
+    json_file: Option<FileDoc>,
+    json_stdout: Option<DocumentWriter<BufWriter<std::io::Stdout>>>,
+    suites: Vec<TestSuite>,
+    rows: Vec<summary::Row>,
+    forms: String,
+    first: Option<VesselResult>,
+    count: usize,
+    any_error: bool,
+    all_pass: bool,
+}
+
+fn out_err(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
+    move |source| Error::Output {
+        path: path.display().to_string(),
+        source,
+    }
+}
+
+impl<'a> Sink<'a> {
+    /// A sink writing to `targets`.
+    pub fn new(targets: Targets<'a>) -> Result<Sink<'a>, Error> {
+        let json_file = match targets.json {
+            Some(p) => {
+                let dir = p
+                    .parent()
+                    .filter(|d| !d.as_os_str().is_empty())
+                    .unwrap_or(Path::new("."));
+                std::fs::create_dir_all(dir).map_err(out_err(p))?;
+                let tmp = tempfile::NamedTempFile::new_in(dir).map_err(out_err(p))?;
+                Some(DocumentWriter::new(BufWriter::new(tmp)).map_err(out_err(p))?)
+            }
+            None => None,
+        };
+        let json_stdout = match targets.stdout {
+            Stdout::Json => {
+                Some(DocumentWriter::new(BufWriter::new(std::io::stdout())).map_err(out_err(Path::new("<stdout>")))?)
+            }
+            _ => None,
+        };
+        Ok(Sink {
+            targets,
+            json_file,
+            json_stdout,
+            suites: Vec::new(),
+            rows: Vec::new(),
+            forms: String::new(),
+            first: None,
+            count: 0,
+            any_error: false,
+            all_pass: true,
+        })
+    }
+
+    /// Whether the targets include a Markdown report (so results should carry their forms).
+    pub fn wants_forms(&self) -> bool {
+        self.targets.report.is_some() || self.targets.stdout == Stdout::Markdown
+    }
+
+    /// Add one vessel's result (consumed).
+    pub fn push(&mut self, r: VesselResult) -> Result<(), Error> {
+        let forms = self.wants_forms();
+        self.push_prepared(Prepared::new(r, forms))
+    }
+
+    /// Add one vessel's result with its reports already rendered.
+    pub fn push_prepared(&mut self, p: Prepared) -> Result<(), Error> {
+        if let Some(e) = &p.result.error {
+            eprintln!("error: {e}");
+        }
+        if let Some(form) = &p.form {
+            if self.count > 0 {
+                self.forms.push_str(markdown::SEPARATOR);
+            }
+            self.forms.push_str(form);
+        }
+        self.push_entry(&p.value, Some(&p.pretty))?;
+        self.first = (self.count == 1).then_some(p.result);
+        Ok(())
+    }
+
+    /// Add one vessel's JSON entry (from a merged report).
+    pub fn push_value(&mut self, v: &serde_json::Value) -> Result<(), Error> {
+        self.push_entry(v, None)
+    }
+
+    fn push_entry(&mut self, v: &serde_json::Value, pretty: Option<&str>) -> Result<(), Error> {
+        let pass = v["pass"] == serde_json::Value::Bool(true);
+        let rendered;
+        let text = match pretty {
+            Some(t) => t,
+            None => {
+                rendered = serde_json::to_string_pretty(v).expect("serialisable entry");
+                &rendered
+            }
+        };
+        if let Some(w) = self.json_file.as_mut() {
+            w.push_rendered(text, pass)
+                .map_err(out_err(self.targets.json.unwrap_or(Path::new("json"))))?;
+        }
+        if let Some(w) = self.json_stdout.as_mut() {
+            w.push_rendered(text, pass).map_err(out_err(Path::new("<stdout>")))?;
+        }
+        if self.targets.junit.is_some() {
+            self.suites.push(junit::suite(v));
+        }
+        self.rows.push(summary::row(v));
+        self.count += 1;
+        self.any_error |= !v["error"].is_null();
+        self.all_pass &= v["pass"] == serde_json::Value::Bool(true);
+        Ok(())
+    }
+
+    fn markdown(&self) -> String {
+        if self.count == 1 && !self.forms.is_empty() {
+            format!("{}{}", self.forms, markdown::LEGEND)
+        } else if self.forms.is_empty() {
+            summary::markdown(&self.rows)
+        } else {
+            format!("{}\n{}{}", summary::markdown(&self.rows), self.forms, markdown::LEGEND)
+        }
+    }
+
+    /// Write the files, print the standard output, and return the exit status
+    /// (2 an input error or diverged vessel, 1 a failed criterion, 0 all pass).
+    pub fn finish(mut self) -> Result<u8, Error> {
+        if let (Some(doc), Some(p)) = (self.json_file.take(), self.targets.json) {
+            let buf = doc.finish().map_err(out_err(p))?;
+            let mut tmp = buf.into_inner().map_err(|e| out_err(p)(e.into_error()))?;
+            tmp.flush().map_err(out_err(p))?;
+            tmp.as_file().sync_all().map_err(out_err(p))?;
+            tmp.persist(p).map_err(|e| out_err(p)(e.error))?;
+        }
+        if let Some(p) = self.targets.junit {
+            super::write_atomic(p, junit::from_suites(std::mem::take(&mut self.suites)).as_bytes())?;
+        }
+        if let Some(p) = self.targets.report {
+            super::write_atomic(p, self.markdown().as_bytes())?;
+        }
+        match self.targets.stdout {
+            Stdout::Json => {
+                if let Some(w) = self.json_stdout {
+                    let mut out = w.finish().map_err(out_err(Path::new("<stdout>")))?;
+                    out.flush().map_err(out_err(Path::new("<stdout>")))?;
+                }
+            }
+            Stdout::Text => match (&self.first, self.count) {
+                (Some(r), 1) => print!("{}", text::vessel(r)),
+                _ => print!("{}", summary::text(&self.rows)),
+            },
+            Stdout::Markdown => print!("{}", self.markdown()),
+            Stdout::Quiet => {}
+        }
+        Ok(if self.any_error {
+            2
+        } else if self.all_pass {
+            0
+        } else {
+            1
+        })
+    }
+}
