@@ -7,6 +7,7 @@ use crate::error::Error;
 use crate::evaluate::{self, Options, VesselResult};
 use crate::fleet;
 use crate::input::Source;
+use crate::report;
 use crate::report::sink::{Prepared, Sink, Stdout, Targets};
 use crate::trial;
 use crate::vessel::Vessel;
@@ -95,9 +96,23 @@ pub enum Command {
         /// Do not write CSV tracks.
         #[arg(long)]
         no_tracks: bool,
+        /// Also write SVG figures under --out.
+        #[arg(long)]
+        plots: bool,
         /// Output options.
         #[command(flatten)]
         output: OutputArgs,
+    },
+    /// Run a trial script and write its SVG figures (turning circles with both
+    /// sides, zig-zags, stopping tracks) under --out.
+    ///
+    /// Example: seatrial plot trials/kvlcc2-turning.toml --out plots/
+    Plot {
+        /// The trial script.
+        trials: PathBuf,
+        /// Folder for the figures.
+        #[arg(long, default_value = "seatrial-out")]
+        out: PathBuf,
     },
     /// Run the standard IMO programme on vessels at their test speed and judge
     /// every MSC.137(76) and A.751(18) criterion.
@@ -121,6 +136,9 @@ pub enum Command {
         /// Write CSV tracks under --out (off by default).
         #[arg(long)]
         tracks: bool,
+        /// Write SVG figures under --out (off by default).
+        #[arg(long)]
+        plots: bool,
         /// Output options.
         #[command(flatten)]
         output: OutputArgs,
@@ -188,20 +206,23 @@ where
         Command::Run {
             trials,
             no_tracks,
+            plots,
             output,
-        } => match options(&output, !no_tracks) {
-            Some(opts) => run(&trials, !no_tracks, &output, &opts),
+        } => match options(&output, !no_tracks || plots) {
+            Some(opts) => run(&trials, !no_tracks, plots, &output, &opts),
             None => EXIT_ERROR,
         },
+        Command::Plot { trials, out } => plot(&trials, &out),
         Command::Check {
             vessels,
             fleet,
             jobs,
             shard,
             tracks,
+            plots,
             output,
-        } => match options(&output, tracks) {
-            Some(opts) => check(&vessels, fleet.as_deref(), jobs, shard, tracks, &output, &opts),
+        } => match options(&output, tracks || plots) {
+            Some(opts) => check(&vessels, fleet.as_deref(), jobs, shard, tracks, plots, &output, &opts),
             None => EXIT_ERROR,
         },
         Command::Merge {
@@ -246,7 +267,34 @@ fn stem(p: &Path) -> String {
         .map_or_else(|| "run".into(), |s| s.to_string_lossy().into_owned())
 }
 
-fn run(trials: &Path, tracks: bool, output: &OutputArgs, opts: &Options) -> u8 {
+fn plot(trials: &Path, out: &Path) -> u8 {
+    let tf = match trial::load(trials) {
+        Ok(t) => t,
+        Err(e) => {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    };
+    let r = evaluate::run_file(&tf, 0, &Options::default());
+    if let Some(e) = &r.error {
+        eprintln!("error: {e}");
+        return EXIT_ERROR;
+    }
+    match report::svg::write_plots(&r, out, &stem(trials)) {
+        Ok(files) => {
+            for f in files {
+                println!("{}", out.join(f).display());
+            }
+            EXIT_PASS
+        }
+        Err(e) => {
+            print_error(&e);
+            EXIT_ERROR
+        }
+    }
+}
+
+fn run(trials: &Path, tracks: bool, plots: bool, output: &OutputArgs, opts: &Options) -> u8 {
     let tf = match trial::load(trials) {
         Ok(t) => t,
         Err(e) => {
@@ -255,6 +303,15 @@ fn run(trials: &Path, tracks: bool, output: &OutputArgs, opts: &Options) -> u8 {
         }
     };
     let mut result = evaluate::run_file(&tf, 0, opts);
+    if plots && let Err(e) = report::svg::write_plots(&result, &output.out, &stem(trials)) {
+        print_error(&e);
+        return EXIT_ERROR;
+    }
+    if !tracks {
+        for t in &mut result.trials {
+            t.track = None;
+        }
+    }
     if tracks && let Err(e) = fleet::write_tracks(&mut result, &output.out, &stem(trials)) {
         print_error(&e);
         return EXIT_ERROR;
@@ -269,6 +326,7 @@ fn check(
     jobs: Option<usize>,
     shard: Option<fleet::Shard>,
     tracks: bool,
+    plots: bool,
     output: &OutputArgs,
     opts: &Options,
 ) -> u8 {
@@ -298,8 +356,10 @@ fn check(
     } else {
         ProgressBar::hidden()
     };
-    let track_out = tracks.then(|| fleet::TrackOutput {
+    let track_out = (tracks || plots).then(|| fleet::TrackOutput {
         out: output.out.clone(),
+        csv: tracks,
+        plots,
     });
     // Chunks of the input order: each is checked and rendered in parallel, then
     // streamed out and dropped, so memory does not grow with the fleet.

@@ -133,6 +133,10 @@ impl Shard {
 pub struct TrackOutput {
     /// Root folder (`--out`).
     pub out: PathBuf,
+    /// Write CSV tracks.
+    pub csv: bool,
+    /// Write SVG figures.
+    pub plots: bool,
 }
 
 /// Check every member (the slice `members[range]`, indices kept global) on a
@@ -187,7 +191,20 @@ fn check_member(index: usize, m: &Member, opts: &Options, tracks: Option<&TrackO
             .path
             .file_stem()
             .map_or_else(|| format!("vessel-{index}"), |s| s.to_string_lossy().into_owned());
-        if let Err(e) = write_tracks(&mut r, &t.out, &folder) {
+        let written = (|| {
+            if t.plots {
+                crate::report::svg::write_plots(&r, &t.out, &folder)?;
+            }
+            if t.csv {
+                write_tracks(&mut r, &t.out, &folder)
+            } else {
+                for trial in &mut r.trials {
+                    trial.track = None;
+                }
+                Ok(())
+            }
+        })();
+        if let Err(e) = written {
             r.error = Some(InputError {
                 file: shown,
                 line: None,

@@ -792,3 +792,49 @@ fn check_without_engine_reports_stopping_not_run() {
     assert_eq!(c["status"], "not_run");
     assert!(c["reason"].as_str().unwrap().contains("no [engine]"));
 }
+
+#[test]
+fn plots_are_written_as_svg() {
+    let f = Fixture::new();
+    let out = f.path("plots");
+    let listed = stdout_of(
+        seatrial()
+            .args(["plot", "trials/kvlcc2-model-zigzag.toml", "--out"])
+            .arg(&out),
+        0,
+    );
+    let listed = String::from_utf8(listed).unwrap();
+    assert_eq!(listed.lines().count(), 4, "{listed}");
+    for line in listed.lines() {
+        let text = std::fs::read_to_string(line).unwrap();
+        let doc = roxmltree::Document::parse(&text).expect("well-formed SVG");
+        assert_eq!(doc.root_element().tag_name().name(), "svg");
+        assert!(text.contains("overshoot"));
+    }
+    // `check --plots` writes one turning figure with both sides, zig-zags and the crash stop.
+    let out2 = f.path("check-plots");
+    seatrial()
+        .args(["check", "trials/vessels/kvlcc2.toml", "--quiet", "--plots", "--out"])
+        .arg(&out2)
+        .assert()
+        .code(0);
+    let mut names: Vec<String> = std::fs::read_dir(out2.join("kvlcc2"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        [
+            "crash-stop.svg",
+            "turning-35.svg",
+            "zigzag-10-10-port.svg",
+            "zigzag-10-10-starboard.svg",
+            "zigzag-20-20-port.svg",
+            "zigzag-20-20-starboard.svg"
+        ]
+    );
+    let turning = std::fs::read_to_string(out2.join("kvlcc2/turning-35.svg")).unwrap();
+    assert!(turning.contains("turning-35-port") && turning.contains("turning-35-starboard"));
+    assert!(turning.contains("tactical diameter") && turning.contains("[L]"));
+}

@@ -7,6 +7,7 @@ pub mod junit;
 pub mod markdown;
 pub mod sink;
 pub mod summary;
+pub mod svg;
 pub mod text;
 
 use crate::error::Error;

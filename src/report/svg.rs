@@ -1,0 +1,367 @@
+//! SVG figures (plotters, SVG backend only): turning circles with ship outlines
+//! and the advance, transfer and tactical diameter marked, both sides on one
+//! figure; zig-zag heading and rudder against time with the overshoots marked;
+//! the crash-stop track with its reaches marked. Axes in ship lengths.
+
+use crate::evaluate::TrialResult;
+use crate::sim::track::Track;
+use crate::trial::Manoeuvre;
+use crate::trial::turning::original_frame;
+use plotters::prelude::*;
+
+const PORT: RGBColor = RGBColor(200, 30, 30);
+const STBD: RGBColor = RGBColor(20, 120, 40);
+const ONE: RGBColor = RGBColor(30, 60, 160);
+const GREY: RGBColor = RGBColor(120, 120, 120);
+
+fn side_colour(t: &TrialResult) -> RGBColor {
+    match t.spec.side {
+        crate::trial::Side::Port => PORT,
+        crate::trial::Side::Starboard => STBD,
+    }
+}
+
+/// Track in the original-heading frame, in ship lengths: (η across, ξ along).
+fn frame_points(track: &Track, l: f64) -> Vec<(f64, f64)> {
+    let start = track.samples[0].state;
+    track
+        .samples
+        .iter()
+        .map(|s| {
+            let (xi, eta) = original_frame(&start, &s.state);
+            (eta / l, xi / l)
+        })
+        .collect()
+}
+
+/// A ship outline (pointed bow) of length 1 L and the vessel's beam, centred
+/// at midship, drawn at heading ψ relative to the original heading.
+fn outline(eta: f64, xi: f64, dpsi: f64, b_over_l: f64) -> Vec<(f64, f64)> {
+    let hb = 0.5 * b_over_l;
+    let shape = [(0.5, 0.0), (0.3, hb), (-0.5, hb), (-0.5, -hb), (0.3, -hb), (0.5, 0.0)];
+    let (s, c) = dpsi.sin_cos();
+    shape
+        .iter()
+        .map(|&(x, y)| (eta + x * s + y * c, xi + x * c - y * s))
+        .collect()
+}
+
+fn bounds(points: impl Iterator<Item = (f64, f64)>) -> ((f64, f64), (f64, f64)) {
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for (x, y) in points {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    // Equal scales on both axes: pad the narrower range.
+    let (cx, cy) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+    let half = 0.5 * (x1 - x0).max(y1 - y0) + 0.6;
+    ((cx - half, cx + half), (cy - half, cy + half))
+}
+
+fn fail<E: std::fmt::Debug>(e: E) -> String {
+    format!("plot error: {e:?}")
+}
+
+/// Turning circles (one or both sides) in ship lengths, with outlines every
+/// `outline_every_s` seconds and the IMO figures marked.
+pub fn turning(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let tracks: Vec<(&TrialResult, &Track)> = trials
+            .iter()
+            .filter_map(|t| t.track.as_ref().map(|k| (*t, k)))
+            .collect();
+        let all = tracks.iter().flat_map(|(_, k)| frame_points(k, l));
+        let ((x0, x1), (y0, y1)) = bounds(all);
+        let root = SVGBackend::with_string(&mut svg, (800, 800)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(fail)?;
+        chart
+            .configure_mesh()
+            .x_desc("transfer η [L] (to starboard +)")
+            .y_desc("advance ξ [L] (along the original heading)")
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(fail)?;
+        for (t, track) in &tracks {
+            let colour = side_colour(t);
+            let pts = frame_points(track, l);
+            chart
+                .draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
+                .map_err(fail)?
+                .label(format!("{} ", t.spec.name))
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+            // Ship outlines about every 1/12 of the run.
+            let start = track.samples[0].state;
+            let every = (track.last().t / 8.0).max(1e-9);
+            let mut next = 0.0;
+            for s in &track.samples {
+                if s.t + 1e-9 >= next {
+                    let (xi, eta) = original_frame(&start, &s.state);
+                    let poly = outline(eta / l, xi / l, s.state.psi - start.psi, b / l);
+                    chart
+                        .draw_series(std::iter::once(Polygon::new(poly, colour.mix(0.25))))
+                        .map_err(fail)?;
+                    next += every;
+                }
+            }
+            let sign = t.spec.side.sign();
+            let mark = |name: &str| t.metrics.value(name);
+            if let (Some(adv), Some(tr)) = (mark("advance_L"), mark("transfer_L")) {
+                let p = (sign * tr, adv);
+                chart
+                    .draw_series(std::iter::once(Circle::new(p, 5, colour.filled())))
+                    .map_err(fail)?;
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("advance {adv:.2} L, transfer {tr:.2} L"),
+                        (p.0 + 0.1 * sign, p.1 + 0.15),
+                        ("sans-serif", 14).into_font().color(&colour),
+                    )))
+                    .map_err(fail)?;
+            }
+            if let Some(td) = mark("tactical_diameter_L") {
+                let pts = frame_points(track, l);
+                let xi180 = pts
+                    .iter()
+                    .filter(|(e, _)| (e * sign - td).abs() < 0.05)
+                    .map(|(_, x)| *x)
+                    .next()
+                    .unwrap_or(0.0);
+                let p = (sign * td, xi180);
+                chart
+                    .draw_series(std::iter::once(Circle::new(p, 5, colour.filled())))
+                    .map_err(fail)?;
+                chart
+                    .draw_series(LineSeries::new(vec![(0.0, xi180), p], colour.stroke_width(1)))
+                    .map_err(fail)?;
+                chart
+                    .draw_series(std::iter::once(Text::new(
+                        format!("tactical diameter {td:.2} L"),
+                        (if sign > 0.0 { p.0 - 1.6 } else { p.0 + 0.1 }, p.1 - 0.2),
+                        ("sans-serif", 14).into_font().color(&colour),
+                    )))
+                    .map_err(fail)?;
+            }
+        }
+        chart
+            .configure_series_labels()
+            .border_style(BLACK)
+            .background_style(WHITE.mix(0.9))
+            .position(SeriesLabelPosition::LowerMiddle)
+            .draw()
+            .map_err(fail)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
+/// A zig-zag: heading change and rudder angle against time, overshoots marked.
+pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
+    let track = t.track.as_ref().ok_or("no track kept")?;
+    let psi0 = track.samples[0].state.psi;
+    let heading: Vec<(f64, f64)> = track
+        .samples
+        .iter()
+        .map(|s| (s.t, (s.state.psi - psi0).to_degrees()))
+        .collect();
+    let rudder: Vec<(f64, f64)> = track.samples.iter().map(|s| (s.t, s.rudder_rad.to_degrees())).collect();
+    let t1 = track.last().t;
+    let ymax = heading
+        .iter()
+        .chain(rudder.iter())
+        .map(|p| p.1.abs())
+        .fold(0.0, f64::max)
+        * 1.15
+        + 1.0;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, 500)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            .build_cartesian_2d(0.0..t1, -ymax..ymax)
+            .map_err(fail)?;
+        chart
+            .configure_mesh()
+            .x_desc("time [s]")
+            .y_desc("angle [deg] (to starboard +)")
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(fail)?;
+        chart
+            .draw_series(LineSeries::new(heading, ONE.stroke_width(2)))
+            .map_err(fail)?
+            .label("heading change ψ − ψ0")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], ONE.stroke_width(2)));
+        chart
+            .draw_series(LineSeries::new(rudder, GREY.stroke_width(2)))
+            .map_err(fail)?
+            .label("rudder angle δ")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREY.stroke_width(2)));
+        if let Manoeuvre::Zigzag { check_rad, .. } = t.spec.manoeuvre {
+            let c = check_rad.to_degrees();
+            for y in [c, -c] {
+                chart
+                    .draw_series(LineSeries::new(vec![(0.0, y), (t1, y)], GREY.mix(0.5).stroke_width(1)))
+                    .map_err(fail)?;
+            }
+            let s = t.spec.side.sign();
+            for (k, (os, ot)) in [
+                ("first_overshoot_deg", "first_overshoot_time_s"),
+                ("second_overshoot_deg", "second_overshoot_time_s"),
+                ("third_overshoot_deg", "third_overshoot_time_s"),
+            ]
+            .iter()
+            .enumerate()
+            {
+                if let (Some(o), Some(time)) = (t.metrics.value(os), t.metrics.value(ot)) {
+                    let dir = if k % 2 == 0 { s } else { -s };
+                    let p = (time, dir * (c + o));
+                    chart
+                        .draw_series(std::iter::once(Circle::new(p, 5, PORT.filled())))
+                        .map_err(fail)?;
+                    chart
+                        .draw_series(std::iter::once(Text::new(
+                            format!("{} overshoot {o:.1}°", ["1st", "2nd", "3rd"][k]),
+                            (p.0 + 0.01 * t1, p.1 + dir * 0.04 * ymax),
+                            ("sans-serif", 14).into_font().color(&PORT),
+                        )))
+                        .map_err(fail)?;
+                }
+            }
+        }
+        chart
+            .configure_series_labels()
+            .border_style(BLACK)
+            .background_style(WHITE.mix(0.9))
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(fail)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
+/// A crash stop or stopping run: the track in ship lengths with the reaches marked.
+pub fn stopping(t: &TrialResult, l: f64, b: f64, title: &str) -> Result<String, String> {
+    let track = t.track.as_ref().ok_or("no track kept")?;
+    let pts = frame_points(track, l);
+    let ((x0, x1), (y0, y1)) = bounds(pts.iter().copied());
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (700, 800)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 22))
+            .margin(15)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(fail)?;
+        chart
+            .configure_mesh()
+            .x_desc("lateral deviation η [L] (to starboard +)")
+            .y_desc("head reach ξ [L]")
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(fail)?;
+        chart
+            .draw_series(LineSeries::new(pts.clone(), ONE.stroke_width(2)))
+            .map_err(fail)?;
+        let start = track.samples[0].state;
+        let every = (track.last().t / 8.0).max(1e-9);
+        let mut next = 0.0;
+        for s in &track.samples {
+            if s.t + 1e-9 >= next {
+                let (xi, eta) = original_frame(&start, &s.state);
+                let poly = outline(eta / l, xi / l, s.state.psi - start.psi, b / l);
+                chart
+                    .draw_series(std::iter::once(Polygon::new(poly, ONE.mix(0.2))))
+                    .map_err(fail)?;
+                next += every;
+            }
+        }
+        if let (Some(hr), Some(tr)) = (t.metrics.value("head_reach_L"), t.metrics.value("track_reach_L")) {
+            let lat = t.metrics.value("lateral_offset_to_starboard_L").unwrap_or(0.0);
+            let p = (lat, hr);
+            chart
+                .draw_series(std::iter::once(Circle::new(p, 6, PORT.filled())))
+                .map_err(fail)?;
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    format!(
+                        "stopped: head reach {hr:.2} L, track reach {tr:.2} L, lateral {:.2} L",
+                        lat.abs()
+                    ),
+                    (x0 + 0.05 * (x1 - x0), hr + 0.04 * (y1 - y0)),
+                    ("sans-serif", 14).into_font().color(&PORT),
+                )))
+                .map_err(fail)?;
+        }
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
+/// Write the figures of one vessel's kept tracks under `<out>/<folder>/`:
+/// one per turning pair (both sides on one figure), zig-zag and stopping run.
+/// Returns the written paths relative to `out`.
+pub fn write_plots(
+    r: &crate::evaluate::VesselResult,
+    out: &std::path::Path,
+    folder: &str,
+) -> Result<Vec<String>, crate::Error> {
+    let Some(v) = &r.vessel else { return Ok(Vec::new()) };
+    let (l, b) = (v.length_pp_m, v.beam_m);
+    let mut written = Vec::new();
+    let mut save = |name: &str, svg: Result<String, String>| -> Result<(), crate::Error> {
+        let svg = svg.map_err(|m| crate::Error::Output {
+            path: name.to_string(),
+            source: std::io::Error::other(m),
+        })?;
+        let rel = format!("{folder}/{name}.svg");
+        super::write_atomic(&out.join(&rel), svg.as_bytes())?;
+        written.push(rel);
+        Ok(())
+    };
+    let mut done: Vec<&str> = Vec::new();
+    for t in &r.trials {
+        if t.track.is_none() {
+            continue;
+        }
+        let base = super::base_name(&t.spec.name);
+        match t.spec.manoeuvre {
+            Manoeuvre::Turning { .. } => {
+                if done.contains(&base) {
+                    continue;
+                }
+                done.push(base);
+                let pair: Vec<&TrialResult> = r
+                    .trials
+                    .iter()
+                    .filter(|x| super::base_name(&x.spec.name) == base)
+                    .collect();
+                save(base, turning(&pair, l, b, &format!("{} — {base}", v.name)))?;
+            }
+            Manoeuvre::Zigzag { .. } => save(&t.spec.name, zigzag(t, &format!("{} — {}", v.name, t.spec.name)))?,
+            Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } => save(
+                &t.spec.name,
+                stopping(t, l, b, &format!("{} — {}", v.name, t.spec.name)),
+            )?,
+            Manoeuvre::Spiral { .. } | Manoeuvre::PullOut { .. } => {}
+        }
+    }
+    Ok(written)
+}
