@@ -26,7 +26,13 @@ pub const EXIT_ERROR: u8 = 2;
 /// Predict a ship's standard manoeuvring trials and judge them against the IMO
 /// manoeuvrability standards (MSC.137(76), and A.751(18) beside it).
 #[derive(Debug, Parser)]
-#[command(name = "seatrial", version, about, long_about = None)]
+#[command(
+    name = "seatrial",
+    version,
+    about,
+    long_about = None,
+    after_help = "Examples:\n  seatrial run trials/kvlcc2-turning.toml\n  seatrial check trials/vessels/kvlcc2.toml --report report.md\n  seatrial check trials/vessels/ --jobs 2 --junit results.xml --json results.json\n  seatrial check trials/vessels/ --shard 2/8 --json part2.json\n  seatrial merge part*.json --junit results.xml\n  seatrial plot trials/kvlcc2-turning.toml --out plots/\n  seatrial validate trials/vessels/kvlcc2.toml\n\nExit status: 0 every judged criterion passed, 1 a criterion failed or could not be\ndetermined, 2 bad input or usage, or a simulation that diverged."
+)]
 pub struct Cli {
     /// What to do.
     #[command(subcommand)]
@@ -53,6 +59,17 @@ pub enum StandardArg {
     A751,
     /// Both (MSC.137(76) decides the exit status).
     Both,
+}
+
+/// File formats with a JSON Schema.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SchemaKind {
+    /// Vessel file.
+    Vessel,
+    /// Trial script.
+    Trial,
+    /// Fleet file.
+    Fleet,
 }
 
 /// Options shared by the commands that simulate.
@@ -168,6 +185,26 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Print the JSON Schema of a file format, for editors that validate TOML as you type.
+    ///
+    /// Example: seatrial schema vessel > vessel.schema.json
+    Schema {
+        /// Which file format.
+        #[arg(value_enum)]
+        kind: SchemaKind,
+    },
+    /// Print a shell completion script.
+    ///
+    /// Example: seatrial completions bash > /etc/bash_completion.d/seatrial
+    Completions {
+        /// The shell.
+        #[arg(value_enum)]
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff).
+    ///
+    /// Example: seatrial man > seatrial.1
+    Man,
     /// Check a vessel or trial file without simulating.
     ///
     /// Example: seatrial validate trials/vessels/kvlcc2.toml
@@ -241,6 +278,38 @@ where
             quiet,
         ),
         Command::Validate { file } => validate(&file),
+        Command::Schema { kind } => {
+            let schema = match kind {
+                SchemaKind::Vessel => schemars::schema_for!(crate::vessel::VesselFile),
+                SchemaKind::Trial => schemars::schema_for!(crate::trial::schema::TrialFileRaw),
+                SchemaKind::Fleet => schemars::schema_for!(crate::fleet::FleetFile),
+            };
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&schema).expect("serialisable schema")
+            );
+            EXIT_PASS
+        }
+        Command::Completions { shell } => {
+            use clap::CommandFactory;
+            clap_complete::generate(shell, &mut Cli::command(), "seatrial", &mut std::io::stdout());
+            EXIT_PASS
+        }
+        Command::Man => {
+            use clap::CommandFactory;
+            let mut out = Vec::new();
+            match clap_mangen::Man::new(Cli::command()).render(&mut out) {
+                Ok(()) => {
+                    use std::io::Write;
+                    let _ = std::io::stdout().write_all(&out);
+                    EXIT_PASS
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    EXIT_ERROR
+                }
+            }
+        }
     }
 }
 

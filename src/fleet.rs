@@ -20,18 +20,23 @@ pub struct Member {
     pub speed_kn: Option<f64>,
 }
 
-#[derive(Debug, Deserialize)]
+/// A fleet file: `[[member]]` entries.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-struct FleetFile {
+pub struct FleetFile {
+    /// The vessels.
     #[serde(default)]
-    member: Vec<MemberRaw>,
+    pub member: Vec<MemberRaw>,
 }
 
-#[derive(Debug, Deserialize)]
+/// One `[[member]]`.
+#[derive(Debug, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
-struct MemberRaw {
-    file: String,
-    speed_kn: Option<f64>,
+pub struct MemberRaw {
+    /// Vessel file, relative to the fleet file.
+    pub file: String,
+    /// Test-speed override [kn].
+    pub speed_kn: Option<f64>,
 }
 
 /// Read a fleet file: `[[member]] file = "…"` (relative to the fleet file's

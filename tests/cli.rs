@@ -838,3 +838,41 @@ fn plots_are_written_as_svg() {
     assert!(turning.contains("turning-35-port") && turning.contains("turning-35-starboard"));
     assert!(turning.contains("tactical diameter") && turning.contains("[L]"));
 }
+
+#[test]
+fn schema_completions_and_man() {
+    let out = stdout_of(seatrial().args(["schema", "vessel"]), 0);
+    let schema: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    // Every key the bundled vessel file uses is declared in the schema.
+    let file: toml::Table = toml::from_str(&std::fs::read_to_string("trials/vessels/kvlcc2.toml").unwrap()).unwrap();
+    let defs = &schema["$defs"];
+    for (section, def) in [
+        ("vessel", "VesselSection"),
+        ("particulars", "Particulars"),
+        ("hull", "HullSection"),
+        ("engine", "EngineSection"),
+    ] {
+        for key in file[section].as_table().unwrap().keys() {
+            assert!(
+                defs[def]["properties"].get(key).is_some(),
+                "{section}.{key} missing from the schema"
+            );
+        }
+    }
+    assert!(
+        schema["required"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|r| r == "particulars")
+    );
+    for kind in ["trial", "fleet"] {
+        let out = stdout_of(seatrial().args(["schema", kind]), 0);
+        assert!(serde_json::from_slice::<serde_json::Value>(&out).is_ok());
+    }
+    let bash = String::from_utf8(stdout_of(seatrial().args(["completions", "bash"]), 0)).unwrap();
+    assert!(bash.contains("seatrial") && bash.contains("check"));
+    let man = String::from_utf8(stdout_of(seatrial().arg("man"), 0)).unwrap();
+    assert!(man.contains(".TH seatrial 1"));
+    seatrial().args(["schema", "ship"]).assert().code(2);
+}

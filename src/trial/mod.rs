@@ -5,7 +5,7 @@
 pub mod crash_stop;
 pub mod metrics;
 pub mod pullout;
-mod schema;
+pub mod schema;
 pub mod settle;
 pub mod spiral;
 pub mod turning;

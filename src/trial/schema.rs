@@ -3,7 +3,7 @@
 use serde::Deserialize;
 
 /// A whole trial file.
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TrialFileRaw {
     /// Vessel file, relative to the trial file's folder.
@@ -17,7 +17,7 @@ pub struct TrialFileRaw {
 }
 
 /// `[conditions]`
-#[derive(Debug, Clone, Default, Deserialize)]
+#[derive(Debug, Clone, Default, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ConditionsRaw {
     /// Approach speed [kn]; default the vessel's test speed.
@@ -27,7 +27,7 @@ pub struct ConditionsRaw {
 }
 
 /// Kinds of trial.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum TrialKindName {
     /// Turning circle.
@@ -45,7 +45,7 @@ pub enum TrialKindName {
 }
 
 /// `side = "port" | "starboard" | "both"`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum SideSpec {
     /// Port.
@@ -57,7 +57,7 @@ pub enum SideSpec {
 }
 
 /// `[[trial]]`
-#[derive(Debug, Clone, Deserialize)]
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct TrialRaw {
     /// Kind of manoeuvre.

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 /// A whole vessel file.
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct VesselFile {
     /// Identification.
@@ -24,7 +24,7 @@ pub struct VesselFile {
 }
 
 /// `[vessel]`
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct VesselSection {
     /// Display name.
@@ -42,7 +42,7 @@ pub struct VesselSection {
 }
 
 /// `[particulars]`
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Particulars {
     /// Length between perpendiculars L [m].
@@ -68,7 +68,7 @@ pub struct Particulars {
 }
 
 /// Which hull force model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum HullModelName {
     /// MMG standard method polynomials (Yasukawa & Yoshimura 2015).
@@ -77,7 +77,7 @@ pub enum HullModelName {
 
 /// `[hull]`: nondimensional MMG coefficients (Yasukawa & Yoshimura 2015 names).
 #[allow(non_snake_case, missing_docs)]
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct HullSection {
     /// Hull model; only `"mmg"` for now.
@@ -112,7 +112,7 @@ pub struct HullSection {
 
 /// `[hull.low_speed]`: the cross-flow hull model used for crash stops.
 #[allow(non_snake_case)]
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct LowSpeedSection {
     /// X'_0 astern; default 1.5 × X'_0 ahead (= −1.5 R'_0, the Esso Osaka ratio).
@@ -127,7 +127,7 @@ pub struct LowSpeedSection {
 
 /// `[[propeller]]`
 #[allow(non_snake_case)]
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PropellerSection {
     /// Propeller diameter D_P [m].
@@ -153,7 +153,7 @@ pub struct PropellerSection {
 }
 
 /// Sense of rotation of a propeller going ahead, seen from astern.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "lowercase")]
 pub enum Rotation {
     /// Clockwise (right-handed).
@@ -164,7 +164,7 @@ pub enum Rotation {
 
 /// Revolutions of a telegraph order: a number [1/s], `"self-propulsion"` (full
 /// ahead only: the solved approach revolutions), or `{ of_full_ahead = r }`.
-#[derive(Debug, Clone, PartialEq, Deserialize, Serialize)]
+#[derive(Debug, Clone, PartialEq, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(untagged)]
 pub enum RpsSpec {
     /// Revolutions per second.
@@ -179,7 +179,7 @@ pub enum RpsSpec {
 }
 
 /// `[engine]`: the A.601 wheelhouse-poster telegraph and the reversal time.
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EngineSection {
     /// Full ahead.
@@ -203,7 +203,7 @@ pub struct EngineSection {
 
 /// `[[rudder]]`
 #[allow(non_snake_case)]
-#[derive(Debug, Clone, Deserialize, Serialize)]
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RudderSection {
     /// Movable rudder area A_R [m²].
