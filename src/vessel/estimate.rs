@@ -1,0 +1,381 @@
+//! MMG coefficients estimated from main particulars (shared/reference/estimation.md):
+//! Kijima et al. (1990) and Yoshimura & Masumoto (2012) hull derivatives, Zhou
+//! et al. (1983) added masses, Fujii's lift slope, Yoshimura's interaction
+//! factors, Taylor's wake, Holtrop's thrust deduction, ITTC-1957 resistance
+//! with Watanabe's form factor and Denny–Mumford's wetted surface, and the
+//! Wageningen B-series K_T fitted by a quadratic. Each formula is the majority
+//! form of the public copies the reference page compares.
+
+use std::f64::consts::PI;
+
+/// Main particulars the regressions need (SI, even keel unless `trim_m`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Particulars {
+    /// L_pp [m]
+    pub l: f64,
+    /// B [m]
+    pub b: f64,
+    /// mean draught d [m]
+    pub d: f64,
+    /// C_b
+    pub cb: f64,
+    /// ∇ [m³]
+    pub volume: f64,
+}
+
+impl Particulars {
+    /// k = 2d/L
+    pub fn k(&self) -> f64 {
+        2.0 * self.d / self.l
+    }
+    /// c = C_b B/L
+    pub fn c(&self) -> f64 {
+        self.cb * self.b / self.l
+    }
+    /// q = d(1 − C_b)/B
+    pub fn q(&self) -> f64 {
+        self.d * (1.0 - self.cb) / self.b
+    }
+    /// s = d C_b/B
+    pub fn s(&self) -> f64 {
+        self.d * self.cb / self.b
+    }
+    /// m' = 2∇/(L²d)
+    pub fn mass_nd(&self) -> f64 {
+        2.0 * self.volume / (self.l * self.l * self.d)
+    }
+}
+
+/// Linear derivatives (Y'_v, Y'_r, N'_v, N'_r).
+pub type Linear = (f64, f64, f64, f64);
+
+/// Clarke, Gedling & Hine (1983).
+pub fn clarke(p: &Particulars) -> Linear {
+    let (l, b, d, cb) = (p.l, p.b, p.d, p.cb);
+    let f = PI * d / l;
+    (
+        -f * (1.0 + 0.40 * cb * b / d),
+        -f * (-0.5 + 2.2 * b / l - 0.080 * b / d),
+        -f * (0.5 + 2.4 * d / l),
+        -f * (0.25 + 0.039 * b / d - 0.56 * b / l),
+    )
+}
+
+/// Kijima et al. (1990) with trim τ' = trim/d (by the stern +); `m_x` = m'_x.
+pub fn kijima(p: &Particulars, m_x: f64, tau: f64) -> Linear {
+    let (k, c, q) = (p.k(), p.c(), p.q());
+    let y_beta = (PI * k / 2.0 + 1.4 * c) * (1.0 + (25.0 * c - 2.25) * tau);
+    let y_r = (p.mass_nd() + m_x) - 1.5 * c * (1.0 + (571.0 * q * q - 81.0 * q + 2.1) * tau);
+    let n_beta = k * (1.0 - tau);
+    let n_r = (-0.54 * k + k * k) * (1.0 + (34.0 * c - 3.4) * tau);
+    (-y_beta, y_r, -n_beta, n_r)
+}
+
+/// Yoshimura & Masumoto (2012) linear terms (Kijima at τ' = 0).
+pub fn yoshimura_linear(p: &Particulars, m_x: f64) -> Linear {
+    let (k, c) = (p.k(), p.c());
+    (-(PI * k / 2.0 + 1.4 * c), m_x + 0.5 * c, -k, -0.54 * k + k * k)
+}
+
+/// Nonlinear MMG terms.
+#[allow(non_snake_case, missing_docs)]
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Nonlinear {
+    pub X_vv: f64,
+    pub X_vr: f64,
+    pub X_rr: f64,
+    pub X_vvvv: f64,
+    pub Y_vvv: f64,
+    pub Y_vvr: f64,
+    pub Y_vrr: f64,
+    pub Y_rrr: f64,
+    pub N_vvv: f64,
+    pub N_vvr: f64,
+    pub N_vrr: f64,
+    pub N_rrr: f64,
+}
+
+/// Yoshimura & Masumoto (2012) cubic-basis terms; `m_y` = m'_y.
+pub fn yoshimura_nonlinear(p: &Particulars, m_y: f64) -> Nonlinear {
+    let (c, cb, lb) = (p.c(), p.cb, p.l / p.b);
+    Nonlinear {
+        X_vv: 1.15 * c - 0.18,
+        X_vr: m_y - 1.91 * c + 0.08,
+        X_rr: -0.085 * c + 0.008,
+        X_vvvv: -6.68 * c + 1.1,
+        Y_vvv: -0.185 * lb + 0.48,
+        Y_vvr: -0.75,
+        Y_vrr: -(0.26 * (1.0 - cb) * lb + 0.11),
+        Y_rrr: -0.051,
+        N_vvv: -(0.66 - 0.69 * cb),
+        N_vvr: 1.55 * c - 0.76,
+        N_vrr: -0.075 * (1.0 - cb) * lb - 0.098,
+        N_rrr: 0.25 * c - 0.056,
+    }
+}
+
+/// Kijima (1990) β-basis cross terms (Y'_ββr, Y'_βrr, N'_ββr, N'_βrr) with trim.
+pub fn kijima_cross(p: &Particulars, tau: f64) -> (f64, f64, f64, f64) {
+    let (c, q, s) = (p.c(), p.q(), p.s());
+    (
+        (1.5 * s - 0.65) * (1.0 + (110.0 * q - 9.7) * tau),
+        5.95 * q * (1.0 + (40.0 * q - 2.0) * tau),
+        -(57.5 * c * c - 18.4 * c + 1.6) * (1.0 + (3.0 * c - 1.0) * tau),
+        -(0.5 * s - 0.05) * (1.0 + 100.0 * (48.0 * c * c - 16.0 * c + 1.3) * tau),
+    )
+}
+
+/// Zhou et al. (1983) added masses and inertia: (m'_x, m'_y, J'_z, k_z).
+pub fn zhou(p: &Particulars) -> (f64, f64, f64, f64) {
+    let (cb, lb, db) = (p.cb, p.l / p.b, p.d / p.b);
+    let m = p.mass_nd();
+    let mx = 0.01
+        * (0.398 + 11.97 * cb * (1.0 + 3.73 * db) - 2.89 * cb * lb * (1.0 + 1.13 * db)
+            + 0.175 * cb * lb * lb * (1.0 + 0.541 * db)
+            - 1.107 * lb * db);
+    let my = 0.882 - 0.54 * cb * (1.0 - 1.6 * db) - 0.156 * (1.0 - 0.673 * cb) * lb
+        + 0.826 * db * lb * (1.0 - 0.678 * db)
+        - 0.638 * cb * db * lb * (1.0 - 0.669 * db);
+    let kz = 0.01 * (33.0 - 76.85 * cb * (1.0 - 0.784 * cb) + 3.43 * lb * (1.0 - 0.63 * cb));
+    (mx * m, my * m, m * kz * kz, kz)
+}
+
+/// Fujii's lift slope f_α = 6.13Λ/(Λ + 2.25), Λ = H_R²/A_R.
+pub fn fujii(span_m: f64, area_m2: f64) -> f64 {
+    let lambda = span_m * span_m / area_m2;
+    6.13 * lambda / (lambda + 2.25)
+}
+
+/// Yoshimura & Masumoto (2012) rudder–hull interaction:
+/// (t_R, a_H, x'_H, γ_R, l'_R, ε, κ) given w_P0.
+pub fn yoshimura_rudder(p: &Particulars, w_p0: f64) -> (f64, f64, f64, f64, f64, f64, f64) {
+    let c = p.c();
+    let eps = 2.26 - 1.82 * (1.0 - w_p0);
+    (0.39, 3.6 * c, -0.40, 2.06 * c + 0.14, -0.90, eps, 0.55 / eps)
+}
+
+/// Taylor's wake fraction w_P0 = 0.5C_b − 0.05.
+pub fn taylor_wake(cb: f64) -> f64 {
+    0.5 * cb - 0.05
+}
+
+/// Holtrop (1984) thrust deduction, single screw, conventional stern;
+/// lcb = 100 x_G/L, C_P = C_b/C_M.
+pub fn holtrop_thrust_deduction(p: &Particulars, dp: f64, lcg_m: f64, cm: f64) -> f64 {
+    let lcb = 100.0 * lcg_m / p.l;
+    let cp = p.cb / cm;
+    0.25014 * (p.b / p.l).powf(0.28956) * ((p.b * p.d).sqrt() / dp).powf(0.2624)
+        / (1.0 - cp + 0.0225 * lcb).powf(0.01762)
+}
+
+/// Resistance coefficient R'_0 = (S/(Ld))(1 + k)C_F at speed `u` and kinematic
+/// viscosity `nu`; returns (R'_0, S/(Ld), k, Re, C_F).
+pub fn resistance(p: &Particulars, u: f64, nu: f64) -> (f64, f64, f64, f64, f64) {
+    let s_ld = 1.7 + p.cb * p.b / p.d;
+    let k = -0.095 + 25.6 * p.cb / ((p.l / p.b).powi(2) * (p.b / p.d).sqrt());
+    let re = u * p.l / nu;
+    let cf = 0.075 / (re.log10() - 2.0).powi(2);
+    (s_ld * (1.0 + k) * cf, s_ld, k, re, cf)
+}
+
+/// Wageningen B-series K_T polynomial terms (C, s, t, u, v):
+/// K_T = Σ C J^s (P/D)^t (A_E/A_0)^u Z^v (Oosterveld & van Oossanen 1975).
+const BSERIES_KT: [(f64, i32, i32, i32, i32); 39] = [
+    (0.00880496, 0, 0, 0, 0),
+    (-0.204554, 1, 0, 0, 0),
+    (0.166351, 0, 1, 0, 0),
+    (0.158114, 0, 2, 0, 0),
+    (-0.147581, 2, 0, 1, 0),
+    (-0.481497, 1, 1, 1, 0),
+    (0.415437, 0, 2, 1, 0),
+    (0.0144043, 0, 0, 0, 1),
+    (-0.0530054, 2, 0, 0, 1),
+    (0.0143481, 0, 1, 0, 1),
+    (0.0606826, 1, 1, 0, 1),
+    (-0.0125894, 0, 0, 1, 1),
+    (0.0109689, 1, 0, 1, 1),
+    (-0.133698, 0, 3, 0, 0),
+    (0.00638407, 0, 6, 0, 0),
+    (-0.00132718, 2, 6, 0, 0),
+    (0.168496, 3, 0, 1, 0),
+    (-0.0507214, 0, 0, 2, 0),
+    (0.0854559, 2, 0, 2, 0),
+    (-0.0504475, 3, 0, 2, 0),
+    (0.010465, 1, 6, 2, 0),
+    (-0.00648272, 2, 6, 2, 0),
+    (-0.00841728, 0, 3, 0, 1),
+    (0.0168424, 1, 3, 0, 1),
+    (-0.00102296, 3, 3, 0, 1),
+    (-0.0317791, 0, 3, 1, 1),
+    (0.018604, 1, 0, 2, 1),
+    (-0.00410798, 0, 2, 2, 1),
+    (-0.000606848, 0, 0, 0, 2),
+    (-0.0049819, 1, 0, 0, 2),
+    (0.0025983, 2, 0, 0, 2),
+    (-0.000560528, 3, 0, 0, 2),
+    (-0.00163652, 1, 2, 0, 2),
+    (-0.000328787, 1, 6, 0, 2),
+    (0.000116502, 2, 6, 0, 2),
+    (0.000690904, 0, 0, 1, 2),
+    (0.00421749, 0, 3, 1, 2),
+    (0.0000565229, 3, 6, 1, 2),
+    (-0.00146564, 0, 3, 2, 2),
+];
+
+/// B-series K_T at advance ratio J.
+pub fn bseries_kt(j: f64, pd: f64, ae_a0: f64, z: f64) -> f64 {
+    BSERIES_KT
+        .iter()
+        .map(|&(c, s, t, u, v)| c * j.powi(s) * pd.powi(t) * ae_a0.powi(u) * z.powi(v))
+        .sum()
+}
+
+/// [k0, k1, k2]: unweighted least squares of k0 + k1 J + k2 J² on the B-series
+/// K_T at J = 0, 0.01, …, 0.60 (61 points), solved as 3×3 normal equations.
+pub fn bseries_quadratic(pd: f64, ae_a0: f64, z: f64) -> [f64; 3] {
+    let mut a = nalgebra::Matrix3::<f64>::zeros();
+    let mut rhs = nalgebra::Vector3::<f64>::zeros();
+    for i in 0..=60 {
+        let j = i as f64 * 0.01;
+        let phi = nalgebra::Vector3::new(1.0, j, j * j);
+        a += phi * phi.transpose();
+        rhs += phi * bseries_kt(j, pd, ae_a0, z);
+    }
+    let x = a.lu().solve(&rhs).unwrap_or_default();
+    [x[0], x[1], x[2]]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// KVLCC2 full scale, ∇ = C_b L B d (estimation.md §8 test vector).
+    fn kvlcc2() -> Particulars {
+        let (l, b, d, cb) = (320.0, 58.0, 20.8, 0.810);
+        Particulars {
+            l,
+            b,
+            d,
+            cb,
+            volume: cb * l * b * d,
+        }
+    }
+
+    /// Four significant figures.
+    fn sig4(got: f64, want: f64) {
+        let scale = 10f64.powi(want.abs().log10().floor() as i32 - 3);
+        assert!((got - want).abs() <= 0.5 * scale + 1e-12, "{got} vs {want}");
+    }
+
+    #[test]
+    fn linear_derivatives() {
+        let p = kvlcc2();
+        let (yv, yr, nv, nr) = clarke(&p);
+        sig4(yv, -0.3887);
+        sig4(yr, 0.06623);
+        sig4(nv, -0.1340);
+        sig4(nr, -0.05253);
+        let (mx, _, _, _) = zhou(&p);
+        let (yv, yr, nv, nr) = kijima(&p, mx, 0.0);
+        sig4(yv, -0.4097);
+        sig4(yr, 0.09653);
+        sig4(nv, -0.1300);
+        sig4(nr, -0.05330);
+        let (yv, yr, nv, nr) = kijima(&p, mx, 0.05);
+        sig4(yv, -0.4388);
+        sig4(yr, 0.1050);
+        sig4(nv, -0.1235);
+        sig4(nr, -0.05754);
+        let (yv, yr, nv, nr) = yoshimura_linear(&p, mx);
+        sig4(yv, -0.4097);
+        sig4(yr, 0.09653);
+        sig4(nv, -0.1300);
+        sig4(nr, -0.05330);
+    }
+
+    #[test]
+    fn nonlinear_derivatives() {
+        let p = kvlcc2();
+        let (_, my, _, _) = zhou(&p);
+        let n = yoshimura_nonlinear(&p, my);
+        sig4(n.Y_vvv, -0.5407);
+        sig4(n.Y_vvr, -0.7500);
+        sig4(n.Y_vrr, -0.3826);
+        sig4(n.Y_rrr, -0.05100);
+        sig4(n.N_vvv, -0.1011);
+        sig4(n.N_vvr, -0.5324);
+        sig4(n.N_vrr, -0.1766);
+        sig4(n.N_rrr, -0.01930);
+        sig4(n.X_vv, -0.01117);
+        sig4(n.X_vr, 0.02387);
+        sig4(n.X_rr, -0.004479);
+        sig4(n.X_vvvv, 0.1193);
+        let (yb, ybr, nb, nbr) = kijima_cross(&p, 0.0);
+        sig4(yb, -0.2143);
+        sig4(ybr, 0.4054);
+        sig4(nb, -0.1380);
+        sig4(nbr, -0.09524);
+        let (yb, ybr, nb, nbr) = kijima_cross(&p, 0.05);
+        sig4(yb, -0.1907);
+        sig4(ybr, 0.4201);
+        sig4(nb, -0.1341);
+        sig4(nbr, -0.08838);
+    }
+
+    #[test]
+    fn masses_rudder_propeller_resistance() {
+        let p = kvlcc2();
+        sig4(p.mass_nd(), 0.2936);
+        let (mx, my, jz, kz) = zhou(&p);
+        sig4(mx, 0.02313);
+        sig4(my, 0.2243);
+        sig4(jz, 0.01122);
+        sig4(kz, 0.1955);
+        sig4(15.80 * 15.80 / 112.5, 2.219);
+        sig4(fujii(15.80, 112.5), 3.044);
+        let w0 = taylor_wake(0.810);
+        sig4(w0, 0.3550);
+        let (tr, ah, xh, gamma, lr, eps, kappa) = yoshimura_rudder(&p, w0);
+        sig4(tr, 0.3900);
+        sig4(ah, 0.5285);
+        sig4(xh, -0.4000);
+        sig4(gamma, 0.4424);
+        sig4(lr, -0.9000);
+        sig4(eps, 1.086);
+        sig4(kappa, 0.5064);
+        let (_, _, _, _, eps40, kappa40) = {
+            let r = yoshimura_rudder(&p, 0.40);
+            (r.0, r.1, r.2, r.3, r.5, r.6)
+        };
+        sig4(eps40, 1.168);
+        sig4(kappa40, 0.4709);
+        sig4(holtrop_thrust_deduction(&p, 9.86, 11.2, 1.0), 0.2173);
+        sig4(holtrop_thrust_deduction(&p, 9.86, 11.2, 0.97), 0.2176);
+        let model = Particulars {
+            l: 7.0,
+            b: 58.0 * 7.0 / 320.0,
+            d: 20.8 * 7.0 / 320.0,
+            ..p
+        };
+        let model = Particulars {
+            volume: model.cb * model.l * model.b * model.d,
+            ..model
+        };
+        let (r0, s_ld, k, re, cf) = resistance(&model, 1.179, 1.1386e-6);
+        sig4(s_ld, 3.959);
+        sig4(k, 0.3129);
+        sig4(re, 7.248e6);
+        sig4(cf, 0.003175);
+        sig4(r0, 0.01650);
+        let (r0, _, _, re, cf) = resistance(&p, 15.5 * 1852.0 / 3600.0, 1.1883e-6);
+        sig4(re, 2.147e9);
+        sig4(cf, 0.001395);
+        sig4(r0, 0.007251);
+        sig4(bseries_kt(0.0, 0.721, 0.431, 4.0), 0.2923);
+        sig4(bseries_kt(0.3, 0.721, 0.431, 4.0), 0.2095);
+        let [k0, k1, k2] = bseries_quadratic(0.721, 0.431, 4.0);
+        sig4(k0, 0.2928);
+        sig4(k1, -0.2263);
+        sig4(k2, -0.1708);
+    }
+}
