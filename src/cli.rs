@@ -185,6 +185,14 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Print a vessel file with every estimated coefficient filled in (each with
+    /// its method), ready to inspect and freeze as a `model = "mmg"` file.
+    ///
+    /// Example: seatrial estimate trials/vessels/estimated-kvlcc2.toml > frozen.toml
+    Estimate {
+        /// A vessel file, usually with `[hull] model = "estimate"`.
+        vessel: PathBuf,
+    },
     /// Print the JSON Schema of a file format, for editors that validate TOML as you type.
     ///
     /// Example: seatrial schema vessel > vessel.schema.json
@@ -278,6 +286,19 @@ where
             quiet,
         ),
         Command::Validate { file } => validate(&file),
+        Command::Estimate { vessel } => match crate::vessel::estimate_toml(&vessel) {
+            Ok((text, warnings)) => {
+                for w in warnings {
+                    eprintln!("warning: {w}");
+                }
+                print!("{text}");
+                EXIT_PASS
+            }
+            Err(e) => {
+                print_error(&e);
+                EXIT_ERROR
+            }
+        },
         Command::Schema { kind } => {
             let schema = match kind {
                 SchemaKind::Vessel => schemars::schema_for!(crate::vessel::VesselFile),
@@ -583,6 +604,9 @@ fn validate(path: &Path) -> u8 {
     } else {
         match Vessel::from_source(&src) {
             Ok(v) => {
+                for w in &v.warnings {
+                    eprintln!("warning: {w}");
+                }
                 println!(
                     "ok: {} — vessel {} (L_pp {} m, C_b {:.3}, scale 1:{})",
                     v.file,

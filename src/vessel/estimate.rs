@@ -6,6 +6,8 @@
 //! Wageningen B-series K_T fitted by a quadratic. Each formula is the majority
 //! form of the public copies the reference page compares.
 
+use super::schema::{EstimationMethod, HullModelName, VesselFile};
+use super::validate::Checker;
 use std::f64::consts::PI;
 
 /// Main particulars the regressions need (SI, even keel unless `trim_m`).
@@ -243,6 +245,331 @@ pub fn bseries_quadratic(pd: f64, ae_a0: f64, z: f64) -> [f64; 3] {
     }
     let x = a.lu().solve(&rhs).unwrap_or_default();
     [x[0], x[1], x[2]]
+}
+
+/// Where each estimated value came from: (field path, method).
+pub type Sources = Vec<(String, String)>;
+
+/// The Lee et al. (MARSIM 2003) limits of the hull regressions' databases, used
+/// as the warning limits for every hull method (estimation.md §9).
+pub fn range_warnings(p: &Particulars) -> Vec<String> {
+    let mut w = Vec::new();
+    if p.cb > 0.83 {
+        w.push(format!("C_b = {:.3} > 0.83: outside the hull regressions' database (Lee et al. 2003 limit); the estimate is poor for such full ships", p.cb));
+    }
+    if p.c() > 0.155 {
+        w.push(format!(
+            "C_b·B/L = {:.3} > 0.155: outside the hull regressions' database (Lee et al. 2003 limit)",
+            p.c()
+        ));
+    }
+    w
+}
+
+/// Fill every coefficient the file leaves out. With `model = "mmg"` nothing is
+/// estimated: a missing coefficient is an error. With `model = "estimate"` each
+/// missing value is estimated and its method recorded. Returns the completed
+/// file, the sources, and warnings (particulars outside a regression's range).
+pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources, Vec<String>)> {
+    let mut out = f.clone();
+    let mut sources: Sources = Vec::new();
+    let estimate = f.hull.model == HullModelName::Estimate;
+    let method = f.hull.method.unwrap_or(EstimationMethod::Kijima1990);
+    if !estimate && f.hull.method.is_some() {
+        c.error("hull.method", "`method` applies to model = \"estimate\" only");
+    }
+    let missing = |c: &mut Checker, path: &str| {
+        c.error(
+            path,
+            "expected a value (model = \"mmg\" needs every coefficient; use model = \"estimate\" to fill missing ones from the main particulars), found none",
+        );
+    };
+    if !estimate {
+        let h = &f.hull;
+        let hull = [
+            ("added_mass_x", h.added_mass_x),
+            ("added_mass_y", h.added_mass_y),
+            ("added_inertia_z", h.added_inertia_z),
+            ("resistance", h.resistance),
+            ("X_vv", h.X_vv),
+            ("X_vr", h.X_vr),
+            ("X_rr", h.X_rr),
+            ("X_vvvv", h.X_vvvv),
+            ("Y_v", h.Y_v),
+            ("Y_r", h.Y_r),
+            ("Y_vvv", h.Y_vvv),
+            ("Y_vvr", h.Y_vvr),
+            ("Y_vrr", h.Y_vrr),
+            ("Y_rrr", h.Y_rrr),
+            ("N_v", h.N_v),
+            ("N_r", h.N_r),
+            ("N_vvv", h.N_vvv),
+            ("N_vvr", h.N_vvr),
+            ("N_vrr", h.N_vrr),
+            ("N_rrr", h.N_rrr),
+        ];
+        for (k, v) in hull {
+            if v.is_none() {
+                missing(c, &format!("hull.{k}"));
+            }
+        }
+        for (i, p) in f.propeller.iter().enumerate() {
+            let fields = [
+                ("x_L", p.x_l.is_some()),
+                ("thrust_deduction", p.thrust_deduction.is_some()),
+                ("wake_fraction", p.wake_fraction.is_some()),
+                ("wake_C1", p.wake_C1.is_some()),
+                ("wake_C2_plus", p.wake_C2_plus.is_some()),
+                ("wake_C2_minus", p.wake_C2_minus.is_some()),
+                ("kt", p.kt.is_some()),
+            ];
+            for (k, given) in fields {
+                if !given {
+                    missing(c, &format!("propeller[{i}].{k}"));
+                }
+            }
+        }
+        for (i, r) in f.rudder.iter().enumerate() {
+            let fields = [
+                ("lift_slope", r.lift_slope.is_some()),
+                ("x_L", r.x_l.is_some()),
+                ("t_R", r.t_R.is_some()),
+                ("a_H", r.a_H.is_some()),
+                ("x_H_L", r.x_h_l.is_some()),
+                ("gamma_R_minus", r.gamma_R_minus.is_some()),
+                ("gamma_R_plus", r.gamma_R_plus.is_some()),
+                ("l_R_L", r.l_r_l.is_some()),
+                ("epsilon", r.epsilon.is_some()),
+                ("kappa", r.kappa.is_some()),
+            ];
+            for (k, given) in fields {
+                if !given {
+                    missing(c, &format!("rudder[{i}].{k}"));
+                }
+            }
+        }
+        return c.ok().then_some((out, sources, Vec::new()));
+    }
+    // Estimation needs sound particulars; their own checks report what is wrong.
+    let pa = &f.particulars;
+    let cb = match (pa.block_coefficient, pa.displacement_m3) {
+        (Some(cb), None) => cb,
+        (None, Some(v)) => v / (pa.length_pp_m * pa.beam_m * pa.draught_m),
+        _ => f64::NAN,
+    };
+    let sound = [pa.length_pp_m, pa.beam_m, pa.draught_m, pa.test_speed_kn]
+        .iter()
+        .all(|x| x.is_finite() && *x > 0.0)
+        && cb.is_finite()
+        && cb > 0.0
+        && cb <= 1.0;
+    if !sound {
+        return None;
+    }
+    let p = Particulars {
+        l: pa.length_pp_m,
+        b: pa.beam_m,
+        d: pa.draught_m,
+        cb,
+        volume: pa
+            .displacement_m3
+            .unwrap_or(cb * pa.length_pp_m * pa.beam_m * pa.draught_m),
+    };
+    let warnings = range_warnings(&p);
+    let mut set = |slot: &mut Option<f64>, path: &str, value: f64, how: &str| {
+        if slot.is_none() {
+            *slot = Some(value);
+            sources.push((path.to_string(), how.to_string()));
+        }
+    };
+    let (zx, zy, zj, _) = zhou(&p);
+    let h = &mut out.hull;
+    set(&mut h.added_mass_x, "hull.added_mass_x", zx, "Zhou et al. 1983");
+    set(&mut h.added_mass_y, "hull.added_mass_y", zy, "Zhou et al. 1983");
+    set(&mut h.added_inertia_z, "hull.added_inertia_z", zj, "Zhou et al. 1983");
+    let nu = pa
+        .kinematic_viscosity_m2_s
+        .unwrap_or(if pa.water_density_kg_m3 > 1010.0 {
+            1.1883e-6
+        } else {
+            1.1386e-6
+        });
+    let u = pa.test_speed_kn * crate::units::KNOT_M_S;
+    let (r0, ..) = resistance(&p, u, nu);
+    set(
+        &mut h.resistance,
+        "hull.resistance",
+        r0,
+        &format!(
+            "ITTC-1957 C_F, Watanabe form factor, Denny–Mumford S; at {:.3} kn, ν {nu:.4e} m²/s",
+            pa.test_speed_kn
+        ),
+    );
+    let mx = h.added_mass_x.unwrap_or(zx);
+    let my = h.added_mass_y.unwrap_or(zy);
+    let (lin, lin_how) = match method {
+        EstimationMethod::Kijima1990 => (kijima(&p, mx, 0.0), "Kijima et al. 1990"),
+        EstimationMethod::Yoshimura2012 => (yoshimura_linear(&p, mx), "Yoshimura & Masumoto 2012"),
+    };
+    set(&mut h.Y_v, "hull.Y_v", lin.0, lin_how);
+    set(&mut h.Y_r, "hull.Y_r", lin.1, lin_how);
+    set(&mut h.N_v, "hull.N_v", lin.2, lin_how);
+    set(&mut h.N_r, "hull.N_r", lin.3, lin_how);
+    let nl = yoshimura_nonlinear(&p, my);
+    let y = "Yoshimura & Masumoto 2012";
+    set(&mut h.X_vv, "hull.X_vv", nl.X_vv, y);
+    set(
+        &mut h.X_vr,
+        "hull.X_vr",
+        nl.X_vr,
+        "Yoshimura & Masumoto 2012 (with m'_y)",
+    );
+    set(&mut h.X_rr, "hull.X_rr", nl.X_rr, y);
+    set(&mut h.X_vvvv, "hull.X_vvvv", nl.X_vvvv, y);
+    set(&mut h.Y_vvv, "hull.Y_vvv", nl.Y_vvv, y);
+    set(&mut h.Y_rrr, "hull.Y_rrr", nl.Y_rrr, y);
+    set(&mut h.N_vvv, "hull.N_vvv", nl.N_vvv, y);
+    set(&mut h.N_rrr, "hull.N_rrr", nl.N_rrr, y);
+    match method {
+        EstimationMethod::Kijima1990 => {
+            let (ybbr, ybrr, nbbr, nbrr) = kijima_cross(&p, 0.0);
+            let k = "Kijima et al. 1990, β basis mapped to v' (v' = −sin β)";
+            set(&mut h.Y_vvr, "hull.Y_vvr", ybbr, k);
+            set(&mut h.Y_vrr, "hull.Y_vrr", -ybrr, k);
+            set(&mut h.N_vvr, "hull.N_vvr", nbbr, k);
+            set(&mut h.N_vrr, "hull.N_vrr", -nbrr, k);
+        }
+        EstimationMethod::Yoshimura2012 => {
+            set(&mut h.Y_vvr, "hull.Y_vvr", nl.Y_vvr, y);
+            set(&mut h.Y_vrr, "hull.Y_vrr", nl.Y_vrr, y);
+            set(&mut h.N_vvr, "hull.N_vvr", nl.N_vvr, y);
+            set(&mut h.N_vrr, "hull.N_vrr", nl.N_vrr, y);
+        }
+    }
+    let mut w0 = taylor_wake(cb);
+    let mut kt_sources: Sources = Vec::new();
+    for (i, pr) in out.propeller.iter_mut().enumerate() {
+        let k = format!("propeller[{i}]");
+        set(
+            &mut pr.x_l,
+            &format!("{k}.x_L"),
+            -0.5,
+            "default −0.5 (mmgdynamics); no regression published",
+        );
+        set(
+            &mut pr.wake_fraction,
+            &format!("{k}.wake_fraction"),
+            w0,
+            "Taylor w_P0 = 0.5 C_b − 0.05",
+        );
+        if i == 0 {
+            w0 = pr.wake_fraction.unwrap_or(w0);
+        }
+        let dp = pr.diameter_m;
+        if dp.is_finite() && dp > 0.0 {
+            let tp = holtrop_thrust_deduction(&p, dp, pa.lcg_m, pa.midship_coefficient.unwrap_or(1.0));
+            set(
+                &mut pr.thrust_deduction,
+                &format!("{k}.thrust_deduction"),
+                tp,
+                "Holtrop 1984, single screw, conventional stern",
+            );
+        }
+        set(&mut pr.wake_C1, &format!("{k}.wake_C1"), 0.0, "irrelevant with C2 = 1");
+        set(
+            &mut pr.wake_C2_plus,
+            &format!("{k}.wake_C2_plus"),
+            1.0,
+            "default 1 (wake independent of β_P); no regression published",
+        );
+        set(
+            &mut pr.wake_C2_minus,
+            &format!("{k}.wake_C2_minus"),
+            1.0,
+            "default 1 (wake independent of β_P); no regression published",
+        );
+        if pr.kt.is_none() {
+            match (pr.pitch_ratio, pr.blade_area_ratio, pr.blade_count) {
+                (Some(pd), Some(ae), Some(z)) => {
+                    let ok = [("pitch_ratio", pd, 0.5, 1.4), ("blade_area_ratio", ae, 0.30, 1.05), ("blade_count", z, 2.0, 7.0)]
+                        .iter()
+                        .all(|&(name, v, lo, hi)| {
+                            c.range(
+                                &format!("{k}.{name}"),
+                                v,
+                                super::validate::Bound::Closed(lo),
+                                super::validate::Bound::Closed(hi),
+                                "(Wageningen B-series range)",
+                            )
+                        });
+                    if ok {
+                        pr.kt = Some(bseries_quadratic(pd, ae, z));
+                        kt_sources.push((
+                            format!("{k}.kt"),
+                            format!("Wageningen B-series P/D {pd}, A_E/A_0 {ae}, Z {z}: least squares on J = 0…0.6"),
+                        ));
+                    }
+                }
+                _ => c.error(
+                    &k,
+                    "expected `kt`, or `pitch_ratio`, `blade_area_ratio` and `blade_count` for a B-series estimate, found neither",
+                ),
+            }
+        }
+    }
+    let (t_r, a_h, x_h, gamma, l_r, eps, kappa) = yoshimura_rudder(&p, w0);
+    for (i, ru) in out.rudder.iter_mut().enumerate() {
+        let k = format!("rudder[{i}]");
+        if ru.span_m > 0.0 && ru.area_m2 > 0.0 {
+            set(
+                &mut ru.lift_slope,
+                &format!("{k}.lift_slope"),
+                fujii(ru.span_m, ru.area_m2),
+                "Fujii, Λ = H_R²/A_R",
+            );
+        }
+        set(
+            &mut ru.x_l,
+            &format!("{k}.x_L"),
+            -0.5,
+            "rudder stock at the aft perpendicular",
+        );
+        set(&mut ru.t_R, &format!("{k}.t_R"), t_r, y);
+        set(
+            &mut ru.a_H,
+            &format!("{k}.a_H"),
+            a_h,
+            "Yoshimura & Masumoto 2012, 3.6 C_b B/L",
+        );
+        set(&mut ru.x_h_l, &format!("{k}.x_H_L"), x_h, y);
+        set(
+            &mut ru.gamma_R_minus,
+            &format!("{k}.gamma_R_minus"),
+            gamma,
+            "Yoshimura & Masumoto 2012 (one value for both signs)",
+        );
+        set(
+            &mut ru.gamma_R_plus,
+            &format!("{k}.gamma_R_plus"),
+            gamma,
+            "Yoshimura & Masumoto 2012 (one value for both signs)",
+        );
+        set(&mut ru.l_r_l, &format!("{k}.l_R_L"), l_r, y);
+        set(
+            &mut ru.epsilon,
+            &format!("{k}.epsilon"),
+            eps,
+            "Yoshimura & Masumoto 2012, 2.26 − 1.82(1 − w_P0)",
+        );
+        set(
+            &mut ru.kappa,
+            &format!("{k}.kappa"),
+            kappa,
+            "Yoshimura & Masumoto 2012, 0.55/ε",
+        );
+    }
+    sources.extend(kt_sources);
+    c.ok().then_some((out, sources, warnings))
 }
 
 #[cfg(test)]

@@ -242,6 +242,10 @@ pub struct Vessel {
     pub low_speed_defaults: Vec<String>,
     /// Stopping track-reach limit [L] (15 unless the Administration allows up to 20).
     pub track_reach_limit_l: f64,
+    /// Coefficients estimated from the main particulars: (field, method).
+    pub estimated: Vec<(String, String)>,
+    /// Warnings (e.g. particulars outside a regression's database).
+    pub warnings: Vec<String>,
 }
 
 impl Vessel {
@@ -308,4 +312,71 @@ impl Vessel {
         c.finish()?;
         Ok(v.expect("validated vessel"))
     }
+}
+
+/// The vessel file with every estimated coefficient written in, each with its
+/// method in a comment, and `model = "mmg"`: a file a user can inspect and
+/// freeze. Warnings (particulars outside a regression's range) are returned too.
+pub fn estimate_toml(path: &Path) -> Result<(String, Vec<String>), Error> {
+    let src = Source::read(path)?;
+    let vessel = Vessel::from_source(&src)?;
+    let file: VesselFile = src.parse()?;
+    let mut c = Checker::new(&src);
+    let (filled, sources, warnings) = estimate::complete(&file, &mut c).ok_or_else(|| Error::Input(c.into_errors()))?;
+    let _ = vessel;
+    let mut doc: toml_edit::DocumentMut = src
+        .text()
+        .parse()
+        .map_err(|e: toml_edit::TomlError| Error::input(src.name.clone(), "", e.to_string()))?;
+    let filled_value = toml::Value::try_from(&filled).map_err(|e| Error::input(src.name.clone(), "", e.to_string()))?;
+    for (field, method) in &sources {
+        // Walk `hull.Y_v` or `propeller[0].kt` in both the filled value and the document.
+        let mut val = &filled_value;
+        let mut item: &mut toml_edit::Item = doc.as_item_mut();
+        let parts: Vec<&str> = field.split('.').collect();
+        for (n, part) in parts.iter().enumerate() {
+            let (key, index) = match part.find('[') {
+                Some(i) => (&part[..i], part[i + 1..].trim_end_matches(']').parse::<usize>().ok()),
+                None => (*part, None),
+            };
+            val = &val[key];
+            if let Some(i) = index {
+                val = &val[i];
+                item = &mut item[key][i];
+                continue;
+            }
+            if n + 1 == parts.len() {
+                let new = match val {
+                    toml::Value::Float(x) => toml_edit::value(*x),
+                    toml::Value::Integer(x) => toml_edit::value(*x),
+                    toml::Value::Array(a) => {
+                        let mut arr = toml_edit::Array::new();
+                        for x in a {
+                            if let Some(f) = x.as_float() {
+                                arr.push(f);
+                            }
+                        }
+                        toml_edit::value(arr)
+                    }
+                    _ => continue,
+                };
+                item[key] = new;
+                if let Some(v) = item[key].as_value_mut() {
+                    v.decor_mut().set_suffix(format!("  # estimated: {method}"));
+                }
+            } else {
+                item = &mut item[key];
+            }
+        }
+    }
+    doc["hull"]["model"] = toml_edit::value("mmg");
+    if let Some(v) = doc["hull"]["model"].as_value_mut() {
+        v.decor_mut()
+            .set_suffix("  # frozen by `seatrial estimate`; the values marked below were estimated");
+    }
+    if let Some(t) = doc["hull"].as_table_mut() {
+        t.remove("method");
+    }
+    let _ = schema::HullModelName::Mmg;
+    Ok((doc.to_string(), warnings))
 }

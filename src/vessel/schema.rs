@@ -65,14 +65,32 @@ pub struct Particulars {
     pub water_density_kg_m3: f64,
     /// Test (approach) speed [kn] at the scale of this file.
     pub test_speed_kn: f64,
+    /// Kinematic viscosity ν [m²/s] for the estimated resistance (default: ITTC
+    /// 15 °C, 1.1883·10⁻⁶ sea water, 1.1386·10⁻⁶ fresh water by density).
+    pub kinematic_viscosity_m2_s: Option<f64>,
+    /// Midship-section coefficient C_M for Holtrop's thrust deduction (default 1).
+    pub midship_coefficient: Option<f64>,
 }
 
 /// Which hull force model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(rename_all = "kebab-case")]
 pub enum HullModelName {
-    /// MMG standard method polynomials (Yasukawa & Yoshimura 2015).
+    /// MMG standard method polynomials (Yasukawa & Yoshimura 2015), every coefficient given.
     Mmg,
+    /// MMG polynomials with the missing coefficients estimated from main particulars.
+    Estimate,
+}
+
+/// Regression used to estimate hull derivatives.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, schemars::JsonSchema)]
+pub enum EstimationMethod {
+    /// Kijima et al. (1990): linear and β-basis cross terms; other terms Yoshimura.
+    #[serde(rename = "kijima1990")]
+    Kijima1990,
+    /// Yoshimura & Masumoto (2012): every hull term.
+    #[serde(rename = "yoshimura2012")]
+    Yoshimura2012,
 }
 
 /// `[hull]`: nondimensional MMG coefficients (Yasukawa & Yoshimura 2015 names).
@@ -80,32 +98,35 @@ pub enum HullModelName {
 #[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct HullSection {
-    /// Hull model; only `"mmg"` for now.
+    /// Hull model: `"mmg"` (every coefficient given) or `"estimate"` (missing
+    /// ones estimated from the main particulars).
     pub model: HullModelName,
+    /// Estimation method for `model = "estimate"`: `"kijima1990"` (default) or `"yoshimura2012"`.
+    pub method: Option<EstimationMethod>,
     /// m'_x, surge added mass / (½ρL²d).
-    pub added_mass_x: f64,
+    pub added_mass_x: Option<f64>,
     /// m'_y, sway added mass / (½ρL²d).
-    pub added_mass_y: f64,
+    pub added_mass_y: Option<f64>,
     /// J'_z, yaw added moment of inertia / (½ρL⁴d).
-    pub added_inertia_z: f64,
+    pub added_inertia_z: Option<f64>,
     /// R'_0, straight-running resistance coefficient / (½ρLdU²).
-    pub resistance: f64,
-    pub X_vv: f64,
-    pub X_vr: f64,
-    pub X_rr: f64,
-    pub X_vvvv: f64,
-    pub Y_v: f64,
-    pub Y_r: f64,
-    pub Y_vvv: f64,
-    pub Y_vvr: f64,
-    pub Y_vrr: f64,
-    pub Y_rrr: f64,
-    pub N_v: f64,
-    pub N_r: f64,
-    pub N_vvv: f64,
-    pub N_vvr: f64,
-    pub N_vrr: f64,
-    pub N_rrr: f64,
+    pub resistance: Option<f64>,
+    pub X_vv: Option<f64>,
+    pub X_vr: Option<f64>,
+    pub X_rr: Option<f64>,
+    pub X_vvvv: Option<f64>,
+    pub Y_v: Option<f64>,
+    pub Y_r: Option<f64>,
+    pub Y_vvv: Option<f64>,
+    pub Y_vvr: Option<f64>,
+    pub Y_vrr: Option<f64>,
+    pub Y_rrr: Option<f64>,
+    pub N_v: Option<f64>,
+    pub N_r: Option<f64>,
+    pub N_vvv: Option<f64>,
+    pub N_vvr: Option<f64>,
+    pub N_vrr: Option<f64>,
+    pub N_rrr: Option<f64>,
     /// Low-speed and astern hull parameters (defaults: the reference page's combination rule).
     pub low_speed: Option<LowSpeedSection>,
 }
@@ -134,19 +155,25 @@ pub struct PropellerSection {
     pub diameter_m: f64,
     /// x'_P, longitudinal position / L (negative aft of midship).
     #[serde(rename = "x_L")]
-    pub x_l: f64,
+    pub x_l: Option<f64>,
     /// Thrust deduction factor t_P.
-    pub thrust_deduction: f64,
+    pub thrust_deduction: Option<f64>,
     /// Wake fraction in straight running w_P0.
-    pub wake_fraction: f64,
+    pub wake_fraction: Option<f64>,
     /// Wake correction C1 for oblique flow.
-    pub wake_C1: f64,
+    pub wake_C1: Option<f64>,
     /// Wake correction C2 for β_P > 0.
-    pub wake_C2_plus: f64,
+    pub wake_C2_plus: Option<f64>,
     /// Wake correction C2 for β_P < 0.
-    pub wake_C2_minus: f64,
+    pub wake_C2_minus: Option<f64>,
     /// Open-water thrust coefficient K_T = k0 + k1 J + k2 J².
-    pub kt: [f64; 3],
+    pub kt: Option<[f64; 3]>,
+    /// Pitch ratio P/D (for a B-series K_T when `kt` is estimated).
+    pub pitch_ratio: Option<f64>,
+    /// Expanded blade-area ratio A_E/A_0 (B-series).
+    pub blade_area_ratio: Option<f64>,
+    /// Number of blades Z (B-series).
+    pub blade_count: Option<f64>,
     /// Sense of rotation going ahead, seen from astern: `"right"` (clockwise) or
     /// `"left"`; needed for the lateral force when working astern.
     pub rotation: Option<Rotation>,
@@ -211,28 +238,28 @@ pub struct RudderSection {
     /// Rudder span H_R [m].
     pub span_m: f64,
     /// Rudder lift gradient coefficient f_α.
-    pub lift_slope: f64,
+    pub lift_slope: Option<f64>,
     /// x'_R, rudder position / L (−0.5 at the aft perpendicular).
     #[serde(rename = "x_L")]
-    pub x_l: f64,
+    pub x_l: Option<f64>,
     /// Steering resistance deduction t_R.
-    pub t_R: f64,
+    pub t_R: Option<f64>,
     /// Rudder-force increase factor a_H.
-    pub a_H: f64,
+    pub a_H: Option<f64>,
     /// x'_H, position of the additional lateral force / L.
     #[serde(rename = "x_H_L")]
-    pub x_h_l: f64,
+    pub x_h_l: Option<f64>,
     /// Flow-straightening coefficient γ_R for β_R < 0.
-    pub gamma_R_minus: f64,
+    pub gamma_R_minus: Option<f64>,
     /// Flow-straightening coefficient γ_R for β_R > 0.
-    pub gamma_R_plus: f64,
+    pub gamma_R_plus: Option<f64>,
     /// l'_R, effective longitudinal coordinate of the rudder / L.
     #[serde(rename = "l_R_L")]
-    pub l_r_l: f64,
+    pub l_r_l: Option<f64>,
     /// ε = (1 − w_R)/(1 − w_P).
-    pub epsilon: f64,
+    pub epsilon: Option<f64>,
     /// κ, propeller-race acceleration factor.
-    pub kappa: f64,
+    pub kappa: Option<f64>,
     /// Maximum rudder angle [deg].
     pub max_deg: f64,
     /// Steering gear rate [deg/s] at the scale of this file.

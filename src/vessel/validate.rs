@@ -118,6 +118,14 @@ use Bound::{Closed, None as Free, Open};
 
 /// Validate a parsed vessel file; `Some` when every check passed.
 pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
+    let completed = super::estimate::complete(f, c);
+    let (filled, sources, warnings) = match completed {
+        Some(x) => x,
+        None => (f.clone(), Vec::new(), Vec::new()),
+    };
+    let f = &filled;
+    // After `complete`, every optional coefficient is present (or an error was recorded).
+    let g = |o: Option<f64>| o.unwrap_or(f64::NAN);
     let p = &f.particulars;
     c.range(
         "vessel.scale_ratio",
@@ -221,30 +229,30 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
 
     let h = &f.hull;
     for (name, v) in [
-        ("added_mass_x", h.added_mass_x),
-        ("added_mass_y", h.added_mass_y),
-        ("added_inertia_z", h.added_inertia_z),
+        ("added_mass_x", g(h.added_mass_x)),
+        ("added_mass_y", g(h.added_mass_y)),
+        ("added_inertia_z", g(h.added_inertia_z)),
     ] {
         c.range(&format!("hull.{name}"), v, Closed(0.0), Open(10.0), "");
     }
-    c.range("hull.resistance", h.resistance, Open(0.0), Open(1.0), "");
+    c.range("hull.resistance", g(h.resistance), Open(0.0), Open(1.0), "");
     let coeffs = [
-        ("X_vv", h.X_vv),
-        ("X_vr", h.X_vr),
-        ("X_rr", h.X_rr),
-        ("X_vvvv", h.X_vvvv),
-        ("Y_v", h.Y_v),
-        ("Y_r", h.Y_r),
-        ("Y_vvv", h.Y_vvv),
-        ("Y_vvr", h.Y_vvr),
-        ("Y_vrr", h.Y_vrr),
-        ("Y_rrr", h.Y_rrr),
-        ("N_v", h.N_v),
-        ("N_r", h.N_r),
-        ("N_vvv", h.N_vvv),
-        ("N_vvr", h.N_vvr),
-        ("N_vrr", h.N_vrr),
-        ("N_rrr", h.N_rrr),
+        ("X_vv", g(h.X_vv)),
+        ("X_vr", g(h.X_vr)),
+        ("X_rr", g(h.X_rr)),
+        ("X_vvvv", g(h.X_vvvv)),
+        ("Y_v", g(h.Y_v)),
+        ("Y_r", g(h.Y_r)),
+        ("Y_vvv", g(h.Y_vvv)),
+        ("Y_vvr", g(h.Y_vvr)),
+        ("Y_vrr", g(h.Y_vrr)),
+        ("Y_rrr", g(h.Y_rrr)),
+        ("N_v", g(h.N_v)),
+        ("N_r", g(h.N_r)),
+        ("N_vvv", g(h.N_vvv)),
+        ("N_vvr", g(h.N_vvr)),
+        ("N_vrr", g(h.N_vrr)),
+        ("N_rrr", g(h.N_rrr)),
     ];
     for (name, v) in coeffs {
         c.range(&format!("hull.{name}"), v, Open(-100.0), Open(100.0), "");
@@ -278,39 +286,46 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             Open(2.0 * d),
             "m (less than twice the draught)",
         );
-        c.range(&format!("{k}.x_L"), pr.x_l, Closed(-0.6), Closed(0.6), "");
+        c.range(&format!("{k}.x_L"), g(pr.x_l), Closed(-0.6), Closed(0.6), "");
         c.range(
             &format!("{k}.thrust_deduction"),
-            pr.thrust_deduction,
+            g(pr.thrust_deduction),
             Closed(0.0),
             Open(1.0),
             "",
         );
         c.range(
             &format!("{k}.wake_fraction"),
-            pr.wake_fraction,
+            g(pr.wake_fraction),
             Closed(0.0),
             Open(1.0),
             "",
         );
-        c.range(&format!("{k}.wake_C1"), pr.wake_C1, Closed(0.0), Open(100.0), "");
-        c.range(&format!("{k}.wake_C2_plus"), pr.wake_C2_plus, Open(0.0), Open(10.0), "");
+        c.range(&format!("{k}.wake_C1"), g(pr.wake_C1), Closed(0.0), Open(100.0), "");
         c.range(
-            &format!("{k}.wake_C2_minus"),
-            pr.wake_C2_minus,
+            &format!("{k}.wake_C2_plus"),
+            g(pr.wake_C2_plus),
             Open(0.0),
             Open(10.0),
             "",
         );
-        for kv in pr.kt {
+        c.range(
+            &format!("{k}.wake_C2_minus"),
+            g(pr.wake_C2_minus),
+            Open(0.0),
+            Open(10.0),
+            "",
+        );
+        let kt = pr.kt.unwrap_or([f64::NAN; 3]);
+        for kv in kt {
             c.finite(&format!("{k}.kt"), kv);
         }
-        if pr.kt[0].is_finite() && pr.kt[0] <= 0.0 {
+        if kt[0].is_finite() && kt[0] <= 0.0 {
             c.error(
                 &format!("{k}.kt"),
                 format!(
                     "expected K_T(0) = k0 > 0 (a propeller that pushes at the bollard), found {}",
-                    pr.kt[0]
+                    kt[0]
                 ),
             );
         }
@@ -332,22 +347,28 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             Open(2.0 * d),
             "m (less than twice the draught)",
         );
-        c.range(&format!("{k}.lift_slope"), ru.lift_slope, Open(0.0), Open(10.0), "");
-        c.range(&format!("{k}.x_L"), ru.x_l, Closed(-0.6), Closed(0.6), "");
-        c.range(&format!("{k}.t_R"), ru.t_R, Closed(0.0), Open(1.0), "");
-        c.range(&format!("{k}.a_H"), ru.a_H, Closed(0.0), Open(2.0), "");
-        c.range(&format!("{k}.x_H_L"), ru.x_h_l, Closed(-0.6), Closed(0.6), "");
+        c.range(&format!("{k}.lift_slope"), g(ru.lift_slope), Open(0.0), Open(10.0), "");
+        c.range(&format!("{k}.x_L"), g(ru.x_l), Closed(-0.6), Closed(0.6), "");
+        c.range(&format!("{k}.t_R"), g(ru.t_R), Closed(0.0), Open(1.0), "");
+        c.range(&format!("{k}.a_H"), g(ru.a_H), Closed(0.0), Open(2.0), "");
+        c.range(&format!("{k}.x_H_L"), g(ru.x_h_l), Closed(-0.6), Closed(0.6), "");
         c.range(
             &format!("{k}.gamma_R_minus"),
-            ru.gamma_R_minus,
+            g(ru.gamma_R_minus),
             Open(0.0),
             Open(5.0),
             "",
         );
-        c.range(&format!("{k}.gamma_R_plus"), ru.gamma_R_plus, Open(0.0), Open(5.0), "");
-        c.range(&format!("{k}.l_R_L"), ru.l_r_l, Closed(-2.0), Closed(2.0), "");
-        c.range(&format!("{k}.epsilon"), ru.epsilon, Open(0.0), Open(5.0), "");
-        c.range(&format!("{k}.kappa"), ru.kappa, Closed(0.0), Open(5.0), "");
+        c.range(
+            &format!("{k}.gamma_R_plus"),
+            g(ru.gamma_R_plus),
+            Open(0.0),
+            Open(5.0),
+            "",
+        );
+        c.range(&format!("{k}.l_R_L"), g(ru.l_r_l), Closed(-2.0), Closed(2.0), "");
+        c.range(&format!("{k}.epsilon"), g(ru.epsilon), Open(0.0), Open(5.0), "");
+        c.range(&format!("{k}.kappa"), g(ru.kappa), Closed(0.0), Open(5.0), "");
         c.range(&format!("{k}.max_deg"), ru.max_deg, Open(0.0), Closed(90.0), "deg");
         c.range(
             &format!("{k}.rate_deg_s"),
@@ -367,7 +388,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     let engine = f.engine.as_ref().and_then(|e| engine(e, c));
     let ls = h.low_speed.as_ref();
     let mut defaults = Vec::new();
-    let x0f = -h.resistance;
+    let x0f = -g(h.resistance);
     let x0a = match ls.and_then(|l| l.X0A) {
         Some(v) => {
             c.range("hull.low_speed.X0A", v, Open(-1.0), Open(0.0), "");
@@ -419,51 +440,51 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         water_density_kg_m3: p.water_density_kg_m3,
         test_speed_m_s: p.test_speed_kn * KNOT_M_S,
         hull: MmgHull {
-            m_x: h.added_mass_x,
-            m_y: h.added_mass_y,
-            j_z: h.added_inertia_z,
-            r0: h.resistance,
-            X_vv: h.X_vv,
-            X_vr: h.X_vr,
-            X_rr: h.X_rr,
-            X_vvvv: h.X_vvvv,
-            Y_v: h.Y_v,
-            Y_r: h.Y_r,
-            Y_vvv: h.Y_vvv,
-            Y_vvr: h.Y_vvr,
-            Y_vrr: h.Y_vrr,
-            Y_rrr: h.Y_rrr,
-            N_v: h.N_v,
-            N_r: h.N_r,
-            N_vvv: h.N_vvv,
-            N_vvr: h.N_vvr,
-            N_vrr: h.N_vrr,
-            N_rrr: h.N_rrr,
+            m_x: g(h.added_mass_x),
+            m_y: g(h.added_mass_y),
+            j_z: g(h.added_inertia_z),
+            r0: g(h.resistance),
+            X_vv: g(h.X_vv),
+            X_vr: g(h.X_vr),
+            X_rr: g(h.X_rr),
+            X_vvvv: g(h.X_vvvv),
+            Y_v: g(h.Y_v),
+            Y_r: g(h.Y_r),
+            Y_vvv: g(h.Y_vvv),
+            Y_vvr: g(h.Y_vvr),
+            Y_vrr: g(h.Y_vrr),
+            Y_rrr: g(h.Y_rrr),
+            N_v: g(h.N_v),
+            N_r: g(h.N_r),
+            N_vvv: g(h.N_vvv),
+            N_vvr: g(h.N_vvr),
+            N_vrr: g(h.N_vrr),
+            N_rrr: g(h.N_rrr),
         },
         propeller: Propeller {
             diameter_m: pr.diameter_m,
-            x_l: pr.x_l,
-            thrust_deduction: pr.thrust_deduction,
-            wake_fraction: pr.wake_fraction,
-            wake_c1: pr.wake_C1,
-            wake_c2_plus: pr.wake_C2_plus,
-            wake_c2_minus: pr.wake_C2_minus,
-            kt: pr.kt,
+            x_l: g(pr.x_l),
+            thrust_deduction: g(pr.thrust_deduction),
+            wake_fraction: g(pr.wake_fraction),
+            wake_c1: g(pr.wake_C1),
+            wake_c2_plus: g(pr.wake_C2_plus),
+            wake_c2_minus: g(pr.wake_C2_minus),
+            kt: pr.kt.unwrap_or([f64::NAN; 3]),
             rotation: pr.rotation,
         },
         rudder: Rudder {
             area_m2: ru.area_m2,
             span_m: ru.span_m,
-            lift_slope: ru.lift_slope,
-            x_l: ru.x_l,
-            t_r: ru.t_R,
-            a_h: ru.a_H,
-            x_h_l: ru.x_h_l,
-            gamma_minus: ru.gamma_R_minus,
-            gamma_plus: ru.gamma_R_plus,
-            l_r_l: ru.l_r_l,
-            epsilon: ru.epsilon,
-            kappa: ru.kappa,
+            lift_slope: g(ru.lift_slope),
+            x_l: g(ru.x_l),
+            t_r: g(ru.t_R),
+            a_h: g(ru.a_H),
+            x_h_l: g(ru.x_h_l),
+            gamma_minus: g(ru.gamma_R_minus),
+            gamma_plus: g(ru.gamma_R_plus),
+            l_r_l: g(ru.l_r_l),
+            epsilon: g(ru.epsilon),
+            kappa: g(ru.kappa),
             max_rad: deg(ru.max_deg),
             rate_rad_s: deg(ru.rate_deg_s),
         },
@@ -471,16 +492,18 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         low_speed: LowSpeedHull {
             X0F: x0f,
             X0A: x0a,
-            X_vr: h.X_vr,
-            Y_v: h.Y_v,
-            Y_r: h.Y_r,
-            N_v: h.N_v,
-            N_r: h.N_r,
+            X_vr: g(h.X_vr),
+            Y_v: g(h.Y_v),
+            Y_r: g(h.Y_r),
+            N_v: g(h.N_v),
+            N_r: g(h.N_r),
             C_D: cd,
             C_rY: c_ry,
             C_rN: c_rn,
         },
         low_speed_defaults: defaults,
+        estimated: sources,
+        warnings,
         track_reach_limit_l: f.vessel.track_reach_limit_l,
     })
 }

@@ -1,0 +1,161 @@
+//! Vessels estimated from main particulars: the estimated KVLCC2 against the
+//! measured-coefficient prediction and against the reference page's independent
+//! implementation, the frozen file, and bad estimation input.
+
+use assert_cmd::Command;
+use predicates::prelude::*;
+use seatrial::evaluate::{Options, run_trial};
+use seatrial::physics::ShipModel;
+use seatrial::trial::{Manoeuvre, Metrics, Side, TrialSpec};
+use seatrial::vessel::Vessel;
+use std::path::Path;
+
+fn turn(v: &Vessel) -> (Metrics, f64) {
+    let model = ShipModel::new(v);
+    let spec = TrialSpec {
+        name: "t".into(),
+        manoeuvre: Manoeuvre::Turning {
+            rudder_rad: 35f64.to_radians(),
+        },
+        side: Side::Starboard,
+        time_limit_s: None,
+    };
+    let r = run_trial(&model, &spec, 1.179, None, &Options::default()).unwrap();
+    (r.metrics, r.propeller_rps)
+}
+
+fn get(m: &Metrics, k: &str) -> f64 {
+    m.value(k).unwrap()
+}
+
+/// estimation.md §9: on an independent MMG implementation the default estimated set gives
+/// advance 3.015 L, TD 2.801 L and 10.48 rps (measured set: 3.080 L, 3.118 L, 11.85 rps).
+/// The same method here (Yoshimura 2012 terms, Zhou masses, Fujii, Taylor, Holtrop,
+/// model-scale R'_0, B-series fit, C2± = 1, x'_P = x'_R = −0.5) must agree to 0.01 L and
+/// 0.05 rps; its difference from the measured-coefficient prediction is reported, not bounded
+/// by a tuned tolerance.
+#[test]
+fn estimated_kvlcc2_turning() {
+    let est = Vessel::load(Path::new("trials/vessels/estimated-kvlcc2.toml")).unwrap();
+    assert!(est.estimated.len() > 30, "{}", est.estimated.len());
+    let meas = Vessel::load(Path::new("trials/vessels/kvlcc2-model.toml")).unwrap();
+    let (e, n_e) = turn(&est);
+    let (m, n_m) = turn(&meas);
+    let (ae, te) = (get(&e, "advance_L"), get(&e, "tactical_diameter_L"));
+    let (am, tm) = (get(&m, "advance_L"), get(&m, "tactical_diameter_L"));
+    println!(
+        "estimated KVLCC2: advance {ae:.3} L, TD {te:.3} L, {n_e:.2} rps; measured coefficients: {am:.3} L, {tm:.3} L, {n_m:.2} rps; \
+         difference {:+.3} L, {:+.3} L",
+        ae - am,
+        te - tm
+    );
+    assert!((ae - 3.015).abs() < 0.01, "{ae}");
+    assert!((te - 2.801).abs() < 0.01, "{te}");
+    assert!((n_e - 10.48).abs() < 0.05, "{n_e}");
+}
+
+#[test]
+fn kijima_method_also_runs() {
+    let text = std::fs::read_to_string("trials/vessels/estimated-kvlcc2.toml")
+        .unwrap()
+        .replace("method = \"yoshimura2012\"", "method = \"kijima1990\"");
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("v.toml");
+    std::fs::write(&p, text).unwrap();
+    let v = Vessel::load(&p).unwrap();
+    // Kijima's cross terms replace Yoshimura's (mapped from the β basis).
+    assert!((v.hull.Y_vvr - -0.2143).abs() < 1e-3, "{}", v.hull.Y_vvr);
+    assert!((v.hull.N_vrr - 0.09524).abs() < 1e-4, "{}", v.hull.N_vrr);
+    let (m, _) = turn(&v);
+    println!(
+        "kijima1990 estimate: advance {:.3} L, TD {:.3} L",
+        get(&m, "advance_L"),
+        get(&m, "tactical_diameter_L")
+    );
+    assert!(get(&m, "advance_L") > 2.0 && get(&m, "advance_L") < 4.5);
+}
+
+/// `seatrial estimate` writes a frozen `model = "mmg"` file that gives the same figures.
+#[test]
+fn frozen_file_reproduces_the_estimate() {
+    let out = Command::cargo_bin("seatrial")
+        .unwrap()
+        .args(["estimate", "trials/vessels/estimated-kvlcc2.toml"])
+        .assert()
+        .code(0)
+        .get_output()
+        .stdout
+        .clone();
+    let text = String::from_utf8(out).unwrap();
+    assert!(text.contains("model = \"mmg\"") && text.contains("# estimated: Zhou et al. 1983"));
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("frozen.toml");
+    std::fs::write(&p, &text).unwrap();
+    let frozen = Vessel::load(&p).unwrap();
+    assert!(frozen.estimated.is_empty());
+    let est = Vessel::load(Path::new("trials/vessels/estimated-kvlcc2.toml")).unwrap();
+    let (a, _) = turn(&est);
+    let (b, _) = turn(&frozen);
+    for k in ["advance_L", "tactical_diameter_L", "time_to_180_s"] {
+        assert!((get(&a, k) - get(&b, k)).abs() < 1e-9, "{k}");
+    }
+}
+
+fn bad(from: &str, to: &str, expect: &[&str]) {
+    let text = std::fs::read_to_string("trials/vessels/estimated-kvlcc2.toml").unwrap();
+    assert!(text.contains(from));
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("v.toml");
+    std::fs::write(&p, text.replacen(from, to, 1)).unwrap();
+    let mut a = Command::cargo_bin("seatrial")
+        .unwrap()
+        .arg("validate")
+        .arg(&p)
+        .assert()
+        .code(2);
+    for e in expect {
+        a = a.stderr(predicate::str::contains(*e));
+    }
+}
+
+#[test]
+fn bad_estimation_input() {
+    bad(
+        "model = \"estimate\"",
+        "model = \"mmg\"",
+        &["`hull.Y_v`", "model = \"estimate\""],
+    );
+    bad(
+        "pitch_ratio = 0.721",
+        "pitch_ratio = 3.0",
+        &["`propeller[0].pitch_ratio`", "B-series"],
+    );
+    bad("pitch_ratio = 0.721 ", "", &["`propeller[0]`", "expected `kt`"]);
+    bad(
+        "block_coefficient = 0.810",
+        "block_coefficient = 1.3",
+        &["`particulars.block_coefficient`"],
+    );
+    bad(
+        "method = \"yoshimura2012\"",
+        "method = \"clarke\"",
+        &["`hull.method`", "unknown variant"],
+    );
+}
+
+#[test]
+fn full_hull_warns_outside_the_regression_range() {
+    let text = std::fs::read_to_string("trials/vessels/estimated-kvlcc2.toml")
+        .unwrap()
+        .replace("block_coefficient = 0.810", "block_coefficient = 0.86");
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("v.toml");
+    std::fs::write(&p, text).unwrap();
+    Command::cargo_bin("seatrial")
+        .unwrap()
+        .arg("validate")
+        .arg(&p)
+        .assert()
+        .code(0)
+        .stderr(predicate::str::contains("warning: C_b = 0.860 > 0.83"));
+}
