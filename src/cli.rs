@@ -61,6 +61,13 @@ pub enum StandardArg {
     Both,
 }
 
+/// Load calculations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LoadsKind {
+    /// Anchor holding force: wind, current on the hull, current on the propellers.
+    Anchor,
+}
+
 /// File formats with a JSON Schema.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum SchemaKind {
@@ -193,6 +200,23 @@ pub enum Command {
         /// A vessel file, usually with `[hull] model = "estimate"`.
         vessel: PathBuf,
     },
+    /// Load calculations from the textbook: `loads anchor` gives the anchor
+    /// holding force for wind and current from the same direction, term by term.
+    ///
+    /// Example: seatrial loads anchor trials/vessels/seed-anchoring-example.toml --wind-m-s 10 --current-m-s 1.38
+    Loads {
+        /// Which calculation.
+        #[arg(value_enum)]
+        kind: LoadsKind,
+        /// A vessel file with `[particulars]` (with `moulded_depth_m`) and `[anchoring]`.
+        vessel: PathBuf,
+        /// True wind speed [m/s].
+        #[arg(long, value_name = "M_S")]
+        wind_m_s: f64,
+        /// Current speed [m/s].
+        #[arg(long, value_name = "M_S")]
+        current_m_s: f64,
+    },
     /// Print the JSON Schema of a file format, for editors that validate TOML as you type.
     ///
     /// Example: seatrial schema vessel > vessel.schema.json
@@ -286,6 +310,30 @@ where
             quiet,
         ),
         Command::Validate { file } => validate(&file),
+        Command::Loads {
+            kind: LoadsKind::Anchor,
+            vessel,
+            wind_m_s,
+            current_m_s,
+        } => {
+            for (flag, v) in [("--wind-m-s", wind_m_s), ("--current-m-s", current_m_s)] {
+                if !(v.is_finite() && (0.0..=100.0).contains(&v)) {
+                    eprintln!("error: {flag}: expected a speed ≥ 0 and ≤ 100 m/s, found {v}");
+                    return EXIT_ERROR;
+                }
+            }
+            match crate::loads::load(&vessel) {
+                Ok(f) => {
+                    let r = crate::loads::anchor(&f, wind_m_s, current_m_s);
+                    print!("{}", crate::loads::report(&f, wind_m_s, current_m_s, &r));
+                    EXIT_PASS
+                }
+                Err(e) => {
+                    print_error(&e);
+                    EXIT_ERROR
+                }
+            }
+        }
         Command::Estimate { vessel } => match crate::vessel::estimate_toml(&vessel) {
             Ok((text, warnings)) => {
                 for w in warnings {

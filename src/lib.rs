@@ -14,6 +14,7 @@ pub mod error;
 pub mod evaluate;
 pub mod fleet;
 pub mod input;
+pub mod loads;
 pub mod physics;
 pub mod report;
 pub mod sim;

@@ -25,6 +25,7 @@ fn fleet_dir() -> tempfile::TempDir {
 
 #[test]
 fn byte_identical_for_any_thread_count() {
+    let fleet = fleet_dir();
     let d = tempfile::tempdir().unwrap();
     let mut outs = Vec::new();
     for jobs in ["1", "2"] {
@@ -33,7 +34,9 @@ fn byte_identical_for_any_thread_count() {
             d.path().join(format!("r{jobs}.xml")),
         );
         seatrial()
-            .args(["check", "trials/vessels/", "--quiet", "--jobs", jobs, "--json"])
+            .arg("check")
+            .arg(fleet.path())
+            .args(["--quiet", "--jobs", jobs, "--json"])
             .arg(&j)
             .arg("--junit")
             .arg(&x)
@@ -51,11 +54,14 @@ fn byte_identical_for_any_thread_count() {
 
 #[test]
 fn merged_shards_equal_the_unsharded_run() {
+    let fleet = fleet_dir();
     let d = tempfile::tempdir().unwrap();
     let whole = d.path().join("whole.json");
     let whole_xml = d.path().join("whole.xml");
     seatrial()
-        .args(["check", "trials/vessels/", "--quiet", "--json"])
+        .arg("check")
+        .arg(fleet.path())
+        .args(["--quiet", "--json"])
         .arg(&whole)
         .arg("--junit")
         .arg(&whole_xml)
@@ -158,10 +164,13 @@ fn corrupt_and_failing_vessels_in_one_fleet() {
 /// the counts: one testsuite per vessel, one testcase per criterion.
 #[test]
 fn junit_round_trips() {
+    let fleet = fleet_dir();
     let d = tempfile::tempdir().unwrap();
     let (x, j) = (d.path().join("r.xml"), d.path().join("r.json"));
     seatrial()
-        .args(["check", "trials/vessels/", "--quiet", "--junit"])
+        .arg("check")
+        .arg(fleet.path())
+        .args(["--quiet", "--junit"])
         .arg(&x)
         .arg("--json")
         .arg(&j)
