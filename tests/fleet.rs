@@ -71,14 +71,9 @@ fn merged_shards_equal_the_unsharded_run() {
     for k in 1..=3 {
         let p = d.path().join(format!("part{k}.json"));
         seatrial()
-            .args([
-                "check",
-                "trials/vessels/",
-                "--quiet",
-                "--shard",
-                &format!("{k}/3"),
-                "--json",
-            ])
+            .arg("check")
+            .arg(fleet.path())
+            .args(["--quiet", "--shard", &format!("{k}/3"), "--json"])
             .arg(&p)
             .assert()
             .code(predicate::in_iter([0, 1]));
@@ -257,7 +252,7 @@ fn progress_bar_only_on_a_terminal() {
 #[test]
 fn bad_shard_and_merge_input() {
     seatrial()
-        .args(["check", "trials/vessels/", "--shard", "4/3"])
+        .args(["check", "trials/vessels/kvlcc2.toml", "--shard", "4/3"])
         .assert()
         .code(2);
     let d = tempfile::tempdir().unwrap();
