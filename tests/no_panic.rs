@@ -48,6 +48,10 @@ fn mutation() -> impl Strategy<Value = Mutation> {
 }
 
 fn apply(text: &str, m: &Mutation) -> String {
+    if text.is_empty() {
+        // Nothing left to mutate (an earlier truncation emptied the file).
+        return String::new();
+    }
     match m {
         Mutation::Truncate(i) => {
             let mut i = (*i).min(text.len());
