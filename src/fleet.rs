@@ -187,6 +187,9 @@ fn check_member(index: usize, m: &Member, opts: &Options, tracks: Option<&TrackO
         Ok(v) => v,
         Err(e) => return evaluate::failed(&shown, index, &e),
     };
+    for w in &v.warnings {
+        eprintln!("warning: {shown}: {w}");
+    }
     if let Some(kn) = m.speed_kn {
         v.test_speed_m_s = kn * KNOT_M_S;
     }

@@ -23,9 +23,14 @@ fn fleet_dir() -> tempfile::TempDir {
     d
 }
 
+/// `check trials/fleet/ --jobs 1` and `--jobs 2` give byte-identical JSON and JUnit.
 #[test]
 fn byte_identical_for_any_thread_count() {
-    let fleet = fleet_dir();
+    let fleet = tempfile::tempdir().unwrap();
+    for e in std::fs::read_dir("trials/fleet").unwrap() {
+        let p = e.unwrap().path();
+        std::fs::copy(&p, fleet.path().join(p.file_name().unwrap())).unwrap();
+    }
     let d = tempfile::tempdir().unwrap();
     let mut outs = Vec::new();
     for jobs in ["1", "2"] {
@@ -264,4 +269,37 @@ fn bad_shard_and_merge_input() {
         .assert()
         .code(2)
         .stderr(predicate::str::contains("junk.json:1:"));
+}
+
+/// The example fleet: 20 documented vessels of different types and sizes, all evaluated;
+/// only the deliberately failing design fails.
+#[test]
+fn example_fleet() {
+    let files: Vec<_> = std::fs::read_dir("trials/fleet")
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert!(files.len() >= 20);
+    for f in &files {
+        let text = read(f);
+        assert!(text.starts_with("# Fleet member"), "{} is not documented", f.display());
+    }
+    let out = seatrial()
+        .args(["check", "trials/fleet/", "--format", "json"])
+        .assert()
+        .code(1)
+        .get_output()
+        .stdout
+        .clone();
+    let j: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    let v = j["vessels"].as_array().unwrap();
+    assert!(v.iter().all(|x| x["error"].is_null()));
+    let failing: Vec<&str> = v
+        .iter()
+        .filter(|x| x["pass"] == false)
+        .map(|x| x["file"].as_str().unwrap())
+        .collect();
+    assert_eq!(failing, ["trials/fleet/20-small-rudder-bulk.toml"]);
+    let lengths: Vec<f64> = v.iter().map(|x| x["length_pp_m"].as_f64().unwrap()).collect();
+    assert!(lengths.iter().any(|l| *l < 100.0) && lengths.iter().any(|l| *l > 300.0));
 }
