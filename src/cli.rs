@@ -31,7 +31,7 @@ pub const EXIT_ERROR: u8 = 2;
     version,
     about,
     long_about = None,
-    after_help = "Examples:\n  seatrial run trials/kvlcc2-turning.toml\n  seatrial check trials/vessels/kvlcc2.toml --report report.md\n  seatrial check trials/vessels/ --jobs 2 --junit results.xml --json results.json\n  seatrial check trials/vessels/ --shard 2/8 --json part2.json\n  seatrial merge part*.json --junit results.xml\n  seatrial plot trials/kvlcc2-turning.toml --out plots/\n  seatrial validate trials/vessels/kvlcc2.toml\n\nExit status: 0 every judged criterion passed, 1 a criterion failed or could not be\ndetermined, 2 bad input or usage, or a simulation that diverged."
+    after_help = "Examples:\n  seatrial run trials/kvlcc2-turning.toml\n  seatrial check trials/vessels/kvlcc2.toml --report report.md\n  seatrial check trials/fleet/ --jobs 2 --junit results.xml --json results.json\n  seatrial check trials/fleet/ --shard 2/8 --json part2.json\n  seatrial merge part*.json --junit results.xml\n  seatrial plot trials/kvlcc2-turning.toml --out plots/\n  seatrial validate trials/vessels/kvlcc2.toml\n\nExit status: 0 every judged criterion passed, 1 a criterion failed or could not be\ndetermined, 2 bad input or usage, or a simulation that diverged."
 )]
 pub struct Cli {
     /// What to do.
