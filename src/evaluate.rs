@@ -238,7 +238,15 @@ fn telegraph(model: &ShipModel, order: Telegraph) -> Result<(f64, EngineResponse
 /// Run every trial of a trial file and judge the criteria.
 pub fn run_file(tf: &TrialFile, index: usize, opts: &Options) -> VesselResult {
     let speed = tf.conditions.approach_speed_m_s.unwrap_or(tf.vessel.test_speed_m_s);
-    run_specs(&tf.vessel, &tf.trials, speed, tf.conditions.propeller_rps, index, opts)
+    run_specs(
+        &tf.vessel,
+        &tf.trials,
+        speed,
+        tf.conditions.propeller_rps,
+        &tf.conditions.environment,
+        index,
+        opts,
+    )
 }
 
 /// Run the standard IMO programme on a vessel at its test speed (see
@@ -262,7 +270,8 @@ pub fn check_vessel(vessel: &Vessel, index: usize, opts: &Options) -> VesselResu
             time_limit_s: None,
         });
     }
-    let mut out = run_specs(vessel, &specs, vessel.test_speed_m_s, None, index, opts);
+    let calm = crate::physics::environment::Environment::default();
+    let mut out = run_specs(vessel, &specs, vessel.test_speed_m_s, None, &calm, index, opts);
     if let (None, Some(why)) = (&out.error, stop_missing) {
         for &standard in opts.standards.standards() {
             out.criteria.push(criteria::not_run(
@@ -287,10 +296,11 @@ pub fn run_specs(
     specs: &[TrialSpec],
     speed_m_s: f64,
     propeller_rps: Option<f64>,
+    environment: &crate::physics::environment::Environment,
     index: usize,
     opts: &Options,
 ) -> VesselResult {
-    let model = ShipModel::new(vessel);
+    let model = ShipModel::new(vessel).with_environment(*environment);
     let stability = propeller_rps
         .or_else(|| model.self_propulsion_rps(speed_m_s))
         .map(|n| CourseStability {

@@ -82,7 +82,7 @@ fn run_bundled_turning_passes_and_writes_tracks() {
         let header = text.lines().next().unwrap();
         assert_eq!(
             header,
-            "t_s,x_m,y_m,heading_deg,u_m_s,v_m_s,r_deg_s,speed_kn,drift_deg,rudder_deg,rudder_order_deg,propeller_rps"
+            "t_s,x_m,y_m,heading_deg,u_m_s,v_m_s,r_deg_s,speed_kn,drift_deg,rudder_deg,rudder_order_deg,propeller_rps,sog_kn"
         );
         let rows: Vec<&str> = text.lines().skip(1).collect();
         assert!(rows.len() > 50, "{} rows", rows.len());

@@ -4,6 +4,7 @@
 //! that one evaluation of the right-hand side is a handful of multiplications,
 //! one `exp`, four square roots, one `atan2` and two `sin`/`cos` pairs.
 
+pub mod environment;
 pub mod four_quadrant;
 pub mod hull;
 pub mod lowspeed;
@@ -120,6 +121,7 @@ impl Regime {
 #[derive(Debug, Clone)]
 pub struct ShipModel {
     regime: Regime,
+    env: environment::Environment,
     vessel: Vessel,
     l: f64,
     half_rho_l_d: f64,
@@ -157,6 +159,7 @@ impl ShipModel {
         let r = &vessel.rudder;
         ShipModel {
             regime: Regime::Mmg,
+            env: environment::Environment::default(),
             vessel: vessel.clone(),
             l,
             half_rho_l_d: 0.5 * rho * l * d,
@@ -194,6 +197,16 @@ impl ShipModel {
             },
             ..self.clone()
         }
+    }
+
+    /// The same ship in wind and current (wind acts only when the vessel has `[windage]`).
+    pub fn with_environment(&self, env: environment::Environment) -> ShipModel {
+        ShipModel { env, ..self.clone() }
+    }
+
+    /// The wind and current of this model's runs.
+    pub fn environment(&self) -> &environment::Environment {
+        &self.env
     }
 
     /// The force model in use.
@@ -306,17 +319,28 @@ impl ShipModel {
     /// Time derivative of the state (MMG eq. 4 and the kinematics).
     #[inline]
     pub fn derivative(&self, s: &State, c: &Controls) -> State {
-        let f = self.forces(s, c);
+        let mut f = self.forces(s, c);
+        let (sp, cp) = s.psi.sin_cos();
+        let (c_north, c_east) = self.env.current_m_s;
+        if let (Some(w), Some((v_true, from))) = (&self.vessel.windage, self.env.wind) {
+            // Apparent wind from the velocity over ground (water-relative + current).
+            let u_g = s.u + c_north * cp + c_east * sp;
+            let v_g = s.v - c_north * sp + c_east * cp;
+            let (sr, cr) = (from - s.psi).sin_cos();
+            let (xa, ya, na) = w.forces(u_g + v_true * cr, v_g + v_true * sr);
+            f.x += xa;
+            f.y += ya;
+            f.n += na;
+        }
         let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) / self.m_plus_mx;
         let rhs = Vector2::new(f.y - self.m_plus_mx * s.u * s.r, f.n - self.xg_m * s.u * s.r);
         let acc = self.inv_sway_yaw * rhs;
-        let (sp, cp) = s.psi.sin_cos();
         State {
             u: u_dot,
             v: acc[0],
             r: acc[1],
-            x: s.u * cp - s.v * sp,
-            y: s.u * sp + s.v * cp,
+            x: s.u * cp - s.v * sp + c_north,
+            y: s.u * sp + s.v * cp + c_east,
             psi: s.r,
         }
     }

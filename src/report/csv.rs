@@ -1,13 +1,14 @@
 //! CSV track: one row per integration step (and per fired order).
 //!
 //! Columns: `t_s, x_m (north), y_m (east), heading_deg, u_m_s, v_m_s, r_deg_s,
-//! speed_kn, drift_deg, rudder_deg, rudder_order_deg, propeller_rps`.
+//! speed_kn, drift_deg, rudder_deg, rudder_order_deg, propeller_rps, sog_kn`
+//! (`speed_kn` through the water, `sog_kn` over ground).
 
 use crate::sim::track::Track;
 use crate::units::{to_deg, to_kn};
 
 /// Column names, in order.
-pub const COLUMNS: [&str; 12] = [
+pub const COLUMNS: [&str; 13] = [
     "t_s",
     "x_m",
     "y_m",
@@ -20,6 +21,7 @@ pub const COLUMNS: [&str; 12] = [
     "rudder_deg",
     "rudder_order_deg",
     "propeller_rps",
+    "sog_kn",
 ];
 
 /// The track as CSV bytes (fixed decimals, so files diff cleanly).
@@ -41,6 +43,7 @@ pub fn track_csv(track: &Track) -> Vec<u8> {
             format!("{:.4}", to_deg(s.rudder_rad)),
             format!("{:.4}", to_deg(s.rudder_order_rad)),
             format!("{:.5}", s.propeller_rps),
+            format!("{:.5}", to_kn(s.deriv.x.hypot(s.deriv.y))),
         ])
         .expect("in-memory write");
     }

@@ -165,6 +165,8 @@ pub struct Conditions {
     pub approach_speed_m_s: Option<f64>,
     /// Propeller revolutions [1/s]; `None` solves the self-propulsion point.
     pub propeller_rps: Option<f64>,
+    /// Wind and current.
+    pub environment: crate::physics::environment::Environment,
 }
 
 /// A validated trial file with its vessel.
@@ -248,6 +250,41 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
         && c.range("conditions.propeller_rps", n, Open(0.0), Closed(1000.0), "1/s")
     {
         conditions.propeller_rps = Some(n);
+    }
+    if let Some(w) = raw.conditions.wind {
+        let ok_s = c.range("conditions.wind.speed_kn", w.speed_kn, Closed(0.0), Closed(150.0), "kn");
+        let ok_d = c.range(
+            "conditions.wind.from_deg",
+            w.from_deg,
+            Closed(-360.0),
+            Closed(360.0),
+            "deg",
+        );
+        if ok_s && ok_d {
+            conditions.environment.wind = Some((w.speed_kn * KNOT_M_S, w.from_deg.to_radians()));
+        }
+    }
+    if let Some(cur) = raw.conditions.current {
+        let ok_s = c.range(
+            "conditions.current.speed_kn",
+            cur.speed_kn,
+            Closed(0.0),
+            Closed(20.0),
+            "kn",
+        );
+        let ok_d = c.range(
+            "conditions.current.towards_deg",
+            cur.towards_deg,
+            Closed(-360.0),
+            Closed(360.0),
+            "deg",
+        );
+        if ok_s && ok_d {
+            conditions.environment.current_m_s = crate::physics::environment::Environment::current(
+                cur.speed_kn * KNOT_M_S,
+                cur.towards_deg.to_radians(),
+            );
+        }
     }
     if raw.trial.is_empty() {
         c.error("trial", "expected at least one [[trial]], found none");

@@ -22,6 +22,10 @@ pub struct TrialFileRaw {
 pub struct ConditionsRaw {
     /// Approach speed [kn]; default the vessel's test speed.
     pub approach_speed_kn: Option<f64>,
+    /// True wind: `{ speed_kn, from_deg }` (meteorological: the direction it comes from).
+    pub wind: Option<WindRaw>,
+    /// Uniform current: `{ speed_kn, towards_deg }` (the direction it flows to).
+    pub current: Option<CurrentRaw>,
     /// Propeller revolutions [1/s]; default the self-propulsion point.
     pub propeller_rps: Option<f64>,
 }
@@ -78,4 +82,24 @@ pub struct TrialRaw {
     pub engine: Option<String>,
     /// Approach speeds of a stopping trial [kn].
     pub speeds_kn: Option<Vec<f64>>,
+}
+
+/// `wind = { speed_kn, from_deg }`
+#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct WindRaw {
+    /// True wind speed [kn].
+    pub speed_kn: f64,
+    /// Direction the wind comes from [deg, clockwise from north].
+    pub from_deg: f64,
+}
+
+/// `current = { speed_kn, towards_deg }`
+#[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct CurrentRaw {
+    /// Current speed [kn].
+    pub speed_kn: f64,
+    /// Direction the current flows towards [deg, clockwise from north].
+    pub towards_deg: f64,
 }

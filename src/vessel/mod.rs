@@ -242,6 +242,8 @@ pub struct Vessel {
     pub low_speed_defaults: Vec<String>,
     /// Stopping track-reach limit [L] (15 unless the Administration allows up to 20).
     pub track_reach_limit_l: f64,
+    /// Above-water windage, when described.
+    pub windage: Option<crate::physics::environment::Windage>,
     /// Coefficients estimated from the main particulars: (field, method).
     pub estimated: Vec<(String, String)>,
     /// Warnings (e.g. particulars outside a regression's database).

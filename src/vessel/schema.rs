@@ -21,6 +21,29 @@ pub struct VesselFile {
     pub rudder: Vec<RudderSection>,
     /// Engine and telegraph (needed for stopping trials).
     pub engine: Option<EngineSection>,
+    /// Above-water windage (needed for wind forces).
+    pub windage: Option<WindageSection>,
+}
+
+/// `[windage]`: projected areas above water and the Blendermann ship type.
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct WindageSection {
+    /// Frontal projected area A_F [m²].
+    pub frontal_area_m2: f64,
+    /// Lateral projected area A_L [m²].
+    pub lateral_area_m2: f64,
+    /// Centroid of the lateral area forward of midship s_L [m] (default 0).
+    #[serde(default)]
+    pub lateral_centroid_m: f64,
+    /// Length overall L_oa [m].
+    pub length_overall_m: f64,
+    /// Air density [kg/m³] (default 1.225).
+    #[serde(default = "air")]
+    pub air_density_kg_m3: f64,
+    /// Blendermann (1994) ship type: cargo-loaded, container-loaded, ferry, lng,
+    /// passenger-liner, tanker-loaded, tanker-ballast.
+    pub ship_type: String,
 }
 
 /// `[vessel]`
@@ -266,6 +289,9 @@ pub struct RudderSection {
     pub rate_deg_s: f64,
 }
 
+fn air() -> f64 {
+    1.225
+}
 fn fifteen() -> f64 {
     15.0
 }

@@ -386,6 +386,58 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         "L",
     );
     let engine = f.engine.as_ref().and_then(|e| engine(e, c));
+    let windage = f.windage.as_ref().and_then(|w| {
+        let ok = [
+            c.range("windage.frontal_area_m2", w.frontal_area_m2, Open(0.0), Open(1e5), "m²"),
+            c.range("windage.lateral_area_m2", w.lateral_area_m2, Open(0.0), Open(1e6), "m²"),
+            c.range(
+                "windage.length_overall_m",
+                w.length_overall_m,
+                Open(0.0),
+                Open(1100.0),
+                "m",
+            ),
+            c.range(
+                "windage.lateral_centroid_m",
+                w.lateral_centroid_m,
+                Open(-w.length_overall_m.abs() / 2.0),
+                Open(w.length_overall_m.abs() / 2.0),
+                "m (within ±L_oa/2)",
+            ),
+            c.range(
+                "windage.air_density_kg_m3",
+                w.air_density_kg_m3,
+                Closed(1.0),
+                Closed(1.5),
+                "kg/m³",
+            ),
+        ];
+        let types: Vec<&str> = crate::physics::environment::BLENDERMANN
+            .iter()
+            .map(|(n, _)| *n)
+            .collect();
+        let coeffs = crate::physics::environment::BLENDERMANN
+            .iter()
+            .find(|(n, _)| *n == w.ship_type)
+            .map(|(_, c)| *c);
+        if coeffs.is_none() {
+            let hint = crate::input::suggest(&w.ship_type, &types)
+                .map(|s| format!("; did you mean `{s}`?"))
+                .unwrap_or_default();
+            c.error(
+                "windage.ship_type",
+                format!("expected one of {}, found `{}`{hint}", types.join(", "), w.ship_type),
+            );
+        }
+        (ok.iter().all(|x| *x) && coeffs.is_some()).then(|| crate::physics::environment::Windage {
+            frontal_area_m2: w.frontal_area_m2,
+            lateral_area_m2: w.lateral_area_m2,
+            lateral_centroid_m: w.lateral_centroid_m,
+            length_overall_m: w.length_overall_m,
+            air_density_kg_m3: w.air_density_kg_m3,
+            coefficients: coeffs.unwrap_or_default(),
+        })
+    });
     let ls = h.low_speed.as_ref();
     let mut defaults = Vec::new();
     let x0f = -g(h.resistance);
@@ -502,6 +554,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             C_rN: c_rn,
         },
         low_speed_defaults: defaults,
+        windage,
         estimated: sources,
         warnings,
         track_reach_limit_l: f.vessel.track_reach_limit_l,

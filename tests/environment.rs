@@ -1,0 +1,243 @@
+//! Wind and current: bit-identity without windage, still-air drag, beam wind,
+//! and the current's exact displacement of the ground track.
+
+use seatrial::evaluate::{Options, run_trial};
+use seatrial::physics::environment::Environment;
+use seatrial::physics::{Controls, ShipModel, State};
+use seatrial::sim::{self, Settings, Start};
+use seatrial::trial::{Manoeuvre, Side, TrialSpec, turning};
+use seatrial::vessel::Vessel;
+use std::path::Path;
+
+fn kvlcc2() -> Vessel {
+    Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).unwrap()
+}
+
+fn windy() -> Vessel {
+    Vessel::load(Path::new("trials/vessels/kvlcc2-wind.toml")).unwrap()
+}
+
+fn turning_spec(side: Side) -> TrialSpec {
+    TrialSpec {
+        name: "t".into(),
+        manoeuvre: Manoeuvre::Turning {
+            rudder_rad: 35f64.to_radians(),
+        },
+        side,
+        time_limit_s: None,
+    }
+}
+
+fn opts() -> Options {
+    Options::default()
+}
+
+#[test]
+fn without_windage_any_wind_is_bit_identical_to_calm() {
+    let v = kvlcc2();
+    assert!(v.windage.is_none());
+    let calm = ShipModel::new(&v);
+    let gale = calm.with_environment(Environment {
+        wind: Some((25.0, 1.3)),
+        current_m_s: (0.0, 0.0),
+    });
+    let a = run_trial(&calm, &turning_spec(Side::Port), v.test_speed_m_s, None, &opts()).unwrap();
+    let b = run_trial(&gale, &turning_spec(Side::Port), v.test_speed_m_s, None, &opts()).unwrap();
+    assert_eq!(a.metrics, b.metrics);
+    assert_eq!(a.track.unwrap().samples, b.track.unwrap().samples);
+}
+
+/// With windage in zero true wind the only change is the still-air drag of the
+/// superstructure, −½ρ_air U² A_F |C_X(0)| on a straight course, at every instant.
+#[test]
+fn still_air_drag_only() {
+    let v = windy();
+    let w = v.windage.unwrap();
+    let with = ShipModel::new(&v).with_environment(Environment {
+        wind: Some((0.0, 0.0)),
+        current_m_s: (0.0, 0.0),
+    });
+    let mut bare_v = v.clone();
+    bare_v.windage = None;
+    let bare = ShipModel::new(&bare_v);
+    let n = bare.self_propulsion_rps(v.test_speed_m_s).unwrap();
+    let settings = Settings {
+        dt_s: 8.0,
+        time_limit_s: 2000.0,
+        approach_speed_m_s: v.test_speed_m_s,
+        engine: Default::default(),
+    };
+    let track = sim::run(
+        &with,
+        &Start::approach(v.test_speed_m_s, n),
+        &seatrial::sim::program::Program::new(),
+        &settings,
+        &mut |_: &sim::track::Track| false,
+    )
+    .unwrap();
+    let mass =
+        v.water_density_kg_m3 * v.displacement_m3 + v.hull.m_x * 0.5 * v.water_density_kg_m3 * 320.0 * 320.0 * 20.8;
+    let (cx0, _, _) = w.coefficients(0.0);
+    assert!(track.last().state.u < v.test_speed_m_s, "the drag slows the ship");
+    for s in &track.samples {
+        let c = Controls {
+            rudder_rad: 0.0,
+            propeller_rps: n,
+        };
+        let du = with.derivative(&s.state, &c).u - bare.derivative(&s.state, &c).u;
+        let u = s.state.speed();
+        let drag = 0.5 * w.air_density_kg_m3 * u * u * w.frontal_area_m2 * cx0.abs();
+        assert!(
+            (du * mass + drag).abs() < 1e-9 * drag,
+            "t {}: {} vs {}",
+            s.t,
+            -du * mass,
+            drag
+        );
+        assert_eq!(s.state.v, 0.0);
+        assert_eq!(s.state.r, 0.0);
+    }
+}
+
+/// A beam wind from port on a straight course (rudder midships) pushes the ship to
+/// starboard, and its yaw moment has the sense the coefficients give at 90°:
+/// C_N(90°) = (s_L/L_oa)·C_Y, so with the lateral centroid aft (s_L < 0) the bow
+/// turns into the wind (N < 0 for wind from port), and with it forward, away.
+/// (The ship's yaw acceleration also carries the sway–yaw coupling through x_G
+/// and the hull's reaction, so the moment itself is what is checked.)
+#[test]
+fn beam_wind_from_port() {
+    let v = windy();
+    let w = v.windage.unwrap();
+    let model = ShipModel::new(&v).with_environment(Environment {
+        wind: Some((20.0 * 1852.0 / 3600.0, 270f64.to_radians())),
+        current_m_s: (0.0, 0.0),
+    });
+    let n = model.self_propulsion_rps(v.test_speed_m_s).unwrap();
+    let s0 = State {
+        u: v.test_speed_m_s,
+        ..State::default()
+    };
+    let d0 = model.derivative(
+        &s0,
+        &Controls {
+            rudder_rad: 0.0,
+            propeller_rps: n,
+        },
+    );
+    // Pure beam wind from port (γ = −90°).
+    let (_, ya, na) = w.forces(0.0, -10.0);
+    assert!(ya > 0.0, "pushed to starboard");
+    assert!(
+        w.lateral_centroid_m < 0.0 && na < 0.0,
+        "centroid aft: the bow turns into the wind ({na})"
+    );
+    let mut fwd = w;
+    fwd.lateral_centroid_m = 35.0;
+    let (_, _, nf) = fwd.forces(0.0, -10.0);
+    assert!(nf > 0.0, "centroid forward: the bow turns away ({nf})");
+    // In the simulation the sway acceleration at the start is to starboard.
+    assert!(d0.v > 0.0, "{}", d0.v);
+    let settings = Settings {
+        dt_s: 8.0,
+        time_limit_s: 300.0,
+        approach_speed_m_s: v.test_speed_m_s,
+        engine: Default::default(),
+    };
+    let track = sim::run(
+        &model,
+        &Start::approach(v.test_speed_m_s, n),
+        &seatrial::sim::program::Program::new(),
+        &settings,
+        &mut |_: &sim::track::Track| false,
+    )
+    .unwrap();
+    assert!(
+        track.samples[3].state.y > 0.0,
+        "drifts to the east (starboard of north)"
+    );
+}
+
+/// In a uniform current the water-relative track of a turning circle equals the calm
+/// track (to 1e-6 L), and the ground track is displaced by current × time.
+#[test]
+fn current_displaces_the_ground_track_only() {
+    let v = kvlcc2();
+    let calm = ShipModel::new(&v);
+    let (cn, ce) = Environment::current(1.0 * 1852.0 / 3600.0, 90f64.to_radians());
+    let flowing = calm.with_environment(Environment {
+        wind: None,
+        current_m_s: (cn, ce),
+    });
+    let a = run_trial(&calm, &turning_spec(Side::Starboard), v.test_speed_m_s, None, &opts()).unwrap();
+    let b = run_trial(
+        &flowing,
+        &turning_spec(Side::Starboard),
+        v.test_speed_m_s,
+        None,
+        &opts(),
+    )
+    .unwrap();
+    let (ta, tb) = (a.track.unwrap(), b.track.unwrap());
+    assert_eq!(ta.samples.len(), tb.samples.len());
+    let l = v.length_pp_m;
+    for (p, q) in ta.samples.iter().zip(&tb.samples) {
+        assert_eq!(p.t, q.t);
+        assert!(((q.state.x - cn * q.t) - p.state.x).abs() < 1e-6 * l);
+        assert!(((q.state.y - ce * q.t) - p.state.y).abs() < 1e-6 * l);
+        assert_eq!(
+            (p.state.u, p.state.v, p.state.r, p.state.psi),
+            (q.state.u, q.state.v, q.state.r, q.state.psi)
+        );
+    }
+    // The IMO figures are of the ground track: the current to the east widens a starboard turn.
+    let (tda, tdb) = (
+        a.metrics.value("tactical_diameter_L").unwrap(),
+        b.metrics.value("tactical_diameter_L").unwrap(),
+    );
+    let t180 = a.metrics.value("time_to_180_s").unwrap();
+    assert!((tdb - tda - ce * t180 / l).abs() < 1e-6, "{tda} {tdb}");
+    let _ = turning::DEFAULT_TIME_LIMIT_L_OVER_U;
+}
+
+#[test]
+fn bad_environment_input() {
+    use assert_cmd::Command;
+    use predicates::prelude::*;
+    let d = tempfile::tempdir().unwrap();
+    std::fs::copy("trials/vessels/kvlcc2-wind.toml", d.path().join("v.toml")).unwrap();
+    let t = d.path().join("t.toml");
+    std::fs::write(
+        &t,
+        "vessel = \"v.toml\"\n[conditions]\nwind = { speed_kn = -5, from_deg = 90 }\n[[trial]]\nkind = \"turning\"\n",
+    )
+    .unwrap();
+    Command::cargo_bin("seatrial")
+        .unwrap()
+        .arg("run")
+        .arg(&t)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("`conditions.wind.speed_kn`"));
+    let text = std::fs::read_to_string("trials/vessels/kvlcc2-wind.toml").unwrap();
+    std::fs::write(
+        d.path().join("v.toml"),
+        text.replace("frontal_area_m2 = 1530.0", "frontal_area_m2 = 0"),
+    )
+    .unwrap();
+    Command::cargo_bin("seatrial")
+        .unwrap()
+        .args(["validate"])
+        .arg(d.path().join("v.toml"))
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("`windage.frontal_area_m2`"));
+    std::fs::write(d.path().join("v.toml"), text.replace("tanker-loaded", "tanker-laden")).unwrap();
+    Command::cargo_bin("seatrial")
+        .unwrap()
+        .args(["validate"])
+        .arg(d.path().join("v.toml"))
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("did you mean `tanker-loaded`?"));
+}
