@@ -56,6 +56,10 @@ pub struct TrialResult {
     pub track_csv: Option<String>,
     /// The steps of a spiral trial.
     pub spiral: Option<Vec<SpiralPoint>>,
+    /// The force model of the run: `"mmg"` or `"low-speed"`.
+    pub force_model: &'static str,
+    /// Wind and current of the run.
+    pub environment: crate::physics::environment::Environment,
 }
 
 /// Everything known about one vessel after its trials.
@@ -199,6 +203,11 @@ pub fn run_trial(
         track: opts.keep_tracks.then_some(track),
         track_csv: None,
         spiral: spiral_points,
+        force_model: match spec.manoeuvre {
+            Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } => "low-speed",
+            _ => "mmg",
+        },
+        environment: *model.environment(),
     })
 }
 

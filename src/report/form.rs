@@ -282,12 +282,18 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
             FigureTable {
                 name: name.to_string(),
                 subtitle: format!(
-                    "{} at {:.2} kn, propeller {:.3} rps ({}), step {:.3} s{side_word}",
+                    "{} at {:.2} kn, propeller {:.3} rps ({}), step {:.3} s, {} model{}{side_word}",
                     first.spec.manoeuvre.kind(),
                     to_kn(first.approach_speed_m_s),
                     first.propeller_rps,
                     if first.rps_solved { "self-propulsion" } else { "given" },
-                    first.dt_s
+                    first.dt_s,
+                    first.force_model,
+                    if first.environment.is_calm() {
+                        ""
+                    } else {
+                        "; in wind/current: figures of the ground track"
+                    }
                 ),
                 rows,
                 notes,

@@ -27,6 +27,14 @@ struct VesselJson<'a> {
 }
 
 #[derive(Serialize)]
+struct EnvironmentJson {
+    wind_speed_kn: Option<f64>,
+    wind_from_deg: Option<f64>,
+    current_speed_kn: f64,
+    current_towards_deg: f64,
+}
+
+#[derive(Serialize)]
 struct IndexJson {
     index: f64,
     stable: bool,
@@ -65,6 +73,8 @@ struct TrialJson<'a> {
     propeller_rps_source: &'static str,
     time_step_s: f64,
     time_limit_s: f64,
+    force_model: &'static str,
+    environment: Option<EnvironmentJson>,
     metrics: IndexMap<&'static str, Option<f64>>,
     undetermined: IndexMap<&'static str, &'a str>,
     track_csv: Option<&'a str>,
@@ -178,6 +188,16 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
                     propeller_rps_source: if t.rps_solved { "self-propulsion" } else { "given" },
                     time_step_s: t.dt_s,
                     time_limit_s: t.time_limit_s,
+                    force_model: t.force_model,
+                    environment: (!t.environment.is_calm()).then(|| {
+                        let (cn, ce) = t.environment.current_m_s;
+                        EnvironmentJson {
+                            wind_speed_kn: t.environment.wind.map(|w| to_kn(w.0)),
+                            wind_from_deg: t.environment.wind.map(|w| w.1.to_degrees()),
+                            current_speed_kn: to_kn(cn.hypot(ce)),
+                            current_towards_deg: ce.atan2(cn).to_degrees().rem_euclid(360.0),
+                        }
+                    }),
                     metrics,
                     undetermined,
                     track_csv: t.track_csv.as_deref(),
