@@ -247,8 +247,12 @@ fn telegraph(model: &ShipModel, order: Telegraph) -> Result<(f64, EngineResponse
 /// Run every trial of a trial file and judge the criteria.
 pub fn run_file(tf: &TrialFile, index: usize, opts: &Options) -> VesselResult {
     let speed = tf.conditions.approach_speed_m_s.unwrap_or(tf.vessel.test_speed_m_s);
+    let vessel = match tf.conditions.environment.water_depth_m {
+        Some(h) => crate::physics::shallow::apply(&tf.vessel, h),
+        None => tf.vessel.clone(),
+    };
     run_specs(
-        &tf.vessel,
+        &vessel,
         &tf.trials,
         speed,
         tf.conditions.propeller_rps,

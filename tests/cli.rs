@@ -212,14 +212,20 @@ fn a_turn_at_a_non_standard_angle_is_not_judged() {
 
 #[test]
 fn validate_accepts_bundled_files() {
-    for f in [
-        "trials/vessels/kvlcc2.toml",
-        "trials/vessels/kvlcc2-model.toml",
-        "trials/kvlcc2-turning.toml",
-        "trials/kvlcc2-model-turning.toml",
-    ] {
+    let mut files: Vec<String> = Vec::new();
+    for dir in ["trials", "trials/vessels", "trials/fleet"] {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            // The anchoring example carries only what `loads` reads.
+            if p.extension().is_some_and(|x| x == "toml") && !p.ends_with("seed-anchoring-example.toml") {
+                files.push(p.display().to_string());
+            }
+        }
+    }
+    assert!(files.len() > 30);
+    for f in &files {
         seatrial()
-            .args(["validate", f])
+            .args(["validate", f.as_str()])
             .assert()
             .code(0)
             .stdout(predicate::str::starts_with("ok: "));

@@ -40,6 +40,7 @@ fn without_windage_any_wind_is_bit_identical_to_calm() {
     let gale = calm.with_environment(Environment {
         wind: Some((25.0, 1.3)),
         current_m_s: (0.0, 0.0),
+        water_depth_m: None,
     });
     let a = run_trial(&calm, &turning_spec(Side::Port), v.test_speed_m_s, None, &opts()).unwrap();
     let b = run_trial(&gale, &turning_spec(Side::Port), v.test_speed_m_s, None, &opts()).unwrap();
@@ -56,6 +57,7 @@ fn still_air_drag_only() {
     let with = ShipModel::new(&v).with_environment(Environment {
         wind: Some((0.0, 0.0)),
         current_m_s: (0.0, 0.0),
+        water_depth_m: None,
     });
     let mut bare_v = v.clone();
     bare_v.windage = None;
@@ -112,6 +114,7 @@ fn beam_wind_from_port() {
     let model = ShipModel::new(&v).with_environment(Environment {
         wind: Some((20.0 * 1852.0 / 3600.0, 270f64.to_radians())),
         current_m_s: (0.0, 0.0),
+        water_depth_m: None,
     });
     let n = model.self_propulsion_rps(v.test_speed_m_s).unwrap();
     let s0 = State {
@@ -168,6 +171,7 @@ fn current_displaces_the_ground_track_only() {
     let flowing = calm.with_environment(Environment {
         wind: None,
         current_m_s: (cn, ce),
+        water_depth_m: None,
     });
     let a = run_trial(&calm, &turning_spec(Side::Starboard), v.test_speed_m_s, None, &opts()).unwrap();
     let b = run_trial(
@@ -240,4 +244,39 @@ fn bad_environment_input() {
         .assert()
         .code(2)
         .stderr(predicate::str::contains("did you mean `tanker-loaded`?"));
+}
+
+/// Shallow water (H/T 1.5) widens the KVLCC2's turning circle; at H/T ≥ 4 the run is
+/// identical to deep water; a depth not below the keel is refused.
+#[test]
+fn shallow_water() {
+    let deep = seatrial::trial::load(Path::new("trials/kvlcc2-turning.toml")).unwrap();
+    let shallow = seatrial::trial::load(Path::new("trials/kvlcc2-shallow-turning.toml")).unwrap();
+    let a = seatrial::evaluate::run_file(&deep, 0, &Options::default());
+    let b = seatrial::evaluate::run_file(&shallow, 0, &Options::default());
+    let td = |r: &seatrial::evaluate::VesselResult| r.trials[0].metrics.value("tactical_diameter_L").unwrap();
+    println!("tactical diameter deep {:.3} L, H/T 1.5 {:.3} L", td(&a), td(&b));
+    assert!(td(&b) > td(&a) + 0.2, "{} vs {}", td(&b), td(&a));
+    let mut at4 = shallow.clone();
+    at4.conditions.environment.water_depth_m = Some(4.0 * 20.8);
+    let c = seatrial::evaluate::run_file(&at4, 0, &Options::default());
+    assert_eq!(a.trials[0].metrics, c.trials[0].metrics);
+    use assert_cmd::Command;
+    use predicates::prelude::*;
+    let d = tempfile::tempdir().unwrap();
+    std::fs::copy("trials/vessels/kvlcc2.toml", d.path().join("v.toml")).unwrap();
+    let t = d.path().join("t.toml");
+    std::fs::write(
+        &t,
+        "vessel = \"v.toml\"\n[conditions]\nwater_depth_m = 20.0\n[[trial]]\nkind = \"turning\"\n",
+    )
+    .unwrap();
+    Command::cargo_bin("seatrial")
+        .unwrap()
+        .arg("run")
+        .arg(&t)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("`conditions.water_depth_m`"))
+        .stderr(predicate::str::contains("deeper than the draught"));
 }

@@ -80,6 +80,8 @@ pub struct Environment {
     pub wind: Option<(f64, f64)>,
     /// Current velocity over ground (north, east) [m/s].
     pub current_m_s: (f64, f64),
+    /// Water depth [m]; `None` for deep water.
+    pub water_depth_m: Option<f64>,
 }
 
 impl Environment {

@@ -10,6 +10,7 @@ pub mod hull;
 pub mod lowspeed;
 pub mod propeller;
 pub mod rudder;
+pub mod shallow;
 pub mod stability;
 
 use crate::vessel::Vessel;

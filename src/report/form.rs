@@ -289,10 +289,17 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
                     if first.rps_solved { "self-propulsion" } else { "given" },
                     first.dt_s,
                     first.force_model,
-                    if first.environment.is_calm() {
-                        ""
-                    } else {
-                        "; in wind/current: figures of the ground track"
+                    match (first.environment.is_calm(), first.environment.water_depth_m) {
+                        (true, None) => String::new(),
+                        (false, None) => "; in wind/current: figures of the ground track".to_string(),
+                        (calm, Some(h)) => format!(
+                            "; water depth {h} m{}",
+                            if calm {
+                                ""
+                            } else {
+                                ", in wind/current: figures of the ground track"
+                            }
+                        ),
                     }
                 ),
                 rows,

@@ -32,6 +32,7 @@ struct EnvironmentJson {
     wind_from_deg: Option<f64>,
     current_speed_kn: f64,
     current_towards_deg: f64,
+    water_depth_m: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -189,13 +190,14 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
                     time_step_s: t.dt_s,
                     time_limit_s: t.time_limit_s,
                     force_model: t.force_model,
-                    environment: (!t.environment.is_calm()).then(|| {
+                    environment: (!t.environment.is_calm() || t.environment.water_depth_m.is_some()).then(|| {
                         let (cn, ce) = t.environment.current_m_s;
                         EnvironmentJson {
                             wind_speed_kn: t.environment.wind.map(|w| to_kn(w.0)),
                             wind_from_deg: t.environment.wind.map(|w| w.1.to_degrees()),
                             current_speed_kn: to_kn(cn.hypot(ce)),
                             current_towards_deg: ce.atan2(cn).to_degrees().rem_euclid(360.0),
+                            water_depth_m: t.environment.water_depth_m,
                         }
                     }),
                     metrics,

@@ -286,6 +286,18 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             );
         }
     }
+    if let Some(h) = raw.conditions.water_depth_m {
+        let t = vessel.draught_m;
+        if c.range(
+            "conditions.water_depth_m",
+            h,
+            Open(t),
+            Closed(12000.0),
+            &format!("m (deeper than the draught {t} m)"),
+        ) {
+            conditions.environment.water_depth_m = Some(h);
+        }
+    }
     if raw.trial.is_empty() {
         c.error("trial", "expected at least one [[trial]], found none");
     }

@@ -26,6 +26,8 @@ pub struct ConditionsRaw {
     pub wind: Option<WindRaw>,
     /// Uniform current: `{ speed_kn, towards_deg }` (the direction it flows to).
     pub current: Option<CurrentRaw>,
+    /// Water depth [m] (shallow-water corrections below 4 × draught); default deep water.
+    pub water_depth_m: Option<f64>,
     /// Propeller revolutions [1/s]; default the self-propulsion point.
     pub propeller_rps: Option<f64>,
 }
