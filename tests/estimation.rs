@@ -159,3 +159,21 @@ fn full_hull_warns_outside_the_regression_range() {
         .code(0)
         .stderr(predicate::str::contains("warning: C_b = 0.860 > 0.83"));
 }
+
+/// Trim by the stern τ' = 0.05 with kijima1990 gives the test vector's trimmed linear terms.
+#[test]
+fn trim_factors() {
+    let text = std::fs::read_to_string("trials/vessels/estimated-kvlcc2.toml")
+        .unwrap()
+        .replace("method = \"yoshimura2012\"", "method = \"kijima1990\"")
+        .replace("draught_m = 0.455 ", "draught_m = 0.455\ntrim_m = 0.02275 ");
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("v.toml");
+    std::fs::write(&p, text).unwrap();
+    let v = Vessel::load(&p).unwrap();
+    assert!((v.hull.Y_v - -0.4388).abs() < 1e-4, "{}", v.hull.Y_v);
+    assert!((v.hull.Y_r - 0.1050).abs() < 1e-4, "{}", v.hull.Y_r);
+    assert!((v.hull.N_v - -0.1235).abs() < 1e-4, "{}", v.hull.N_v);
+    assert!((v.hull.N_r - -0.05754).abs() < 1e-5, "{}", v.hull.N_r);
+    assert!((v.hull.Y_vvr - -0.1907).abs() < 1e-4, "{}", v.hull.Y_vvr);
+}

@@ -375,7 +375,25 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
             .displacement_m3
             .unwrap_or(cb * pa.length_pp_m * pa.beam_m * pa.draught_m),
     };
-    let warnings = range_warnings(&p);
+    let mut warnings = range_warnings(&p);
+    let trim = pa.trim_m.unwrap_or(0.0);
+    if !(trim.is_finite() && trim.abs() < pa.draught_m) {
+        c.error(
+            "particulars.trim_m",
+            format!(
+                "expected a trim smaller in size than the draught {} m, found {trim}",
+                pa.draught_m
+            ),
+        );
+        return None;
+    }
+    let tau = trim / pa.draught_m;
+    if tau != 0.0 && method == EstimationMethod::Yoshimura2012 {
+        warnings.push(
+            "yoshimura2012 has no trim correction: the hull is estimated at even keel (use kijima1990 for trim)"
+                .to_string(),
+        );
+    }
     let mut set = |slot: &mut Option<f64>, path: &str, value: f64, how: &str| {
         if slot.is_none() {
             *slot = Some(value);
@@ -408,7 +426,7 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
     let mx = h.added_mass_x.unwrap_or(zx);
     let my = h.added_mass_y.unwrap_or(zy);
     let (lin, lin_how) = match method {
-        EstimationMethod::Kijima1990 => (kijima(&p, mx, 0.0), "Kijima et al. 1990"),
+        EstimationMethod::Kijima1990 => (kijima(&p, mx, tau), "Kijima et al. 1990 (with trim factors)"),
         EstimationMethod::Yoshimura2012 => (yoshimura_linear(&p, mx), "Yoshimura & Masumoto 2012"),
     };
     set(&mut h.Y_v, "hull.Y_v", lin.0, lin_how);
@@ -432,7 +450,7 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
     set(&mut h.N_rrr, "hull.N_rrr", nl.N_rrr, y);
     match method {
         EstimationMethod::Kijima1990 => {
-            let (ybbr, ybrr, nbbr, nbrr) = kijima_cross(&p, 0.0);
+            let (ybbr, ybrr, nbbr, nbrr) = kijima_cross(&p, tau);
             let k = "Kijima et al. 1990, β basis mapped to v' (v' = −sin β)";
             set(&mut h.Y_vvr, "hull.Y_vvr", ybbr, k);
             set(&mut h.Y_vrr, "hull.Y_vrr", -ybrr, k);

@@ -93,6 +93,9 @@ pub struct Particulars {
     pub kinematic_viscosity_m2_s: Option<f64>,
     /// Midship-section coefficient C_M for Holtrop's thrust deduction (default 1).
     pub midship_coefficient: Option<f64>,
+    /// Trim [m], draught aft minus draught fore (by the stern +; default 0, even keel);
+    /// used by the Kijima (1990) trim factors of an estimated hull.
+    pub trim_m: Option<f64>,
 }
 
 /// Which hull force model.
