@@ -132,6 +132,9 @@ pub fn run_trial(
     let l_over_u = l / approach_speed_m_s;
     let dt = opts.step_l_over_u * l_over_u;
     let start = Start::approach(approach_speed_m_s, rps);
+    // A vessel whose file chose the low-speed hull runs every trial in that regime.
+    let low_only = v.low_speed_only.then(|| model.low_speed(approach_speed_m_s, rps));
+    let model = low_only.as_ref().unwrap_or(model);
     let settings = |default_l_over_u: f64| Settings {
         dt_s: dt,
         time_limit_s: spec.time_limit_s.unwrap_or(default_l_over_u * l_over_u),
@@ -204,6 +207,7 @@ pub fn run_trial(
         track_csv: None,
         spiral: spiral_points,
         force_model: match spec.manoeuvre {
+            _ if low_only.is_some() => "low-speed",
             Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } => "low-speed",
             _ => "mmg",
         },

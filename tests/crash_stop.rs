@@ -382,3 +382,54 @@ fn stopping_from_several_speeds_and_coasting() {
     assert!(t_half < closed && t_half > 0.8 * closed, "{t_half} vs {closed}");
     assert!(r.criteria.is_empty(), "stopping runs judge no criterion");
 }
+
+/// The Esso Osaka 3 m model with its own sourced set (reference §1b, §2, §3): the
+/// effective astern thrust's "Test this" values, and its crash stop (right-handed:
+/// the head goes to starboard; the left-handed copy mirrors it exactly).
+#[test]
+fn esso_osaka_crash_stop() {
+    let v = Vessel::load(Path::new("trials/vessels/esso-osaka-model.toml")).unwrap();
+    assert!(v.low_speed_only);
+    let [c0, c1, c2, c3] = v.propeller.astern_thrust.unwrap();
+    assert!((c1 + c2 * c3 - -0.2519).abs() < 1e-4, "J_s = C3 gives ≈ C0");
+    assert!((c1 + c2 * c3 - c0).abs() < 0.001);
+    assert!((-c1 / c2 - 0.530).abs() < 1e-3, "X_P = 0 at J_s = 0.530");
+    assert!(
+        (-c1 / (0.78 * v.propeller.kt[0]) - 0.68).abs() < 0.01,
+        "astern/ahead effective 0.68"
+    );
+    let model = ShipModel::new(&v);
+    let spec = TrialSpec {
+        name: "crash-stop".into(),
+        manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
+        side: Side::Starboard,
+        time_limit_s: None,
+    };
+    let r = run_trial(&model, &spec, v.test_speed_m_s, None, &Options::default()).unwrap();
+    assert_eq!(r.force_model, "low-speed");
+    let (tr, hr, dpsi) = (
+        get(&r.metrics, "track_reach_L"),
+        get(&r.metrics, "head_reach_L"),
+        get(&r.metrics, "heading_change_deg"),
+    );
+    println!(
+        "Esso Osaka 3 m crash stop from Fn 0.10: track reach {tr:.2} L, head reach {hr:.2} L, heading {dpsi:+.1}°"
+    );
+    assert!(dpsi > 0.0 && tr >= hr && tr < 20.0);
+    let mirrored = ShipModel::new(&v.mirrored());
+    let m = run_trial(&mirrored, &spec, v.test_speed_m_s, None, &Options::default()).unwrap();
+    assert!((get(&m.metrics, "heading_change_deg") + dpsi).abs() < 1e-9);
+    assert!((get(&m.metrics, "track_reach_L") - tr).abs() < 1e-9);
+    // Every trial of a low-speed vessel runs in the low-speed regime.
+    let turn = TrialSpec {
+        name: "t".into(),
+        manoeuvre: Manoeuvre::Turning {
+            rudder_rad: 35f64.to_radians(),
+        },
+        side: Side::Port,
+        time_limit_s: None,
+    };
+    let t = run_trial(&model, &turn, v.test_speed_m_s, None, &Options::default()).unwrap();
+    assert_eq!(t.force_model, "low-speed");
+    assert!(t.metrics.value("tactical_diameter_L").unwrap() > 1.0);
+}

@@ -247,17 +247,39 @@ impl ShipModel {
         let (xh, yh, nh) = lowspeed::hull_forces(&v.low_speed, rho, l, d, s.u, s.v, s.r);
         // Wake only with headway, from the inflow angle in velocity form (no division by U).
         let u_p = if s.u > 0.0 {
-            let beta_p = (-(s.v + p.x_l * l * s.r)).atan2(s.u);
-            s.u * propeller::one_minus_wake(p, beta_p)
+            let lateral = s.v + p.x_l * l * s.r;
+            match p.wake_esso {
+                // Esso Osaka: w_P = w_P0 − τ|q| − C_P q², q = v' + x'_P r' (U > 0 here since u > 0).
+                Some((tau, c_p)) => {
+                    let q = lateral / s.u.hypot(s.v);
+                    s.u * (1.0 - (p.wake_fraction - tau * q.abs() - c_p * q * q))
+                }
+                None => s.u * propeller::one_minus_wake(p, (-lateral).atan2(s.u)),
+            }
         } else {
             s.u
         };
         let n = c.propeller_rps;
-        let thrust = four_quadrant::thrust(u_p, n, self.diameter, rho, kt_scale);
-        let x_p = if n >= 0.0 {
-            (1.0 - p.thrust_deduction) * thrust
-        } else {
-            thrust
+        let d_p = self.diameter;
+        let (thrust, x_p) = match p.astern_thrust {
+            // Esso Osaka (reference §1b): MMG K_T ahead, effective astern thrust for n < 0.
+            Some([c0, c1, c2, c3]) => {
+                if n >= 0.0 {
+                    // ρn²D⁴K_T(J), J = u_P/(nD), written without dividing by n.
+                    let t =
+                        rho * d_p * d_p * (p.kt[0] * n * n * d_p * d_p + p.kt[1] * n * d_p * u_p + p.kt[2] * u_p * u_p);
+                    (t, (1.0 - p.thrust_deduction) * t)
+                } else {
+                    let j_s = s.u / (n * d_p);
+                    let k = if j_s >= c3 { c1 + c2 * j_s } else { c0 };
+                    let x = rho * n * n * d_p.powi(4) * k;
+                    (x, x)
+                }
+            }
+            None => {
+                let t = four_quadrant::thrust(u_p, n, d_p, rho, kt_scale);
+                (t, if n >= 0.0 { (1.0 - p.thrust_deduction) * t } else { t })
+            }
         };
         let (yp, np) = lowspeed::propeller_side_force(rho, l, d, s.u, n, self.diameter);
         let u_r = lowspeed::rudder_inflow(s.u, u_p, thrust, n, rho, self.diameter, self.eta, r.epsilon, r.kappa);

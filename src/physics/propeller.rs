@@ -30,6 +30,8 @@ mod tests {
             wake_c2_minus: 1.1,
             kt: [0.2931, -0.2753, -0.1385],
             rotation: None,
+            wake_esso: None,
+            astern_thrust: None,
         }
     }
 

@@ -284,8 +284,51 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
             "expected a value (model = \"mmg\" needs every coefficient; use model = \"estimate\" to fill missing ones from the main particulars), found none",
         );
     };
-    if !estimate {
+    if f.hull.model == HullModelName::LowSpeed {
         let h = &f.hull;
+        for (k, v) in [
+            ("added_mass_x", h.added_mass_x),
+            ("added_mass_y", h.added_mass_y),
+            ("added_inertia_z", h.added_inertia_z),
+            ("resistance", h.resistance),
+            ("X_vr", h.X_vr),
+            ("Y_v", h.Y_v),
+            ("Y_r", h.Y_r),
+            ("N_v", h.N_v),
+            ("N_r", h.N_r),
+        ] {
+            if v.is_none() {
+                c.error(&format!("hull.{k}"), "expected a value (model = \"low-speed\" needs the linear derivatives, X_vr, the added masses and resistance), found none");
+            }
+        }
+        // The cubic MMG terms are not part of the low-speed model.
+        let hm = &mut out.hull;
+        for slot in [
+            &mut hm.X_vv,
+            &mut hm.X_rr,
+            &mut hm.X_vvvv,
+            &mut hm.Y_vvv,
+            &mut hm.Y_vvr,
+            &mut hm.Y_vrr,
+            &mut hm.Y_rrr,
+            &mut hm.N_vvv,
+            &mut hm.N_vvr,
+            &mut hm.N_vrr,
+            &mut hm.N_rrr,
+        ] {
+            slot.get_or_insert(0.0);
+        }
+        for pr in &mut out.propeller {
+            if pr.wake_tau.is_some() && pr.wake_CP.is_some() {
+                // The Esso wake replaces the MMG C1/C2 form; neutral values keep 1 − w_P = 1 − w_P0 straight ahead.
+                pr.wake_C1.get_or_insert(0.0);
+                pr.wake_C2_plus.get_or_insert(1.0);
+                pr.wake_C2_minus.get_or_insert(1.0);
+            }
+        }
+    }
+    if !estimate {
+        let h = &out.hull;
         let hull = [
             ("added_mass_x", h.added_mass_x),
             ("added_mass_y", h.added_mass_y),
@@ -313,7 +356,7 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
                 missing(c, &format!("hull.{k}"));
             }
         }
-        for (i, p) in f.propeller.iter().enumerate() {
+        for (i, p) in out.propeller.iter().enumerate() {
             let fields = [
                 ("x_L", p.x_l.is_some()),
                 ("thrust_deduction", p.thrust_deduction.is_some()),

@@ -64,6 +64,12 @@ pub struct Propeller {
     pub kt: [f64; 3],
     /// Sense of rotation going ahead (needed for the lateral force astern).
     pub rotation: Option<Rotation>,
+    /// Esso Osaka wake model (τ, C_P): w_P = w_P0 − τ|v'+x'_P r'| − C_P(v'+x'_P r')²,
+    /// used in the low-speed regime instead of the MMG C1/C2 form.
+    pub wake_esso: Option<(f64, f64)>,
+    /// Effective astern thrust (C0, C1, C2, C3) of the Esso Osaka model (n < 0), with the
+    /// MMG K_T ahead; `None`: the four-quadrant Wageningen curve.
+    pub astern_thrust: Option<[f64; 4]>,
 }
 
 /// Revolutions of a telegraph order.
@@ -242,6 +248,8 @@ pub struct Vessel {
     pub low_speed_defaults: Vec<String>,
     /// Stopping track-reach limit [L] (15 unless the Administration allows up to 20).
     pub track_reach_limit_l: f64,
+    /// The vessel file chose the low-speed hull model for every run (`model = "low-speed"`).
+    pub low_speed_only: bool,
     /// Above-water windage, when described.
     pub windage: Option<crate::physics::environment::Windage>,
     /// Coefficients estimated from the main particulars: (field, method).

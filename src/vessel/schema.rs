@@ -106,6 +106,9 @@ pub enum HullModelName {
     Mmg,
     /// MMG polynomials with the missing coefficients estimated from main particulars.
     Estimate,
+    /// The low-speed cross-flow hull for every run: linear derivatives, `resistance`
+    /// (= −X'_0 ahead) and `[hull.low_speed]`; no cubic terms.
+    LowSpeed,
 }
 
 /// Regression used to estimate hull derivatives.
@@ -194,6 +197,13 @@ pub struct PropellerSection {
     pub wake_C2_minus: Option<f64>,
     /// Open-water thrust coefficient K_T = k0 + k1 J + k2 J².
     pub kt: Option<[f64; 3]>,
+    /// Esso Osaka wake model: w_P = w_P0 − τ|v' + x'_P r'| − C_P (v' + x'_P r')² (τ).
+    pub wake_tau: Option<f64>,
+    /// Esso Osaka wake model C_P.
+    pub wake_CP: Option<f64>,
+    /// Effective astern thrust [C0, C1, C2, C3] for n < 0 (Esso Osaka §1b): X_P = ρn²D⁴(C1 + C2 J_s)
+    /// when J_s ≥ C3, else ρn²D⁴ C0, J_s = u/(nD); absent: the four-quadrant curve.
+    pub astern_thrust: Option<[f64; 4]>,
     /// Pitch ratio P/D (for a B-series K_T when `kt` is estimated).
     pub pitch_ratio: Option<f64>,
     /// Expanded blade-area ratio A_E/A_0 (B-series).

@@ -320,6 +320,22 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         for kv in kt {
             c.finite(&format!("{k}.kt"), kv);
         }
+        if pr.wake_tau.is_some() != pr.wake_CP.is_some() {
+            c.error(
+                &format!("{k}.wake_tau"),
+                "expected both `wake_tau` and `wake_CP` (the Esso wake model), found one",
+            );
+        }
+        for (name, v) in [("wake_tau", pr.wake_tau), ("wake_CP", pr.wake_CP)] {
+            if let Some(v) = v {
+                c.range(&format!("{k}.{name}"), v, Open(-10.0), Open(10.0), "");
+            }
+        }
+        if let Some(a) = pr.astern_thrust {
+            for v in a {
+                c.finite(&format!("{k}.astern_thrust"), v);
+            }
+        }
         if kt[0].is_finite() && kt[0] <= 0.0 {
             c.error(
                 &format!("{k}.kt"),
@@ -523,6 +539,11 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             wake_c2_minus: g(pr.wake_C2_minus),
             kt: pr.kt.unwrap_or([f64::NAN; 3]),
             rotation: pr.rotation,
+            wake_esso: match (pr.wake_tau, pr.wake_CP) {
+                (Some(t), Some(cp)) => Some((t, cp)),
+                _ => None,
+            },
+            astern_thrust: pr.astern_thrust,
         },
         rudder: Rudder {
             area_m2: ru.area_m2,
@@ -558,6 +579,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         estimated: sources,
         warnings,
         track_reach_limit_l: f.vessel.track_reach_limit_l,
+        low_speed_only: f.hull.model == super::schema::HullModelName::LowSpeed,
     })
 }
 
