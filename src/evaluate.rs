@@ -5,6 +5,7 @@ use crate::criteria::{self, Judged, Selection, Verdict};
 use crate::error::{Error, InputError};
 use crate::physics::ShipModel;
 use crate::physics::stability::{self, LinearStability};
+use crate::sim::program::{Action, Program, Trigger};
 use crate::sim::{self, EngineResponse, Settings, Start, track::Track};
 use crate::trial::spiral::SpiralPoint;
 use crate::trial::{self, Manoeuvre, Metrics, TrialFile, TrialSpec, crash_stop, pullout, spiral, turning, zigzag};
@@ -190,6 +191,29 @@ pub fn run_trial(
             let m = crash_stop::measure(&track, l, set.time_limit_s);
             (set.time_limit_s, m, track)
         }
+        Manoeuvre::Acceleration { order } => {
+            let (n_order, response) = telegraph(model, order)?;
+            let low = model.low_speed(approach_speed_m_s, rps);
+            let program = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Engine { rps: n_order });
+            let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
+            set.engine = response;
+            let rest = Start {
+                state: crate::physics::State::default(),
+                rudder_rad: 0.0,
+                propeller_rps: 0.0,
+            };
+            let mut settle = trial::settle::Settle::new(l, l_over_u);
+            let min_t = 2.0 * l_over_u;
+            let mut stop = |t: &Track| {
+                let s = t.last();
+                s.t >= min_t && s.state.u > 0.0 && settle.update(s)
+            };
+            let track = sim::run(&low, &rest, &program, &set, &mut stop)?;
+            // The speed it settles to: the straight-running equilibrium at the final revolutions.
+            let u_end = trial::settle::steady_state(&low, track.last()).u;
+            let m = crash_stop::measure_acceleration(&track, u_end, l, set.time_limit_s);
+            (set.time_limit_s, m, track)
+        }
         Manoeuvre::PullOut { rudder_rad } => {
             let (m, track) = pullout::run(model, &start, dt, rudder_rad, spec.side)?;
             (pullout::PHASE_LIMIT_L_OVER_U * l_over_u, m, track)
@@ -208,7 +232,7 @@ pub fn run_trial(
         spiral: spiral_points,
         force_model: match spec.manoeuvre {
             _ if low_only.is_some() => "low-speed",
-            Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } => "low-speed",
+            Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } | Manoeuvre::Acceleration { .. } => "low-speed",
             _ => "mmg",
         },
         environment: *model.environment(),

@@ -433,3 +433,25 @@ fn esso_osaka_crash_stop() {
     assert_eq!(t.force_model, "low-speed");
     assert!(t.metrics.value("tactical_diameter_L").unwrap() > 1.0);
 }
+
+/// Acceleration from rest to full ahead: the ship settles at the speed whose
+/// self-propulsion point full ahead is (the test speed), through half and 90 % of it.
+#[test]
+fn acceleration_from_rest() {
+    let tf = seatrial::trial::load(Path::new("trials/kvlcc2-stopping.toml")).unwrap();
+    let r = seatrial::evaluate::run_file(&tf, 0, &Options::default());
+    let a = r
+        .trials
+        .iter()
+        .find(|t| t.spec.name == "acceleration-full-ahead")
+        .unwrap();
+    let m = &a.metrics;
+    let v = get(m, "steady_speed_kn");
+    assert!((v - 15.5).abs() < 0.01, "{v}");
+    let (t50, t90) = (get(m, "time_to_half_speed_s"), get(m, "time_to_90pc_speed_s"));
+    assert!(t50 > 60.0 && t90 > t50, "{t50} {t90}");
+    assert!(get(m, "reach_to_90pc_speed_L") > get(m, "reach_to_half_speed_L"));
+    let track = a.track.as_ref().unwrap();
+    assert_eq!(track.samples[0].state.u, 0.0);
+    assert!(track.samples.iter().all(|s| s.state.is_finite()));
+}

@@ -360,7 +360,7 @@ pub fn write_plots(
                 &t.spec.name,
                 stopping(t, l, b, &format!("{} — {}", v.name, t.spec.name)),
             )?,
-            Manoeuvre::Spiral { .. } | Manoeuvre::PullOut { .. } => {}
+            Manoeuvre::Spiral { .. } | Manoeuvre::PullOut { .. } | Manoeuvre::Acceleration { .. } => {}
         }
     }
     Ok(written)

@@ -112,3 +112,39 @@ pub fn measure(track: &Track, length_m: f64, time_limit_s: f64) -> Metrics {
     m.set("lateral_offset_to_starboard_L", eta / l);
     m
 }
+
+/// Acceleration from rest: the run ends once the speed has settled; the figures
+/// are the final (equilibrium) speed `u_end` and the time and track to half and
+/// 90 % of it.
+pub fn measure_acceleration(track: &Track, u_end: f64, length_m: f64, time_limit_s: f64) -> Metrics {
+    let mut m = Metrics::new();
+    let settled = track.end == crate::sim::track::End::Complete;
+    if settled {
+        m.set("steady_speed_kn", crate::units::to_kn(u_end));
+    } else {
+        m.undetermined(
+            "steady_speed_kn",
+            format!("the speed had not settled within {time_limit_s:.1} s"),
+        );
+    }
+    for (frac, t_name, d_name) in [
+        (0.5, "time_to_half_speed_s", "reach_to_half_speed_L"),
+        (0.9, "time_to_90pc_speed_s", "reach_to_90pc_speed_L"),
+    ] {
+        match track
+            .first_crossing(0, Component::U, 1.0, frac * u_end)
+            .filter(|_| settled)
+        {
+            Some((i, tau)) => {
+                m.set(t_name, track.samples[i].t + tau);
+                m.set(d_name, track.path_length(0, i, tau) / length_m);
+            }
+            None => {
+                let why = "the final speed was not determined".to_string();
+                m.undetermined(t_name, why.clone());
+                m.undetermined(d_name, why);
+            }
+        }
+    }
+    m
+}

@@ -90,6 +90,11 @@ pub enum Manoeuvre {
         /// Approach speed of this run [m/s].
         approach_speed_m_s: f64,
     },
+    /// Acceleration from rest to a telegraph order ahead (A.601 booklet).
+    Acceleration {
+        /// The order given at t = 0.
+        order: crate::vessel::Telegraph,
+    },
 }
 
 impl Manoeuvre {
@@ -102,6 +107,7 @@ impl Manoeuvre {
             Manoeuvre::PullOut { .. } => "pull-out",
             Manoeuvre::CrashStop { .. } => "crash-stop",
             Manoeuvre::Stopping { .. } => "stopping",
+            Manoeuvre::Acceleration { .. } => "acceleration",
         }
     }
 
@@ -113,7 +119,7 @@ impl Manoeuvre {
             | Manoeuvre::Spiral { rudder_rad }
             | Manoeuvre::PullOut { rudder_rad }
             | Manoeuvre::CrashStop { rudder_rad } => rudder_rad,
-            Manoeuvre::Stopping { .. } => 0.0,
+            Manoeuvre::Stopping { .. } | Manoeuvre::Acceleration { .. } => 0.0,
         }
     }
 
@@ -124,6 +130,7 @@ impl Manoeuvre {
             Manoeuvre::Turning { rudder_rad } => format!("turning-{}", fmt_deg(rudder_rad.to_degrees())),
             Manoeuvre::Spiral { .. } => "spiral".to_string(),
             Manoeuvre::CrashStop { rudder_rad: 0.0 } => "crash-stop".to_string(),
+            Manoeuvre::Acceleration { order } => format!("acceleration-{}", order.name().replace('_', "-")),
             Manoeuvre::Stopping {
                 order,
                 approach_speed_m_s,
@@ -322,6 +329,62 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 true
             }
         };
+        if t.kind == TrialKindName::Acceleration {
+            let order = match t.engine.as_deref().unwrap_or("full_ahead") {
+                "slow_ahead" => crate::vessel::Telegraph::SlowAhead,
+                "half_ahead" => crate::vessel::Telegraph::HalfAhead,
+                "full_ahead" => crate::vessel::Telegraph::FullAhead,
+                other => {
+                    c.error(
+                        &format!("{k}.engine"),
+                        format!("expected one of `slow_ahead`, `half_ahead`, `full_ahead`, found `{other}`"),
+                    );
+                    continue;
+                }
+            };
+            match &vessel.engine {
+                None => {
+                    c.error(
+                        &k,
+                        format!(
+                            "an acceleration trial needs an [engine] in the vessel file {}, found none",
+                            vessel.file
+                        ),
+                    );
+                    continue;
+                }
+                Some(e) if e.rps(order, 1.0).is_none() => {
+                    c.error(
+                        &format!("{k}.engine"),
+                        format!("the engine of {} has no `{}` order", vessel.file, order.name()),
+                    );
+                    continue;
+                }
+                Some(_) => {}
+            }
+            for (field, given) in [
+                ("rudder_deg", t.rudder_deg.is_some()),
+                ("check_deg", t.check_deg.is_some()),
+                ("executes", t.executes.is_some()),
+                ("side", t.side.is_some()),
+                ("speeds_kn", t.speeds_kn.is_some()),
+            ] {
+                if given {
+                    c.error(
+                        &format!("{k}.{field}"),
+                        format!("`{field}` does not apply to an acceleration trial"),
+                    );
+                }
+            }
+            let m = Manoeuvre::Acceleration { order };
+            trials.push(TrialSpec {
+                name: t.name.clone().unwrap_or_else(|| m.base_name()),
+                manoeuvre: m,
+                side: Side::Starboard,
+                time_limit_s: t.time_limit_s,
+            });
+            continue;
+        }
         if t.kind == TrialKindName::Stopping {
             let order = match t.engine.as_deref().unwrap_or("stop") {
                 "stop" => crate::vessel::Telegraph::Stop,
@@ -436,7 +499,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             c.error(&k, "`engine` and `speeds_kn` apply to a stopping trial only");
         }
         let manoeuvre = match t.kind {
-            TrialKindName::Stopping => unreachable!("handled above"),
+            TrialKindName::Stopping | TrialKindName::Acceleration => unreachable!("handled above"),
             TrialKindName::CrashStop => {
                 for (field, given) in [("check_deg", t.check_deg.is_some()), ("executes", t.executes.is_some())] {
                     if given {
@@ -572,7 +635,9 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             let base = t.name.clone().unwrap_or_else(|| manoeuvre.base_name());
             let name = match manoeuvre {
                 // A crash stop with the rudder amidships, and a stopping run, have no side.
-                Manoeuvre::CrashStop { rudder_rad: 0.0 } | Manoeuvre::Stopping { .. } => base,
+                Manoeuvre::CrashStop { rudder_rad: 0.0 }
+                | Manoeuvre::Stopping { .. }
+                | Manoeuvre::Acceleration { .. } => base,
                 _ => format!("{base}-{}", side.as_str()),
             };
             if trials.iter().any(|x: &TrialSpec| x.name == name) {

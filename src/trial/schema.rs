@@ -48,6 +48,8 @@ pub enum TrialKindName {
     CrashStop,
     /// Stopping from several speeds with a telegraph order (coasting with `stop`).
     Stopping,
+    /// Acceleration from rest to a telegraph order ahead.
+    Acceleration,
 }
 
 /// `side = "port" | "starboard" | "both"`.
