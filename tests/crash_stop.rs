@@ -365,7 +365,8 @@ fn stopping_from_several_speeds_and_coasting() {
             "stopping-full-astern-15.5kn",
             "stopping-full-astern-10kn",
             "stopping-full-astern-5kn",
-            "stopping-stop-15.5kn"
+            "stopping-stop-15.5kn",
+            "acceleration-full-ahead",
         ]
     );
     let reach: Vec<f64> = r.trials[..3].iter().map(|t| get(&t.metrics, "track_reach_L")).collect();
