@@ -15,6 +15,15 @@ fn base() -> String {
     std::fs::read_to_string("trials/vessels/kvlcc2-model.toml").unwrap()
 }
 
+/// The bundled vessel files of every kind: MMG, estimated, low-speed, with windage and engine.
+const BASES: [&str; 5] = [
+    "trials/vessels/kvlcc2-model.toml",
+    "trials/vessels/estimated-kvlcc2.toml",
+    "trials/vessels/esso-osaka-model.toml",
+    "trials/vessels/kvlcc2-wind.toml",
+    "trials/fleet/18-coaster.toml",
+];
+
 #[derive(Debug, Clone)]
 enum Mutation {
     Truncate(usize),
@@ -110,8 +119,8 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
 
     #[test]
-    fn mutated_vessel_files_never_panic(muts in proptest::collection::vec(mutation(), 1..4)) {
-        let mut text = base();
+    fn mutated_vessel_files_never_panic(which in 0usize..BASES.len(), muts in proptest::collection::vec(mutation(), 1..4)) {
+        let mut text = std::fs::read_to_string(BASES[which]).unwrap();
         for m in &muts {
             text = apply(&text, m);
         }
@@ -127,17 +136,27 @@ proptest! {
             Err(other) => prop_assert!(false, "unexpected error kind {other}"),
             Ok(v) => {
                 let model = ShipModel::new(&v);
-                let spec = TrialSpec {
+                let mut specs = vec![TrialSpec {
                     name: "t".into(),
                     manoeuvre: Manoeuvre::Turning { rudder_rad: v.rudder.max_rad.min(35f64.to_radians()) },
                     side: Side::Starboard,
                     time_limit_s: Some(20.0 * v.length_pp_m / v.test_speed_m_s),
-                };
+                }];
+                if v.engine.as_ref().is_some_and(|e| e.full_astern.is_some()) && v.propeller.rotation.is_some() {
+                    specs.push(TrialSpec {
+                        name: "c".into(),
+                        manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
+                        side: Side::Starboard,
+                        time_limit_s: Some(60.0 * v.length_pp_m / v.test_speed_m_s),
+                    });
+                }
                 // Either figures or an error; never a panic or a non-finite figure.
-                if let Ok(r) = run_trial(&model, &spec, v.test_speed_m_s, None, &Options::default()) {
-                    for (k, m) in r.metrics.iter() {
-                        if let Ok(x) = m {
-                            prop_assert!(x.is_finite(), "{} = {}", k, x);
+                for spec in &specs {
+                    if let Ok(r) = run_trial(&model, spec, v.test_speed_m_s, None, &Options::default()) {
+                        for (k, m) in r.metrics.iter() {
+                            if let Ok(x) = m {
+                                prop_assert!(x.is_finite(), "{} = {}", k, x);
+                            }
                         }
                     }
                 }
