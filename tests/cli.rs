@@ -652,7 +652,7 @@ fn bad_zigzag_input() {
     );
     bad_trial(
         "[[trial]]\nkind = \"turning\"\ncheck_deg = 10\n",
-        &["`trial[0].check_deg`", "applies to a zig-zag"],
+        &["`trial[0].check_deg`", "does not apply to a turning circle"],
     );
 }
 

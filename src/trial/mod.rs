@@ -191,6 +191,15 @@ pub struct TrialFile {
     pub trials: Vec<TrialSpec>,
 }
 
+/// Report each given field that does not apply to this kind of trial.
+fn reject(c: &mut Checker, k: &str, what: &str, fields: &[(&str, bool)]) {
+    for (field, given) in fields {
+        if *given {
+            c.error(&format!("{k}.{field}"), format!("`{field}` does not apply to {what}"));
+        }
+    }
+}
+
 /// An angle for a name: `35`, `12.5`.
 pub fn fmt_deg(d: f64) -> String {
     if (d - d.round()).abs() < 1e-9 {
@@ -312,6 +321,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
     let mut trials = Vec::new();
     for (i, t) in raw.trial.iter().enumerate() {
         let k = format!("trial[{i}]");
+        let zigzag_only = [("check_deg", t.check_deg.is_some()), ("executes", t.executes.is_some())];
         if let Some(tl) = t.time_limit_s {
             c.range(&format!("{k}.time_limit_s"), tl, Open(0.0), Closed(1e6), "s");
         }
@@ -362,20 +372,18 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 }
                 Some(_) => {}
             }
-            for (field, given) in [
-                ("rudder_deg", t.rudder_deg.is_some()),
-                ("check_deg", t.check_deg.is_some()),
-                ("executes", t.executes.is_some()),
-                ("side", t.side.is_some()),
-                ("speeds_kn", t.speeds_kn.is_some()),
-            ] {
-                if given {
-                    c.error(
-                        &format!("{k}.{field}"),
-                        format!("`{field}` does not apply to an acceleration trial"),
-                    );
-                }
-            }
+            reject(
+                &mut c,
+                &k,
+                "an acceleration trial",
+                &[
+                    ("rudder_deg", t.rudder_deg.is_some()),
+                    ("check_deg", t.check_deg.is_some()),
+                    ("executes", t.executes.is_some()),
+                    ("side", t.side.is_some()),
+                    ("speeds_kn", t.speeds_kn.is_some()),
+                ],
+            );
             let m = Manoeuvre::Acceleration { order };
             trials.push(TrialSpec {
                 name: t.name.clone().unwrap_or_else(|| m.base_name()),
@@ -439,19 +447,17 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 );
                 continue;
             }
-            for (field, given) in [
-                ("rudder_deg", t.rudder_deg.is_some()),
-                ("check_deg", t.check_deg.is_some()),
-                ("executes", t.executes.is_some()),
-                ("side", t.side.is_some()),
-            ] {
-                if given {
-                    c.error(
-                        &format!("{k}.{field}"),
-                        format!("`{field}` does not apply to a stopping trial"),
-                    );
-                }
-            }
+            reject(
+                &mut c,
+                &k,
+                "a stopping trial",
+                &[
+                    ("rudder_deg", t.rudder_deg.is_some()),
+                    ("check_deg", t.check_deg.is_some()),
+                    ("executes", t.executes.is_some()),
+                    ("side", t.side.is_some()),
+                ],
+            );
             let speeds: Vec<f64> = match &t.speeds_kn {
                 Some(v) if v.is_empty() => {
                     c.error(
@@ -501,14 +507,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
         let manoeuvre = match t.kind {
             TrialKindName::Stopping | TrialKindName::Acceleration => unreachable!("handled above"),
             TrialKindName::CrashStop => {
-                for (field, given) in [("check_deg", t.check_deg.is_some()), ("executes", t.executes.is_some())] {
-                    if given {
-                        c.error(
-                            &format!("{k}.{field}"),
-                            format!("`{field}` applies to a zig-zag, not to a crash stop"),
-                        );
-                    }
-                }
+                reject(&mut c, &k, "a crash stop", &zigzag_only);
                 let deg = t.rudder_deg.unwrap_or(0.0);
                 if !c.range(&format!("{k}.rudder_deg"), deg, Closed(0.0), Free, "deg") || !max_err(&mut c, deg) {
                     continue;
@@ -553,14 +552,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                     TrialKindName::PullOut => "a pull-out",
                     _ => "a spiral",
                 };
-                for (field, given) in [("check_deg", t.check_deg.is_some()), ("executes", t.executes.is_some())] {
-                    if given {
-                        c.error(
-                            &format!("{k}.{field}"),
-                            format!("`{field}` applies to a zig-zag, not to {what}"),
-                        );
-                    }
-                }
+                reject(&mut c, &k, what, &zigzag_only);
                 if t.kind != TrialKindName::Turning && t.time_limit_s.is_some() {
                     c.error(
                         &format!("{k}.time_limit_s"),
