@@ -64,6 +64,52 @@ fn fail<E: std::fmt::Debug>(e: E) -> String {
     format!("plot error: {e:?}")
 }
 
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// Ship outlines along a track, `count` of them evenly in time.
+fn draw_outlines(
+    chart: &mut Chart,
+    track: &Track,
+    l: f64,
+    b: f64,
+    colour: RGBAColor,
+    count: f64,
+) -> Result<(), String> {
+    let start = track.samples[0].state;
+    let every = (track.last().t / count).max(1e-9);
+    let mut next = 0.0;
+    for s in &track.samples {
+        if s.t + 1e-9 >= next {
+            let (xi, eta) = original_frame(&start, &s.state);
+            let poly = outline(eta / l, xi / l, s.state.psi - start.psi, b / l);
+            chart
+                .draw_series(std::iter::once(Polygon::new(poly, colour)))
+                .map_err(fail)?;
+            next += every;
+        }
+    }
+    Ok(())
+}
+
+/// A marked point with its label.
+fn draw_mark(chart: &mut Chart, p: (f64, f64), colour: RGBColor, text: String, at: (f64, f64)) -> Result<(), String> {
+    chart
+        .draw_series(std::iter::once(Circle::new(p, 5, colour.filled())))
+        .map_err(fail)?;
+    chart
+        .draw_series(std::iter::once(Text::new(
+            text,
+            at,
+            ("sans-serif", 14).into_font().color(&colour),
+        )))
+        .map_err(fail)?;
+    Ok(())
+}
+
 /// Turning circles (one or both sides) in ship lengths, with outlines every
 /// `outline_every_s` seconds and the IMO figures marked.
 pub fn turning(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<String, String> {
@@ -99,34 +145,13 @@ pub fn turning(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<S
                 .map_err(fail)?
                 .label(format!("{} ", t.spec.name))
                 .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
-            // Ship outlines about every 1/12 of the run.
-            let start = track.samples[0].state;
-            let every = (track.last().t / 8.0).max(1e-9);
-            let mut next = 0.0;
-            for s in &track.samples {
-                if s.t + 1e-9 >= next {
-                    let (xi, eta) = original_frame(&start, &s.state);
-                    let poly = outline(eta / l, xi / l, s.state.psi - start.psi, b / l);
-                    chart
-                        .draw_series(std::iter::once(Polygon::new(poly, colour.mix(0.25))))
-                        .map_err(fail)?;
-                    next += every;
-                }
-            }
+            draw_outlines(&mut chart, track, l, b, colour.mix(0.25), 8.0)?;
             let sign = t.spec.side.sign();
             let mark = |name: &str| t.metrics.value(name);
             if let (Some(adv), Some(tr)) = (mark("advance_L"), mark("transfer_L")) {
                 let p = (sign * tr, adv);
-                chart
-                    .draw_series(std::iter::once(Circle::new(p, 5, colour.filled())))
-                    .map_err(fail)?;
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        format!("advance {adv:.2} L, transfer {tr:.2} L"),
-                        (p.0 + 0.1 * sign, p.1 + 0.15),
-                        ("sans-serif", 14).into_font().color(&colour),
-                    )))
-                    .map_err(fail)?;
+                let text = format!("advance {adv:.2} L, transfer {tr:.2} L");
+                draw_mark(&mut chart, p, colour, text, (p.0 + 0.1 * sign, p.1 + 0.15))?;
             }
             if let Some(td) = mark("tactical_diameter_L") {
                 let pts = frame_points(track, l);
@@ -138,18 +163,10 @@ pub fn turning(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<S
                     .unwrap_or(0.0);
                 let p = (sign * td, xi180);
                 chart
-                    .draw_series(std::iter::once(Circle::new(p, 5, colour.filled())))
-                    .map_err(fail)?;
-                chart
                     .draw_series(LineSeries::new(vec![(0.0, xi180), p], colour.stroke_width(1)))
                     .map_err(fail)?;
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        format!("tactical diameter {td:.2} L"),
-                        (if sign > 0.0 { p.0 - 1.6 } else { p.0 + 0.1 }, p.1 - 0.2),
-                        ("sans-serif", 14).into_font().color(&colour),
-                    )))
-                    .map_err(fail)?;
+                let at = (if sign > 0.0 { p.0 - 1.6 } else { p.0 + 0.1 }, p.1 - 0.2);
+                draw_mark(&mut chart, p, colour, format!("tactical diameter {td:.2} L"), at)?;
             }
         }
         chart
@@ -229,16 +246,8 @@ pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
                 if let (Some(o), Some(time)) = (t.metrics.value(os), t.metrics.value(ot)) {
                     let dir = if k % 2 == 0 { s } else { -s };
                     let p = (time, dir * (c + o));
-                    chart
-                        .draw_series(std::iter::once(Circle::new(p, 5, PORT.filled())))
-                        .map_err(fail)?;
-                    chart
-                        .draw_series(std::iter::once(Text::new(
-                            format!("{} overshoot {o:.1}°", ["1st", "2nd", "3rd"][k]),
-                            (p.0 + 0.01 * t1, p.1 + dir * 0.04 * ymax),
-                            ("sans-serif", 14).into_font().color(&PORT),
-                        )))
-                        .map_err(fail)?;
+                    let text = format!("{} overshoot {o:.1}°", ["1st", "2nd", "3rd"][k]);
+                    draw_mark(&mut chart, p, PORT, text, (p.0 + 0.01 * t1, p.1 + dir * 0.04 * ymax))?;
                 }
             }
         }
@@ -246,7 +255,7 @@ pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
             .configure_series_labels()
             .border_style(BLACK)
             .background_style(WHITE.mix(0.9))
-            .position(SeriesLabelPosition::LowerRight)
+            .position(SeriesLabelPosition::UpperLeft)
             .draw()
             .map_err(fail)?;
         root.present().map_err(fail)?;
@@ -280,35 +289,21 @@ pub fn stopping(t: &TrialResult, l: f64, b: f64, title: &str) -> Result<String, 
         chart
             .draw_series(LineSeries::new(pts.clone(), ONE.stroke_width(2)))
             .map_err(fail)?;
-        let start = track.samples[0].state;
-        let every = (track.last().t / 8.0).max(1e-9);
-        let mut next = 0.0;
-        for s in &track.samples {
-            if s.t + 1e-9 >= next {
-                let (xi, eta) = original_frame(&start, &s.state);
-                let poly = outline(eta / l, xi / l, s.state.psi - start.psi, b / l);
-                chart
-                    .draw_series(std::iter::once(Polygon::new(poly, ONE.mix(0.2))))
-                    .map_err(fail)?;
-                next += every;
-            }
-        }
+        draw_outlines(&mut chart, track, l, b, ONE.mix(0.2), 8.0)?;
         if let (Some(hr), Some(tr)) = (t.metrics.value("head_reach_L"), t.metrics.value("track_reach_L")) {
             let lat = t.metrics.value("lateral_offset_to_starboard_L").unwrap_or(0.0);
             let p = (lat, hr);
-            chart
-                .draw_series(std::iter::once(Circle::new(p, 6, PORT.filled())))
-                .map_err(fail)?;
-            chart
-                .draw_series(std::iter::once(Text::new(
-                    format!(
-                        "stopped: head reach {hr:.2} L, track reach {tr:.2} L, lateral {:.2} L",
-                        lat.abs()
-                    ),
-                    (x0 + 0.05 * (x1 - x0), hr + 0.04 * (y1 - y0)),
-                    ("sans-serif", 14).into_font().color(&PORT),
-                )))
-                .map_err(fail)?;
+            let text = format!(
+                "stopped: head reach {hr:.2} L, track reach {tr:.2} L, lateral {:.2} L",
+                lat.abs()
+            );
+            draw_mark(
+                &mut chart,
+                p,
+                PORT,
+                text,
+                (x0 + 0.05 * (x1 - x0), hr + 0.04 * (y1 - y0)),
+            )?;
         }
         root.present().map_err(fail)?;
     }
