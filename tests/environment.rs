@@ -280,3 +280,31 @@ fn shallow_water() {
         .stderr(predicate::str::contains("`conditions.water_depth_m`"))
         .stderr(predicate::str::contains("deeper than the draught"));
 }
+
+/// `[windage] method = "isherwood"` loads with its extra inputs and names the missing ones.
+#[test]
+fn isherwood_windage_in_a_vessel_file() {
+    use assert_cmd::Command;
+    use predicates::prelude::*;
+    let text = std::fs::read_to_string("trials/vessels/kvlcc2-wind.toml").unwrap().replace(
+        "ship_type = \"tanker-loaded\"     # Blendermann (1994)",
+        "method = \"isherwood\"\nsuperstructure_lateral_area_m2 = 1000.0\nperimeter_m = 700.0\ncentroid_from_bow_m = 190.0\nmast_groups = 2",
+    );
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("v.toml");
+    std::fs::write(&p, &text).unwrap();
+    let v = Vessel::load(&p).unwrap();
+    let w = v.windage.unwrap();
+    let (cx, _, _) = w.coefficients(0.0);
+    assert!(cx < 0.0, "head wind is drag");
+    std::fs::write(&p, text.replace("perimeter_m = 700.0\n", "")).unwrap();
+    Command::cargo_bin("seatrial")
+        .unwrap()
+        .arg("validate")
+        .arg(&p)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains(
+            "expected `perimeter_m` for method = \"isherwood\"",
+        ));
+}

@@ -41,9 +41,19 @@ pub struct WindageSection {
     /// Air density [kg/m³] (default 1.225).
     #[serde(default = "air")]
     pub air_density_kg_m3: f64,
+    /// Coefficient method: `"blendermann"` (default) or `"isherwood"`.
+    pub method: Option<String>,
     /// Blendermann (1994) ship type: cargo-loaded, container-loaded, ferry, lng,
     /// passenger-liner, tanker-loaded, tanker-ballast.
-    pub ship_type: String,
+    pub ship_type: Option<String>,
+    /// Isherwood: lateral area of the superstructure A_SS [m²].
+    pub superstructure_lateral_area_m2: Option<f64>,
+    /// Isherwood: perimeter S of the lateral projection less waterline and masts [m].
+    pub perimeter_m: Option<f64>,
+    /// Isherwood: distance C from the bow to the centroid of the lateral area [m].
+    pub centroid_from_bow_m: Option<f64>,
+    /// Isherwood: number M of distinct mast or kingpost groups.
+    pub mast_groups: Option<f64>,
 }
 
 /// `[vessel]`

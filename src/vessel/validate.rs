@@ -428,31 +428,85 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
                 "kg/m³",
             ),
         ];
-        let types: Vec<&str> = crate::physics::environment::BLENDERMANN
-            .iter()
-            .map(|(n, _)| *n)
-            .collect();
-        let coeffs = crate::physics::environment::BLENDERMANN
-            .iter()
-            .find(|(n, _)| *n == w.ship_type)
-            .map(|(_, c)| *c);
-        if coeffs.is_none() {
-            let hint = crate::input::suggest(&w.ship_type, &types)
-                .map(|s| format!("; did you mean `{s}`?"))
-                .unwrap_or_default();
-            c.error(
-                "windage.ship_type",
-                format!("expected one of {}, found `{}`{hint}", types.join(", "), w.ship_type),
-            );
+        use crate::physics::environment::{BLENDERMANN, IsherwoodInputs, WindMethod, isherwood_rows};
+        let method = match w.method.as_deref().unwrap_or("blendermann") {
+            "blendermann" => {
+                let types: Vec<&str> = BLENDERMANN.iter().map(|(n, _)| *n).collect();
+                let name = w.ship_type.as_deref().unwrap_or("");
+                match BLENDERMANN.iter().find(|(n, _)| *n == name) {
+                    Some((_, coef)) => Some(WindMethod::Blendermann(*coef)),
+                    None => {
+                        let hint = crate::input::suggest(name, &types)
+                            .map(|s| format!("; did you mean `{s}`?"))
+                            .unwrap_or_default();
+                        c.error(
+                            "windage.ship_type",
+                            format!("expected one of {}, found `{name}`{hint}", types.join(", ")),
+                        );
+                        None
+                    }
+                }
+            }
+            "isherwood" => {
+                let mut need = |key: &str, v: Option<f64>, lo: Bound, hi: Bound| match v {
+                    Some(x) => c.range(&format!("windage.{key}"), x, lo, hi, "").then_some(x),
+                    None => {
+                        c.error(
+                            "windage",
+                            format!("expected `{key}` for method = \"isherwood\", found none"),
+                        );
+                        None
+                    }
+                };
+                let a_ss = need(
+                    "superstructure_lateral_area_m2",
+                    w.superstructure_lateral_area_m2,
+                    Closed(0.0),
+                    Open(1e6),
+                );
+                let per = need("perimeter_m", w.perimeter_m, Open(0.0), Open(1e5));
+                let cfb = need("centroid_from_bow_m", w.centroid_from_bow_m, Closed(0.0), Open(1100.0));
+                let masts = need("mast_groups", w.mast_groups, Closed(0.0), Closed(20.0));
+                match (a_ss, per, cfb, masts) {
+                    (Some(a_ss), Some(per), Some(cfb), Some(m))
+                        if p.beam_m > 0.0 && w.lateral_area_m2 > 0.0 && w.length_overall_m > 0.0 =>
+                    {
+                        let inputs = IsherwoodInputs {
+                            beam_m: p.beam_m,
+                            superstructure_lateral_area_m2: a_ss,
+                            perimeter_m: per,
+                            centroid_from_bow_m: cfb,
+                            mast_groups: m,
+                        };
+                        Some(WindMethod::Isherwood(isherwood_rows(
+                            w.frontal_area_m2,
+                            w.lateral_area_m2,
+                            w.length_overall_m,
+                            &inputs,
+                        )))
+                    }
+                    _ => None,
+                }
+            }
+            other => {
+                c.error(
+                    "windage.method",
+                    format!("expected `blendermann` or `isherwood`, found `{other}`"),
+                );
+                None
+            }
+        };
+        match method {
+            Some(method) if ok.iter().all(|x| *x) => Some(crate::physics::environment::Windage {
+                frontal_area_m2: w.frontal_area_m2,
+                lateral_area_m2: w.lateral_area_m2,
+                lateral_centroid_m: w.lateral_centroid_m,
+                length_overall_m: w.length_overall_m,
+                air_density_kg_m3: w.air_density_kg_m3,
+                method,
+            }),
+            _ => None,
         }
-        (ok.iter().all(|x| *x) && coeffs.is_some()).then(|| crate::physics::environment::Windage {
-            frontal_area_m2: w.frontal_area_m2,
-            lateral_area_m2: w.lateral_area_m2,
-            lateral_centroid_m: w.lateral_centroid_m,
-            length_overall_m: w.length_overall_m,
-            air_density_kg_m3: w.air_density_kg_m3,
-            coefficients: coeffs.unwrap_or_default(),
-        })
     });
     let ls = h.low_speed.as_ref();
     let mut defaults = Vec::new();
