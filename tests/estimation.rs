@@ -177,3 +177,28 @@ fn trim_factors() {
     assert!((v.hull.N_r - -0.05754).abs() < 1e-5, "{}", v.hull.N_r);
     assert!((v.hull.Y_vvr - -0.1907).abs() < 1e-4, "{}", v.hull.Y_vvr);
 }
+
+/// Seed propulsion: with only engine data, an estimated hull takes its resistance from
+/// the delivered power, R = N η η_s η_g / V (textbook), and the ship runs in equilibrium there.
+#[test]
+fn resistance_from_delivered_power() {
+    let text = std::fs::read_to_string("trials/fleet/18-coaster.toml").unwrap().replace(
+        "reversal_time_s = 120.0",
+        "reversal_time_s = 120.0\ndelivered_power_kw = 1200.0\npropulsive_efficiency = 0.65\nshaft_efficiency = 0.98",
+    );
+    let d = tempfile::tempdir().unwrap();
+    let p = d.path().join("v.toml");
+    std::fs::write(&p, text).unwrap();
+    let v = Vessel::load(&p).unwrap();
+    let u = v.test_speed_m_s;
+    let r = 1200e3 * 0.65 * 0.98 / u;
+    let r0 = r / (0.5 * v.water_density_kg_m3 * v.length_pp_m * v.draught_m * u * u);
+    assert!((v.hull.r0 - r0).abs() < 1e-12, "{} vs {r0}", v.hull.r0);
+    assert!(
+        v.estimated
+            .iter()
+            .any(|(f, m)| f == "hull.resistance" && m.contains("delivered power"))
+    );
+    let model = ShipModel::new(&v);
+    assert!(model.self_propulsion_rps(u).is_some());
+}

@@ -156,6 +156,12 @@ pub fn yoshimura_rudder(p: &Particulars, w_p0: f64) -> (f64, f64, f64, f64, f64,
     (0.39, 3.6 * c, -0.40, 2.06 * c + 0.14, -0.90, eps, 0.55 / eps)
 }
 
+/// Seed propulsion (the textbook): the thrust that balances the resistance at the
+/// approach, T_e = R_0 = N_e η η_s η_g / V_0 [N], from the delivered power N_e [W].
+pub fn seed_thrust_n(power_w: f64, eta: f64, eta_s: f64, eta_g: f64, speed_m_s: f64) -> f64 {
+    power_w * eta * eta_s * eta_g / speed_m_s
+}
+
 /// Taylor's wake fraction w_P0 = 0.5C_b − 0.05.
 pub fn taylor_wake(cb: f64) -> f64 {
     0.5 * cb - 0.05
@@ -456,16 +462,77 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
             1.1386e-6
         });
     let u = pa.test_speed_kn * crate::units::KNOT_M_S;
-    let (r0, ..) = resistance(&p, u, nu);
-    set(
-        &mut h.resistance,
-        "hull.resistance",
-        r0,
-        &format!(
-            "ITTC-1957 C_F, Watanabe form factor, Denny–Mumford S; at {:.3} kn, ν {nu:.4e} m²/s",
-            pa.test_speed_kn
-        ),
-    );
+    let seed = f
+        .engine
+        .as_ref()
+        .and_then(|e| match (e.delivered_power_kw, e.propulsive_efficiency) {
+            (Some(kw), Some(eta)) => Some((
+                kw,
+                eta,
+                e.shaft_efficiency.unwrap_or(1.0),
+                e.gear_efficiency.unwrap_or(1.0),
+            )),
+            _ => None,
+        });
+    match seed {
+        Some((kw, eta, eta_s, eta_g)) => {
+            let ok = [
+                c.range(
+                    "engine.delivered_power_kw",
+                    kw,
+                    super::validate::Bound::Open(0.0),
+                    super::validate::Bound::Open(1e6),
+                    "kW",
+                ),
+                c.range(
+                    "engine.propulsive_efficiency",
+                    eta,
+                    super::validate::Bound::Open(0.0),
+                    super::validate::Bound::Closed(1.0),
+                    "",
+                ),
+                c.range(
+                    "engine.shaft_efficiency",
+                    eta_s,
+                    super::validate::Bound::Open(0.0),
+                    super::validate::Bound::Closed(1.0),
+                    "",
+                ),
+                c.range(
+                    "engine.gear_efficiency",
+                    eta_g,
+                    super::validate::Bound::Open(0.0),
+                    super::validate::Bound::Closed(1.0),
+                    "",
+                ),
+            ];
+            if ok.iter().all(|x| *x) {
+                let thrust = seed_thrust_n(kw * 1000.0, eta, eta_s, eta_g, u);
+                let r0 = thrust / (0.5 * pa.water_density_kg_m3 * p.l * p.d * u * u);
+                set(
+                    &mut h.resistance,
+                    "hull.resistance",
+                    r0,
+                    &format!(
+                        "from the delivered power (seed propulsion): R = N η η_s η_g / V = {:.0} N at {:.3} kn",
+                        thrust, pa.test_speed_kn
+                    ),
+                );
+            }
+        }
+        None => {
+            let (r0, ..) = resistance(&p, u, nu);
+            set(
+                &mut h.resistance,
+                "hull.resistance",
+                r0,
+                &format!(
+                    "ITTC-1957 C_F, Watanabe form factor, Denny–Mumford S; at {:.3} kn, ν {nu:.4e} m²/s",
+                    pa.test_speed_kn
+                ),
+            );
+        }
+    }
     let mx = h.added_mass_x.unwrap_or(zx);
     let my = h.added_mass_y.unwrap_or(zy);
     let (lin, lin_how) = match method {
@@ -708,6 +775,13 @@ mod tests {
         sig4(ybr, 0.4201);
         sig4(nb, -0.1341);
         sig4(nbr, -0.08838);
+    }
+
+    // Reference page §4 "Test this": N_e 10 MW, η 0.65, η_s 0.98, η_g 1, V_0 7.5 m/s → T_e 849 kN.
+    #[test]
+    fn seed_propulsion_thrust() {
+        let t = seed_thrust_n(10e6, 0.65, 0.98, 1.0, 7.5);
+        assert!((t / 1000.0 - 849.0).abs() < 0.5, "{t}");
     }
 
     #[test]

@@ -272,6 +272,15 @@ pub struct EngineSection {
     /// Optional first-order shaft lag [s] after the linear ramp.
     #[serde(default)]
     pub time_constant_s: f64,
+    /// Delivered power at the test speed [kW] (seed propulsion: with `propulsive_efficiency`,
+    /// an estimated hull takes its resistance from it, R = N η η_s η_g / V).
+    pub delivered_power_kw: Option<f64>,
+    /// Propulsive efficiency η.
+    pub propulsive_efficiency: Option<f64>,
+    /// Shaft-line efficiency η_s (default 1).
+    pub shaft_efficiency: Option<f64>,
+    /// Gearbox efficiency η_g (default 1).
+    pub gear_efficiency: Option<f64>,
 }
 
 /// `[[rudder]]`
