@@ -191,6 +191,59 @@ pub struct TrialFile {
     pub trials: Vec<TrialSpec>,
 }
 
+/// The telegraph order named by a trial's `engine` key (or `default`), one of `allowed`.
+fn telegraph_order(
+    c: &mut Checker,
+    k: &str,
+    given: Option<&str>,
+    default: crate::vessel::Telegraph,
+    allowed: &[crate::vessel::Telegraph],
+) -> Option<crate::vessel::Telegraph> {
+    let name = given.unwrap_or(default.name());
+    if let Some(o) = allowed.iter().find(|o| o.name() == name) {
+        return Some(*o);
+    }
+    let names: Vec<&str> = allowed.iter().map(|o| o.name()).collect();
+    let hint = crate::input::suggest(name, &names)
+        .map(|s| format!("; did you mean `{s}`?"))
+        .unwrap_or_default();
+    let list: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+    c.error(
+        &format!("{k}.engine"),
+        format!("expected one of {}, found `{name}`{hint}", list.join(", ")),
+    );
+    None
+}
+
+/// Whether the vessel's engine has the order a trial needs; an error names what is missing.
+fn engine_has(c: &mut Checker, k: &str, vessel: &Vessel, order: crate::vessel::Telegraph, what: &str) -> bool {
+    match &vessel.engine {
+        None => {
+            c.error(
+                k,
+                format!(
+                    "{what} needs an [engine] in the vessel file {}, found none",
+                    vessel.file
+                ),
+            );
+            false
+        }
+        Some(e) if e.rps(order, 1.0).is_none() => {
+            let astern = if order.name().ends_with("astern") {
+                " (no astern capability?)"
+            } else {
+                ""
+            };
+            c.error(
+                &format!("{k}.engine"),
+                format!("the engine of {} has no `{}` order{astern}", vessel.file, order.name()),
+            );
+            false
+        }
+        Some(_) => true,
+    }
+}
+
 /// Report each given field that does not apply to this kind of trial.
 fn reject(c: &mut Checker, k: &str, what: &str, fields: &[(&str, bool)]) {
     for (field, given) in fields {
@@ -340,37 +393,18 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             }
         };
         if t.kind == TrialKindName::Acceleration {
-            let order = match t.engine.as_deref().unwrap_or("full_ahead") {
-                "slow_ahead" => crate::vessel::Telegraph::SlowAhead,
-                "half_ahead" => crate::vessel::Telegraph::HalfAhead,
-                "full_ahead" => crate::vessel::Telegraph::FullAhead,
-                other => {
-                    c.error(
-                        &format!("{k}.engine"),
-                        format!("expected one of `slow_ahead`, `half_ahead`, `full_ahead`, found `{other}`"),
-                    );
-                    continue;
-                }
+            use crate::vessel::Telegraph::{FullAhead, HalfAhead, SlowAhead};
+            let Some(order) = telegraph_order(
+                &mut c,
+                &k,
+                t.engine.as_deref(),
+                FullAhead,
+                &[SlowAhead, HalfAhead, FullAhead],
+            ) else {
+                continue;
             };
-            match &vessel.engine {
-                None => {
-                    c.error(
-                        &k,
-                        format!(
-                            "an acceleration trial needs an [engine] in the vessel file {}, found none",
-                            vessel.file
-                        ),
-                    );
-                    continue;
-                }
-                Some(e) if e.rps(order, 1.0).is_none() => {
-                    c.error(
-                        &format!("{k}.engine"),
-                        format!("the engine of {} has no `{}` order", vessel.file, order.name()),
-                    );
-                    continue;
-                }
-                Some(_) => {}
+            if !engine_has(&mut c, &k, &vessel, order, "an acceleration trial") {
+                continue;
             }
             reject(
                 &mut c,
@@ -394,49 +428,17 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             continue;
         }
         if t.kind == TrialKindName::Stopping {
-            let order = match t.engine.as_deref().unwrap_or("stop") {
-                "stop" => crate::vessel::Telegraph::Stop,
-                "slow_astern" => crate::vessel::Telegraph::SlowAstern,
-                "half_astern" => crate::vessel::Telegraph::HalfAstern,
-                "full_astern" => crate::vessel::Telegraph::FullAstern,
-                other => {
-                    let known = ["stop", "slow_astern", "half_astern", "full_astern"];
-                    let hint = crate::input::suggest(other, &known)
-                        .map(|s| format!("; did you mean `{s}`?"))
-                        .unwrap_or_default();
-                    c.error(
-                        &format!("{k}.engine"),
-                        format!(
-                            "expected one of `stop`, `slow_astern`, `half_astern`, `full_astern`, found `{other}`{hint}"
-                        ),
-                    );
-                    continue;
-                }
+            use crate::vessel::Telegraph::{FullAstern, HalfAstern, SlowAstern, Stop};
+            let Some(order) = telegraph_order(
+                &mut c,
+                &k,
+                t.engine.as_deref(),
+                Stop,
+                &[Stop, SlowAstern, HalfAstern, FullAstern],
+            ) else {
+                continue;
             };
-            let engine_ok = match &vessel.engine {
-                None => {
-                    c.error(
-                        &k,
-                        format!(
-                            "a stopping trial needs an [engine] in the vessel file {}, found none",
-                            vessel.file
-                        ),
-                    );
-                    false
-                }
-                Some(e) if e.rps(order, 1.0).is_none() => {
-                    c.error(
-                        &format!("{k}.engine"),
-                        format!(
-                            "the engine of {} has no `{}` order (no astern capability?)",
-                            vessel.file,
-                            order.name()
-                        ),
-                    );
-                    false
-                }
-                Some(_) => true,
-            };
+            let engine_ok = engine_has(&mut c, &k, &vessel, order, "a stopping trial");
             if order != crate::vessel::Telegraph::Stop && vessel.propeller.rotation.is_none() {
                 c.error(
                     &k,
