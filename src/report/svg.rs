@@ -70,6 +70,32 @@ type Chart<'a, 'b> = ChartContext<
     Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
 >;
 
+/// A titled chart with labelled axes on `root`.
+fn axes<'a, 'b>(
+    root: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+    title: &str,
+    x: std::ops::Range<f64>,
+    y: std::ops::Range<f64>,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<Chart<'a, 'b>, String> {
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, ("sans-serif", 22))
+        .margin(15)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(x, y)
+        .map_err(fail)?;
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(fail)?;
+    Ok(chart)
+}
+
 /// Ship outlines along a track, `count` of them evenly in time.
 fn draw_outlines(
     chart: &mut Chart,
@@ -123,20 +149,14 @@ pub fn turning(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<S
         let ((x0, x1), (y0, y1)) = bounds(all);
         let root = SVGBackend::with_string(&mut svg, (800, 800)).into_drawing_area();
         root.fill(&WHITE).map_err(fail)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 22))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(55)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(fail)?;
-        chart
-            .configure_mesh()
-            .x_desc("transfer η [L] (to starboard +)")
-            .y_desc("advance ξ [L] (along the original heading)")
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(fail)?;
+        let mut chart = axes(
+            &root,
+            title,
+            x0..x1,
+            y0..y1,
+            "transfer η [L] (to starboard +)",
+            "advance ξ [L] (along the original heading)",
+        )?;
         for (t, track) in &tracks {
             let colour = side_colour(t);
             let pts = frame_points(track, l);
@@ -203,20 +223,14 @@ pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
     {
         let root = SVGBackend::with_string(&mut svg, (1000, 500)).into_drawing_area();
         root.fill(&WHITE).map_err(fail)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 22))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(55)
-            .build_cartesian_2d(0.0..t1, -ymax..ymax)
-            .map_err(fail)?;
-        chart
-            .configure_mesh()
-            .x_desc("time [s]")
-            .y_desc("angle [deg] (to starboard +)")
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(fail)?;
+        let mut chart = axes(
+            &root,
+            title,
+            0.0..t1,
+            -ymax..ymax,
+            "time [s]",
+            "angle [deg] (to starboard +)",
+        )?;
         chart
             .draw_series(LineSeries::new(heading, ONE.stroke_width(2)))
             .map_err(fail)?
@@ -272,20 +286,14 @@ pub fn stopping(t: &TrialResult, l: f64, b: f64, title: &str) -> Result<String, 
     {
         let root = SVGBackend::with_string(&mut svg, (700, 800)).into_drawing_area();
         root.fill(&WHITE).map_err(fail)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 22))
-            .margin(15)
-            .x_label_area_size(45)
-            .y_label_area_size(55)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(fail)?;
-        chart
-            .configure_mesh()
-            .x_desc("lateral deviation η [L] (to starboard +)")
-            .y_desc("head reach ξ [L]")
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(fail)?;
+        let mut chart = axes(
+            &root,
+            title,
+            x0..x1,
+            y0..y1,
+            "lateral deviation η [L] (to starboard +)",
+            "head reach ξ [L]",
+        )?;
         chart
             .draw_series(LineSeries::new(pts.clone(), ONE.stroke_width(2)))
             .map_err(fail)?;
