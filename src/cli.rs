@@ -353,11 +353,16 @@ where
                 SchemaKind::Trial => schemars::schema_for!(crate::trial::schema::TrialFileRaw),
                 SchemaKind::Fleet => schemars::schema_for!(crate::fleet::FleetFile),
             };
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&schema).expect("serialisable schema")
-            );
-            EXIT_PASS
+            match serde_json::to_string_pretty(&schema) {
+                Ok(text) => {
+                    println!("{text}");
+                    EXIT_PASS
+                }
+                Err(e) => {
+                    eprintln!("error: {e}");
+                    EXIT_ERROR
+                }
+            }
         }
         Command::Completions { shell } => {
             use clap::CommandFactory;

@@ -231,7 +231,12 @@ pub fn write_tracks(result: &mut VesselResult, out: &Path, folder: &str) -> Resu
     for t in &mut result.trials {
         if let Some(track) = t.track.take() {
             let rel = format!("{folder}/{}.csv", t.spec.name);
-            crate::report::write_atomic(&out.join(&rel), &crate::report::csv::track_csv(&track))?;
+            let path = out.join(&rel);
+            let bytes = crate::report::csv::track_csv(&track).map_err(|e| Error::Output {
+                path: path.display().to_string(),
+                source: std::io::Error::other(e),
+            })?;
+            crate::report::write_atomic(&path, &bytes)?;
             t.track_csv = Some(rel);
         }
     }

@@ -25,9 +25,9 @@ pub const COLUMNS: [&str; 13] = [
 ];
 
 /// The track as CSV bytes (fixed decimals, so files diff cleanly).
-pub fn track_csv(track: &Track) -> Vec<u8> {
+pub fn track_csv(track: &Track) -> Result<Vec<u8>, ::csv::Error> {
     let mut w = ::csv::Writer::from_writer(Vec::with_capacity(track.samples.len() * 120));
-    w.write_record(COLUMNS).expect("in-memory write");
+    w.write_record(COLUMNS)?;
     for s in &track.samples {
         let st = &s.state;
         w.write_record([
@@ -44,8 +44,7 @@ pub fn track_csv(track: &Track) -> Vec<u8> {
             format!("{:.4}", to_deg(s.rudder_order_rad)),
             format!("{:.5}", s.propeller_rps),
             format!("{:.5}", to_kn(s.deriv.x.hypot(s.deriv.y))),
-        ])
-        .expect("in-memory write");
+        ])?;
     }
-    w.into_inner().expect("in-memory flush")
+    w.into_inner().map_err(|e| e.into_error().into())
 }

@@ -83,15 +83,6 @@ struct TrialJson<'a> {
     spiral_points: Option<&'a [SpiralPoint]>,
 }
 
-/// The JSON document for a set of vessel results (pretty-printed, newline-terminated).
-pub fn report(vessels: &[VesselResult]) -> String {
-    let mut w = DocumentWriter::new(Vec::new()).expect("in-memory write");
-    for v in vessels {
-        w.push(&vessel_value(v)).expect("in-memory write");
-    }
-    String::from_utf8(w.finish().expect("in-memory write")).expect("UTF-8 JSON")
-}
-
 /// One vessel's entry of the document, as a JSON value (field order kept).
 pub fn vessel_value(v: &VesselResult) -> serde_json::Value {
     serde_json::to_value(vessel(v)).expect("serialisable vessel")
