@@ -15,13 +15,15 @@ fn base() -> String {
     std::fs::read_to_string("trials/vessels/kvlcc2-model.toml").unwrap()
 }
 
-/// The bundled vessel files of every kind: MMG, estimated, low-speed, with windage and engine.
-const BASES: [&str; 5] = [
+/// The bundled vessel files of every kind: MMG, estimated, low-speed, with windage and engine, seed propulsion.
+const BASES: [&str; 7] = [
     "trials/vessels/kvlcc2-model.toml",
     "trials/vessels/estimated-kvlcc2.toml",
     "trials/vessels/esso-osaka-model.toml",
     "trials/vessels/kvlcc2-wind.toml",
     "trials/fleet/18-coaster.toml",
+    "trials/vessels/seed-bulk-carrier.toml",
+    "trials/vessels/kvlcc2-seed.toml",
 ];
 
 #[derive(Debug, Clone)]

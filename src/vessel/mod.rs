@@ -379,14 +379,25 @@ pub fn estimate_toml(path: &Path) -> Result<(String, Vec<String>), Error> {
             }
         }
     }
-    doc["hull"]["model"] = toml_edit::value("mmg");
-    if let Some(v) = doc["hull"]["model"].as_value_mut() {
-        v.decor_mut()
-            .set_suffix("  # frozen by `seatrial estimate`; the values marked below were estimated");
+    // A frozen seed propeller is an open-water one: its K_T line and astern thrust are written in.
+    if let Some(props) = doc.get_mut("propeller").and_then(|p| p.as_array_of_tables_mut()) {
+        for t in props.iter_mut() {
+            if t.get("model").and_then(|m| m.as_str()) == Some("seed") {
+                for key in ["model", "bollard_thrust_ratio", "astern_thrust_ratio"] {
+                    t.remove(key);
+                }
+            }
+        }
+    }
+    if file.hull.model == schema::HullModelName::Estimate {
+        doc["hull"]["model"] = toml_edit::value("mmg");
+        if let Some(v) = doc["hull"]["model"].as_value_mut() {
+            v.decor_mut()
+                .set_suffix("  # frozen by `seatrial estimate`; the values marked below were estimated");
+        }
     }
     if let Some(t) = doc["hull"].as_table_mut() {
         t.remove("method");
     }
-    let _ = schema::HullModelName::Mmg;
     Ok((doc.to_string(), warnings))
 }

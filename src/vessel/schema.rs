@@ -190,6 +190,17 @@ pub struct LowSpeedSection {
 #[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PropellerSection {
+    /// Thrust description: `"open-water"` (default: `kt`, a B-series estimate, and the
+    /// four-quadrant curve or `astern_thrust` going astern) or `"seed"` (from the engine
+    /// data only: `[engine] delivered_power_kw`, `propulsive_efficiency` and a numeric
+    /// `full_ahead_rps`; see [`PropellerModelName::Seed`]).
+    pub model: Option<PropellerModelName>,
+    /// Seed model: bollard thrust at full ahead / thrust at the test speed (default 1.10,
+    /// the textbook's "approximately 10 % more").
+    pub bollard_thrust_ratio: Option<f64>,
+    /// Seed model: astern thrust at full astern / thrust at the test speed (default 0.75,
+    /// the middle of the textbook's 70–80 %).
+    pub astern_thrust_ratio: Option<f64>,
     /// Propeller diameter D_P [m].
     pub diameter_m: f64,
     /// x'_P, longitudinal position / L (negative aft of midship).
@@ -223,6 +234,19 @@ pub struct PropellerSection {
     /// Sense of rotation going ahead, seen from astern: `"right"` (clockwise) or
     /// `"left"`; needed for the lateral force when working astern.
     pub rotation: Option<Rotation>,
+}
+
+/// How a propeller's thrust is described.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize, Serialize, schemars::JsonSchema)]
+#[serde(rename_all = "kebab-case")]
+pub enum PropellerModelName {
+    /// Open-water K_T(J) (given, or a Wageningen B-series estimate).
+    OpenWater,
+    /// The textbook's seed propulsion model, for a vessel known only by its engine:
+    /// effective thrust T_e = N η η_s η_g / V at the test speed and full ahead, rising
+    /// linearly to `bollard_thrust_ratio`·T_e at zero speed (a K_T linear in J), and a
+    /// constant `astern_thrust_ratio`·T_e at full astern (∝ n² between orders).
+    Seed,
 }
 
 /// Sense of rotation of a propeller going ahead, seen from astern.
