@@ -445,6 +445,9 @@ fn run(trials: &Path, tracks: bool, plots: bool, output: &OutputArgs, opts: &Opt
             return EXIT_ERROR;
         }
     };
+    for w in &tf.vessel.warnings {
+        eprintln!("warning: {}: {w}", tf.vessel.file);
+    }
     let mut result = evaluate::run_file(&tf, 0, opts);
     if plots && let Err(e) = report::svg::write_plots(&result, &output.out, &stem(trials)) {
         print_error(&e);

@@ -202,3 +202,66 @@ fn resistance_from_delivered_power() {
     let model = ShipModel::new(&v);
     assert!(model.self_propulsion_rps(u).is_some());
 }
+
+/// Displacement and block coefficient given together: the mass uses ∇, the estimation
+/// formulas C_b; more than 1 % apart they are reported (stderr and the JSON `warnings`), and
+/// a displacement that implies C_b > 1 is still refused.
+#[test]
+fn displacement_and_block_coefficient_consistency() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string("trials/vessels/kvlcc2.toml").unwrap();
+    let with = |to: &str| {
+        let p = dir.path().join("v.toml");
+        std::fs::write(
+            &p,
+            text.replacen(
+                "displacement_m3 = 312600.0",
+                &format!("displacement_m3 = 312600.0\n{to}"),
+                1,
+            ),
+        )
+        .unwrap();
+        p
+    };
+    // 312 600 / (320 · 58 · 20.8) = 0.8098: consistent with 0.810 — no warning, same mass.
+    let v = Vessel::load(&with("block_coefficient = 0.810")).unwrap();
+    assert!(v.warnings.is_empty(), "{:?}", v.warnings);
+    assert_eq!(v.displacement_m3, 312_600.0);
+    // A C_b of another loading condition: 0.8098 against 0.78 is +3.8 %.
+    let p = with("block_coefficient = 0.78");
+    let v = Vessel::load(&p).unwrap();
+    assert_eq!(v.warnings.len(), 1);
+    assert!(v.warnings[0].contains("+3.8 %"), "{}", v.warnings[0]);
+    let out = assert_cmd::Command::cargo_bin("seatrial")
+        .unwrap()
+        .arg("validate")
+        .arg(&p)
+        .assert()
+        .code(0)
+        .get_output()
+        .clone();
+    assert!(String::from_utf8_lossy(&out.stderr).contains("warning: particulars: displacement_m3"));
+    let out = assert_cmd::Command::cargo_bin("seatrial")
+        .unwrap()
+        .args(["check", "--format", "json"])
+        .arg(&p)
+        .assert()
+        .get_output()
+        .stdout
+        .clone();
+    let j: serde_json::Value = serde_json::from_slice(&out).unwrap();
+    assert!(j["vessels"][0]["warnings"][0].as_str().unwrap().contains("implies C_b"));
+    // ∇ beyond L·B·d is refused whatever C_b says.
+    let p = dir.path().join("w.toml");
+    std::fs::write(
+        &p,
+        text.replacen(
+            "displacement_m3 = 312600.0",
+            "displacement_m3 = 400000.0\nblock_coefficient = 0.81",
+            1,
+        ),
+    )
+    .unwrap();
+    let e = Vessel::load(&p).unwrap_err().to_string();
+    assert!(e.contains("particulars.displacement_m3") && e.contains("1.036"), "{e}");
+}

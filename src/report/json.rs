@@ -20,6 +20,7 @@ struct VesselJson<'a> {
     test_speed_kn: Option<f64>,
     l_over_v_s: Option<f64>,
     error: Option<&'a InputError>,
+    warnings: Vec<&'a str>,
     trials: Vec<TrialJson<'a>>,
     criteria: &'a [Verdict],
     course_stability: Option<StabilityJson>,
@@ -153,6 +154,9 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
         test_speed_kn: ves.map(|x| to_kn(x.test_speed_m_s)),
         l_over_v_s: ves.map(|x| x.ship_l_over_v_s(x.test_speed_m_s)),
         error: v.error.as_ref(),
+        warnings: ves
+            .map(|x| x.warnings.iter().map(String::as_str).collect())
+            .unwrap_or_default(),
         trials: v
             .trials
             .iter()

@@ -616,7 +616,7 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
     // Estimation needs sound particulars; their own checks report what is wrong.
     let pa = &f.particulars;
     let cb = match (pa.block_coefficient, pa.displacement_m3) {
-        (Some(cb), None) => cb,
+        (Some(cb), _) => cb,
         (None, Some(v)) => v / (pa.length_pp_m * pa.beam_m * pa.draught_m),
         _ => f64::NAN,
     };

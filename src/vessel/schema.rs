@@ -84,9 +84,11 @@ pub struct Particulars {
     pub beam_m: f64,
     /// Mean draught d [m].
     pub draught_m: f64,
-    /// Displacement volume ∇ [m³]; give this or `block_coefficient`.
+    /// Displacement volume ∇ [m³] at `draught_m`; give this, `block_coefficient`, or both
+    /// (then the mass uses ∇, the estimation formulas C_b, and a difference of more than
+    /// 1 % between ∇/(L B d) and C_b is warned about).
     pub displacement_m3: Option<f64>,
-    /// Block coefficient C_b = ∇/(L B d); give this or `displacement_m3`.
+    /// Block coefficient C_b = ∇/(L B d); give this, `displacement_m3`, or both.
     pub block_coefficient: Option<f64>,
     /// Longitudinal centre of gravity x_G [m], positive forward of midship.
     pub lcg_m: f64,

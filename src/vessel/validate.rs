@@ -116,10 +116,15 @@ impl<'a> Checker<'a> {
 
 use Bound::{Closed, None as Free, Open};
 
+/// Relative difference between ∇/(L·B·d) and a stated C_b above which the two are
+/// reported as inconsistent: 1 %, beyond the rounding of a C_b given to two or three
+/// figures (KVLCC2: 312 600 m³ against 0.810 × L·B·d is 0.01 % apart).
+const DISPLACEMENT_TOLERANCE: f64 = 0.01;
+
 /// Validate a parsed vessel file; `Some` when every check passed.
 pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     let completed = super::estimate::complete(f, c);
-    let (filled, sources, warnings) = match completed {
+    let (filled, sources, mut warnings) = match completed {
         Some(x) => x,
         None => (f.clone(), Vec::new(), Vec::new()),
     };
@@ -195,12 +200,29 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     }
     let lbd = p.length_pp_m * p.beam_m * p.draught_m;
     let displacement = match (p.displacement_m3, p.block_coefficient) {
-        (Some(_), Some(_)) => {
-            c.error(
-                "particulars.block_coefficient",
-                "expected either `displacement_m3` or `block_coefficient`, found both",
-            );
-            None
+        (Some(vol), Some(cb)) => {
+            // Both given (a loading condition's displacement beside the design C_b): the mass
+            // uses ∇, the estimation formulas C_b; they should describe the same draught.
+            let ok_v = c.range("particulars.displacement_m3", vol, Open(0.0), Free, "m³");
+            let ok_c = c.range("particulars.block_coefficient", cb, Open(0.0), Closed(1.0), "");
+            if ok_v && ok_c && lbd.is_finite() && lbd > 0.0 {
+                let implied = vol / lbd;
+                if !(implied > 0.0 && implied <= 1.0) {
+                    c.error(
+                        "particulars.displacement_m3",
+                        format!("implies a block coefficient ∇/(L·B·d) = {implied:.3}; expected > 0 and ≤ 1"),
+                    );
+                } else if (implied - cb).abs() > DISPLACEMENT_TOLERANCE * cb {
+                    warnings.push(format!(
+                        "particulars: displacement_m3 = {vol} implies C_b = ∇/(L·B·d) = {implied:.4} at draught {} m, \
+                         but block_coefficient = {cb} ({:+.1} %): is one of them for another loading condition? \
+                         The mass uses ∇, the estimation formulas use C_b",
+                        p.draught_m,
+                        100.0 * (implied - cb) / cb
+                    ));
+                }
+            }
+            Some(vol)
         }
         (None, None) => {
             c.error(
