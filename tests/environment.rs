@@ -308,3 +308,21 @@ fn isherwood_windage_in_a_vessel_file() {
             "expected `perimeter_m` for method = \"isherwood\"",
         ));
 }
+
+/// The KVLCC2's tactical diameter grows steadily as the water shoals from H/T 3 to 1.3, with
+/// the nonlinear-term and thrust-deduction corrections in (the left-out N'_v factor would
+/// reverse this: see `physics::shallow`).
+#[test]
+fn shallow_water_circle_grows_as_the_water_shoals() {
+    let deep = seatrial::trial::load(Path::new("trials/kvlcc2-turning.toml")).unwrap();
+    let mut last = 0.0;
+    for ht in [3.0, 2.5, 2.0, 1.75, 1.5, 1.3] {
+        let mut t = deep.clone();
+        t.conditions.environment.water_depth_m = Some(ht * 20.8);
+        let r = seatrial::evaluate::run_file(&t, 0, &Options::default());
+        let td = r.trials[0].metrics.value("tactical_diameter_L").unwrap();
+        println!("H/T {ht}: tactical diameter {td:.3} L");
+        assert!(td > last, "H/T {ht}: {td} after {last}");
+        last = td;
+    }
+}
