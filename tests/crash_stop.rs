@@ -243,10 +243,7 @@ fn low_speed_forces_are_continuous() {
                 r,
                 ..State::default()
             },
-            &Controls {
-                rudder_rad: d,
-                propeller_rps: n,
-            },
+            &Controls::uniform(d, n),
         )
     };
     for (vv, r, d) in [(0.0, 0.0, 0.0), (0.05, 0.0005, 0.0), (-0.05, 0.0003, 0.1)] {

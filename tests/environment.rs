@@ -82,10 +82,7 @@ fn still_air_drag_only() {
     let (cx0, _, _) = w.coefficients(0.0);
     assert!(track.last().state.u < v.test_speed_m_s, "the drag slows the ship");
     for s in &track.samples {
-        let c = Controls {
-            rudder_rad: 0.0,
-            propeller_rps: n,
-        };
+        let c = Controls::uniform(0.0, n);
         let du = with.derivative(&s.state, &c).u - bare.derivative(&s.state, &c).u;
         let u = s.state.speed();
         let drag = 0.5 * w.air_density_kg_m3 * u * u * w.frontal_area_m2 * cx0.abs();
@@ -121,13 +118,7 @@ fn beam_wind_from_port() {
         u: v.test_speed_m_s,
         ..State::default()
     };
-    let d0 = model.derivative(
-        &s0,
-        &Controls {
-            rudder_rad: 0.0,
-            propeller_rps: n,
-        },
-    );
+    let d0 = model.derivative(&s0, &Controls::uniform(0.0, n));
     // Pure beam wind from port (γ = −90°).
     let (_, ya, na) = w.forces(0.0, -10.0);
     assert!(ya > 0.0, "pushed to starboard");

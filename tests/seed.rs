@@ -42,10 +42,7 @@ fn kvlcc2_t_e() -> f64 {
 
 fn thrust(model: &ShipModel, u: f64, n: f64) -> f64 {
     let s = State { u, ..State::default() };
-    let c = Controls {
-        rudder_rad: 0.0,
-        propeller_rps: n,
-    };
+    let c = Controls::uniform(0.0, n);
     model.forces(&s, &c).thrust
 }
 

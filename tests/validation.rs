@@ -67,10 +67,7 @@ fn self_propulsion_point_of_the_model() {
             u: MODEL_SPEED,
             ..Default::default()
         },
-        &seatrial::physics::Controls {
-            rudder_rad: 0.0,
-            propeller_rps: n,
-        },
+        &seatrial::physics::Controls::uniform(0.0, n),
     );
     assert!(f.x.abs() < 1e-9, "X = {} N", f.x);
 }
@@ -291,10 +288,7 @@ fn steady_turn_is_the_limit_of_the_simulation() {
     let steady = model
         .steady_turn(
             &track.samples[track.samples.len() / 3].state,
-            &Controls {
-                rudder_rad: last.rudder_rad,
-                propeller_rps: n,
-            },
+            &Controls::uniform(last.rudder_rad, n),
         )
         .expect("Newton converges");
     println!("long run r = {:.9}, equilibrium r = {:.9}", last.state.r, steady.r);

@@ -70,10 +70,48 @@ impl State {
 /// The controls acting at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Controls {
-    /// Rudder angle δ [rad], positive turns to starboard.
+    /// Rudder angle δ [rad], positive turns to starboard (both rudders of a twin).
     pub rudder_rad: f64,
-    /// Propeller revolutions n [1/s].
+    /// Propeller revolutions n [1/s] (of a twin screw: the starboard shaft).
     pub propeller_rps: f64,
+    /// Revolutions of the port shaft of a twin screw [1/s] (unused with one propeller).
+    pub propeller_rps_port: f64,
+}
+
+impl Controls {
+    /// Rudder δ and every shaft at n.
+    pub fn uniform(rudder_rad: f64, propeller_rps: f64) -> Controls {
+        Controls {
+            rudder_rad,
+            propeller_rps,
+            propeller_rps_port: propeller_rps,
+        }
+    }
+
+    /// The revolutions of unit `k` (0 starboard or single, 1 port).
+    #[inline]
+    fn rps(&self, k: usize) -> f64 {
+        if k == 0 {
+            self.propeller_rps
+        } else {
+            self.propeller_rps_port
+        }
+    }
+}
+
+/// One propeller with the rudder behind it, at its side of the ship.
+#[derive(Debug, Clone)]
+struct Unit {
+    /// The propeller as this unit sees the flow (the port unit of a twin is mirrored).
+    prop: crate::vessel::Propeller,
+    /// Its rudder, likewise.
+    rudder: crate::vessel::Rudder,
+    /// y_P [m], positive to starboard.
+    y_p: f64,
+    /// y_R [m].
+    y_r: f64,
+    /// +1 right-handed, −1 left-handed, 0 unknown (no lateral force astern).
+    h: f64,
 }
 
 /// Force breakdown [N, N·m] about midship.
@@ -103,8 +141,6 @@ pub enum Regime {
     LowSpeed {
         /// Factor on the four-quadrant thrust curve, K_T,ship(J₀)/K_T,4Q(J₀).
         kt_scale: f64,
-        /// +1 right-handed, −1 left-handed, 0 unknown (no lateral force).
-        rotation_sign: f64,
     },
 }
 
@@ -132,6 +168,7 @@ pub struct ShipModel {
     m_plus_my: f64,
     xg_m: f64,
     inv_sway_yaw: Matrix2<f64>,
+    units: Vec<Unit>,
     rho_d4: f64,
     diameter: f64,
     eta: f64,
@@ -158,7 +195,35 @@ impl ShipModel {
         let inv = m2.try_inverse().expect("positive-definite sway-yaw mass matrix");
         let p = &vessel.propeller;
         let r = &vessel.rudder;
+        let sign = |rot: Option<crate::vessel::Rotation>| match rot {
+            Some(crate::vessel::Rotation::Right) => 1.0,
+            Some(crate::vessel::Rotation::Left) => -1.0,
+            None => 0.0,
+        };
+        let mut units = vec![Unit {
+            prop: p.clone(),
+            rudder: r.clone(),
+            y_p: 0.0,
+            y_r: 0.0,
+            h: sign(p.rotation),
+        }];
+        if let Some(t) = vessel.twin {
+            units[0].y_p = t.propeller_y_m;
+            units[0].y_r = t.rudder_y_m;
+            let mut prop = p.clone();
+            std::mem::swap(&mut prop.wake_c2_plus, &mut prop.wake_c2_minus);
+            let mut rudder = r.clone();
+            std::mem::swap(&mut rudder.gamma_plus, &mut rudder.gamma_minus);
+            units.push(Unit {
+                prop,
+                rudder,
+                y_p: -t.propeller_y_m,
+                y_r: -t.rudder_y_m,
+                h: sign(t.port_rotation),
+            });
+        }
         ShipModel {
+            units,
             regime: Regime::Mmg,
             env: environment::Environment::default(),
             vessel: vessel.clone(),
@@ -186,16 +251,8 @@ impl ShipModel {
         let p = &self.vessel.propeller;
         let j0 = approach_speed_m_s * (1.0 - p.wake_fraction) / (approach_rps * p.diameter_m);
         let kt_scale = four_quadrant::scale_to(propeller::kt(p, j0), j0);
-        let rotation_sign = match p.rotation {
-            Some(crate::vessel::Rotation::Right) => 1.0,
-            Some(crate::vessel::Rotation::Left) => -1.0,
-            None => 0.0,
-        };
         ShipModel {
-            regime: Regime::LowSpeed {
-                kt_scale,
-                rotation_sign,
-            },
+            regime: Regime::LowSpeed { kt_scale },
             ..self.clone()
         }
     }
@@ -230,75 +287,85 @@ impl ShipModel {
     pub fn forces(&self, s: &State, c: &Controls) -> Forces {
         match self.regime {
             Regime::Mmg => self.forces_mmg(s, c),
-            Regime::LowSpeed {
-                kt_scale,
-                rotation_sign,
-            } => self.forces_low_speed(s, c, kt_scale, rotation_sign),
+            Regime::LowSpeed { kt_scale } => self.forces_low_speed(s, c, kt_scale),
         }
     }
 
     /// Low-speed and astern forces (reference page `low-speed-astern-twin-wind.md`
-    /// §1–§3): finite at U = 0 and for any sign of u and n.
-    fn forces_low_speed(&self, s: &State, c: &Controls, kt_scale: f64, rotation_sign: f64) -> Forces {
+    /// §1–§3, and §5 for a twin screw): finite at U = 0 and for any sign of u and n.
+    fn forces_low_speed(&self, s: &State, c: &Controls, kt_scale: f64) -> Forces {
         let v = &self.vessel;
         let (rho, l, d) = (v.water_density_kg_m3, self.l, v.draught_m);
-        let p = &v.propeller;
-        let r = &v.rudder;
         let (xh, yh, nh) = lowspeed::hull_forces(&v.low_speed, rho, l, d, s.u, s.v, s.r);
-        // Wake only with headway, from the inflow angle in velocity form (no division by U).
-        let u_p = if s.u > 0.0 {
-            let lateral = s.v + p.x_l * l * s.r;
-            match p.wake_esso {
-                // Esso Osaka: w_P = w_P0 − τ|q| − C_P q², q = v' + x'_P r' (U > 0 here since u > 0).
-                Some((tau, c_p)) => {
-                    let q = lateral / s.u.hypot(s.v);
-                    s.u * (1.0 - (p.wake_fraction - tau * q.abs() - c_p * q * q))
-                }
-                None => s.u * propeller::one_minus_wake(p, (-lateral).atan2(s.u)),
-            }
-        } else {
-            s.u
+        let mut f = Forces {
+            x: xh,
+            y: yh,
+            n: nh,
+            ..Forces::default()
         };
-        let n = c.propeller_rps;
-        let d_p = self.diameter;
-        let (thrust, x_p) = match p.astern_thrust {
-            // Esso Osaka (reference §1b): MMG K_T ahead, effective astern thrust for n < 0.
-            Some([c0, c1, c2, c3]) => {
-                if n >= 0.0 {
-                    // ρn²D⁴K_T(J), J = u_P/(nD), written without dividing by n.
-                    let t =
-                        rho * d_p * d_p * (p.kt[0] * n * n * d_p * d_p + p.kt[1] * n * d_p * u_p + p.kt[2] * u_p * u_p);
-                    (t, (1.0 - p.thrust_deduction) * t)
-                } else {
-                    let j_s = s.u / (n * d_p);
-                    let k = if j_s >= c3 { c1 + c2 * j_s } else { c0 };
-                    let x = rho * n * n * d_p.powi(4) * k;
-                    (x, x)
-                }
-            }
-            None => {
-                let t = four_quadrant::thrust(u_p, n, d_p, rho, kt_scale);
-                (t, if n >= 0.0 { (1.0 - p.thrust_deduction) * t } else { t })
-            }
-        };
-        let (yp, np) = lowspeed::propeller_side_force(rho, l, d, s.u, n, self.diameter);
-        let u_r = lowspeed::rudder_inflow(s.u, u_p, thrust, n, rho, self.diameter, self.eta, r.epsilon, r.kappa);
-        let lat = s.v + r.l_r_l * l * s.r;
-        let gamma = if lat > 0.0 { r.gamma_minus } else { r.gamma_plus };
-        let v_r = -gamma * lat;
         let (sd, cd) = c.rudder_rad.sin_cos();
-        // F_N = ½ρA_R f_α U_R² sin(δ − atan2(v_R, u_R)), without the angle.
-        let f_n = self.half_rho_ar_fa * (u_r * u_r + v_r * v_r).sqrt() * (u_r * sd - v_r * cd);
-        Forces {
-            x: xh + x_p - (1.0 - r.t_r) * f_n * sd,
-            y: yh + rotation_sign * yp - (1.0 + r.a_h) * f_n * cd,
-            n: nh + rotation_sign * np - self.rudder_lever * f_n * cd,
-            thrust,
-            rudder_normal: f_n,
+        let d_p = self.diameter;
+        for (k, unit) in self.units.iter().enumerate() {
+            let (p, r) = (&unit.prop, &unit.rudder);
+            // The unit's own surge inflow (the inner propeller of a turn sees less).
+            let u_k = s.u - unit.y_p * s.r;
+            // Wake only with headway, from the inflow angle in velocity form (no division by U).
+            let u_p = if u_k > 0.0 {
+                let lateral = s.v + p.x_l * l * s.r;
+                match p.wake_esso {
+                    // Esso Osaka: w_P = w_P0 − τ|q| − C_P q², q = v' + x'_P r' (U > 0 here since u > 0).
+                    Some((tau, c_p)) => {
+                        let q = lateral / s.u.hypot(s.v);
+                        u_k * (1.0 - (p.wake_fraction - tau * q.abs() - c_p * q * q))
+                    }
+                    None => u_k * propeller::one_minus_wake(p, (-lateral).atan2(u_k)),
+                }
+            } else {
+                u_k
+            };
+            let n = c.rps(k);
+            let (thrust, x_p) = match p.astern_thrust {
+                // Esso Osaka (reference §1b): MMG K_T ahead, effective astern thrust for n < 0.
+                Some([c0, c1, c2, c3]) => {
+                    if n >= 0.0 {
+                        // ρn²D⁴K_T(J), J = u_P/(nD), written without dividing by n.
+                        let t = rho
+                            * d_p
+                            * d_p
+                            * (p.kt[0] * n * n * d_p * d_p + p.kt[1] * n * d_p * u_p + p.kt[2] * u_p * u_p);
+                        (t, (1.0 - p.thrust_deduction) * t)
+                    } else {
+                        let j_s = u_k / (n * d_p);
+                        let kk = if j_s >= c3 { c1 + c2 * j_s } else { c0 };
+                        let x = rho * n * n * d_p.powi(4) * kk;
+                        (x, x)
+                    }
+                }
+                None => {
+                    let t = four_quadrant::thrust(u_p, n, d_p, rho, kt_scale);
+                    (t, if n >= 0.0 { (1.0 - p.thrust_deduction) * t } else { t })
+                }
+            };
+            let (yp, np) = lowspeed::propeller_side_force(rho, l, d, u_k, n, d_p);
+            let u_r = lowspeed::rudder_inflow(u_k, u_p, thrust, n, rho, d_p, self.eta, r.epsilon, r.kappa);
+            let lat = s.v + r.l_r_l * l * s.r;
+            let gamma = if lat > 0.0 { r.gamma_minus } else { r.gamma_plus };
+            let v_r = -gamma * lat;
+            // F_N = ½ρA_R f_α U_R² sin(δ − atan2(v_R, u_R)), without the angle.
+            let f_n = self.half_rho_ar_fa * (u_r * u_r + v_r * v_r).sqrt() * (u_r * sd - v_r * cd);
+            let x_r = -(1.0 - r.t_r) * f_n * sd;
+            f.x += x_p + x_r;
+            f.y += unit.h * yp - (1.0 + r.a_h) * f_n * cd;
+            // A surge force F_x at y turns the bow by −y F_x.
+            f.n += unit.h * np - self.rudder_lever * f_n * cd - unit.y_p * x_p - unit.y_r * x_r;
+            f.thrust += thrust;
+            f.rudder_normal += f_n;
         }
+        f
     }
 
-    /// MMG standard forces (first quadrant: u > 0, n > 0).
+    /// MMG standard forces (first quadrant: u > 0, n > 0); a twin screw sums its two
+    /// units (reference page §5), each with its own inflow u − y_P r.
     #[inline]
     fn forces_mmg(&self, s: &State, c: &Controls) -> Forces {
         let v = &self.vessel;
@@ -308,35 +375,43 @@ impl ShipModel {
         let r_nd = s.r * self.l * inv_u;
         let (xh, yh, nh) = hull::forces_nd(&v.hull, v_nd, r_nd);
         let q = speed * speed;
-
-        let beta = s.drift();
-        let beta_p = beta - v.propeller.x_l * r_nd;
-        let omw = propeller::one_minus_wake(&v.propeller, beta_p);
-        let n = c.propeller_rps;
-        let j = s.u * omw / (n * self.diameter);
-        let kt = propeller::kt(&v.propeller, j);
-        let thrust = self.rho_d4 * n * n * kt;
-
-        let inflow = rudder::RudderInflow {
-            u: s.u,
-            speed,
-            beta,
-            r_nd,
-            one_minus_wp: omw,
-            kt,
-            j,
-            eta: self.eta,
+        let mut f = Forces {
+            x: self.half_rho_l_d * q * xh,
+            y: self.half_rho_l_d * q * yh,
+            n: self.half_rho_l2_d * q * nh,
+            ..Forces::default()
         };
+        let beta = s.drift();
         let (sd, cd) = c.rudder_rad.sin_cos();
-        let f_n = self.half_rho_ar_fa * rudder::normal_force_per_half_rho_a_f(&v.rudder, &inflow, sd, cd);
-        let r = &v.rudder;
-        Forces {
-            x: self.half_rho_l_d * q * xh - (1.0 - r.t_r) * f_n * sd + (1.0 - v.propeller.thrust_deduction) * thrust,
-            y: self.half_rho_l_d * q * yh - (1.0 + r.a_h) * f_n * cd,
-            n: self.half_rho_l2_d * q * nh - self.rudder_lever * f_n * cd,
-            thrust,
-            rudder_normal: f_n,
+        for (k, unit) in self.units.iter().enumerate() {
+            let (p, r) = (&unit.prop, &unit.rudder);
+            let u_k = s.u - unit.y_p * s.r;
+            let beta_p = beta - p.x_l * r_nd;
+            let omw = propeller::one_minus_wake(p, beta_p);
+            let n = c.rps(k);
+            let j = u_k * omw / (n * self.diameter);
+            let kt = propeller::kt(p, j);
+            let thrust = self.rho_d4 * n * n * kt;
+            let inflow = rudder::RudderInflow {
+                u: u_k,
+                speed,
+                beta,
+                r_nd,
+                one_minus_wp: omw,
+                kt,
+                j,
+                eta: self.eta,
+            };
+            let f_n = self.half_rho_ar_fa * rudder::normal_force_per_half_rho_a_f(r, &inflow, sd, cd);
+            let x_p = (1.0 - p.thrust_deduction) * thrust;
+            let x_r = -(1.0 - r.t_r) * f_n * sd;
+            f.x += x_p + x_r;
+            f.y -= (1.0 + r.a_h) * f_n * cd;
+            f.n += -self.rudder_lever * f_n * cd - unit.y_p * x_p - unit.y_r * x_r;
+            f.thrust += thrust;
+            f.rudder_normal += f_n;
         }
+        f
     }
 
     /// Time derivative of the state (MMG eq. 4 and the kinematics).
@@ -381,16 +456,7 @@ impl ShipModel {
             u: speed_m_s,
             ..State::default()
         };
-        let x = |n: f64| {
-            self.forces(
-                &s,
-                &Controls {
-                    rudder_rad: 0.0,
-                    propeller_rps: n,
-                },
-            )
-            .x
-        };
+        let x = |n: f64| self.forces(&s, &Controls::uniform(0.0, n)).x;
         // Bracket: from a very light loading upwards until the surge force is positive.
         let mut lo = speed_m_s / self.diameter * 1e-3;
         let mut hi = speed_m_s / self.diameter;

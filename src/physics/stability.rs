@@ -65,10 +65,7 @@ pub fn whole_ship(model: &ShipModel, speed_m_s: f64, propeller_rps: f64) -> Line
     let v = model.vessel();
     let l = v.length_pp_m;
     let q = 0.5 * v.water_density_kg_m3 * l * v.draught_m * speed_m_s;
-    let c = Controls {
-        rudder_rad: 0.0,
-        propeller_rps,
-    };
+    let c = Controls::uniform(0.0, propeller_rps);
     let base = State {
         u: speed_m_s,
         ..State::default()

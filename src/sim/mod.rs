@@ -116,14 +116,32 @@ impl<F: FnMut(&Track) -> bool> StopRule for F {
     }
 }
 
+/// The actuators of a run: the steering gear and the engines (starboard or single,
+/// port), each moving by itself.
+#[derive(Debug, Clone, Copy)]
+struct Actuators {
+    rudder: RateLimited,
+    engine: Engine,
+    engine_port: Engine,
+}
+
+impl Actuators {
+    /// The controls `t` seconds from now.
+    #[inline]
+    fn after(&self, t: f64) -> Controls {
+        Controls {
+            rudder_rad: self.rudder.value_after(t),
+            propeller_rps: self.engine.value_after(t),
+            propeller_rps_port: self.engine_port.value_after(t),
+        }
+    }
+}
+
 /// One RK4 step of length `h` from `s` (whose derivative is `k1`), with the
-/// rudder and the engine moving as their actuators say.
+/// rudder and the engines moving as their actuators say.
 #[inline]
-fn rk4<D: Dynamics + ?Sized>(model: &D, s: &State, k1: &State, rudder: &RateLimited, engine: &Engine, h: f64) -> State {
-    let c = |t: f64| Controls {
-        rudder_rad: rudder.value_after(t),
-        propeller_rps: engine.value_after(t),
-    };
+fn rk4<D: Dynamics + ?Sized>(model: &D, s: &State, k1: &State, act: &Actuators, h: f64) -> State {
+    let c = |t: f64| act.after(t);
     let c_half = c(0.5 * h);
     let k2 = model.derivative(&s.add_scaled(k1, 0.5 * h), &c_half);
     let k3 = model.derivative(&s.add_scaled(&k2, 0.5 * h), &c_half);
@@ -152,8 +170,7 @@ struct Executor<'p> {
     program: &'p Program,
     next: usize,
     psi0: f64,
-    rudder: RateLimited,
-    engine: Engine,
+    act: Actuators,
     /// Tolerance on time triggers [s].
     eps_t: f64,
 }
@@ -165,8 +182,9 @@ impl Executor<'_> {
 
     fn controls(&self) -> Controls {
         Controls {
-            rudder_rad: self.rudder.value,
-            propeller_rps: self.engine.value,
+            rudder_rad: self.act.rudder.value,
+            propeller_rps: self.act.engine.value,
+            propeller_rps_port: self.act.engine_port.value,
         }
     }
 
@@ -175,9 +193,10 @@ impl Executor<'_> {
             t,
             state,
             deriv,
-            rudder_rad: self.rudder.value,
-            rudder_order_rad: self.rudder.order,
-            propeller_rps: self.engine.value,
+            rudder_rad: self.act.rudder.value,
+            rudder_order_rad: self.act.rudder.order,
+            propeller_rps: self.act.engine.value,
+            propeller_rps_port: self.act.engine_port.value,
         }
     }
 
@@ -193,12 +212,24 @@ impl Executor<'_> {
                 break;
             }
             located = false;
+            let a = &mut self.act;
             match o.action {
-                Action::Rudder { angle_rad } => self.rudder.order = angle_rad,
+                Action::Rudder { angle_rad } => a.rudder.order = angle_rad,
                 Action::Propeller { rps } => {
-                    self.engine = Engine::steady(rps, self.engine.command.rate, self.engine.lag_s)
+                    a.engine = Engine::steady(rps, a.engine.command.rate, a.engine.lag_s);
+                    a.engine_port = a.engine;
                 }
-                Action::Engine { rps } => self.engine.order(rps),
+                Action::Engine { rps } => {
+                    a.engine.order(rps);
+                    a.engine_port.order(rps);
+                }
+                Action::Engines {
+                    starboard_rps,
+                    port_rps,
+                } => {
+                    a.engine.order(starboard_rps);
+                    a.engine_port.order(port_rps);
+                }
             }
             fired.push(Fired {
                 order: self.next,
@@ -244,20 +275,24 @@ pub fn run<D: Dynamics + ?Sized>(
     let u0 = settings.approach_speed_m_s;
     let max_speed = 3.0 * u0;
     let ahead_only = model.ahead_only();
+    let engine = Engine::steady(
+        start.propeller_rps,
+        settings.engine.ramp_rps_per_s,
+        settings.engine.lag_s,
+    );
     let mut ex = Executor {
         program,
         next: 0,
         psi0: start.state.psi,
-        rudder: RateLimited {
-            value: start.rudder_rad,
-            order: start.rudder_rad,
-            rate: model.rudder_rate_rad_s(),
+        act: Actuators {
+            rudder: RateLimited {
+                value: start.rudder_rad,
+                order: start.rudder_rad,
+                rate: model.rudder_rate_rad_s(),
+            },
+            engine,
+            engine_port: engine,
         },
-        engine: Engine::steady(
-            start.propeller_rps,
-            settings.engine.ramp_rps_per_s,
-            settings.engine.lag_s,
-        ),
         eps_t: 1e-9 * dt,
     };
     let psi0 = ex.psi0;
@@ -275,42 +310,45 @@ pub fn run<D: Dynamics + ?Sized>(
     while t < limit - ex.eps_t {
         // The step: at most dt, cut where the rudder reaches its order and at a timed order.
         let mut h = dt.min(limit - t);
-        for to_order in [ex.rudder.time_to_order(), ex.engine.time_to_order()] {
+        for to_order in [
+            ex.act.rudder.time_to_order(),
+            ex.act.engine.time_to_order(),
+            ex.act.engine_port.time_to_order(),
+        ] {
             if to_order > 0.0 && to_order < h {
                 h = to_order;
             }
         }
         // The force models switch at n = 0 (thrust deduction, race direction): cut the
         // step where the revolutions pass through zero, so no step straddles the switch.
-        let (n_now, n_end) = (ex.engine.value, ex.engine.value_after(h));
-        if n_now != 0.0
-            && n_now.signum() != n_end.signum()
-            && let Some(t0) = roots::bisect_secant(|t| ex.engine.value_after(t), 0.0, h, 1e-12 * h)
-            && t0 > 0.0
-        {
-            h = t0;
+        for e in [ex.act.engine, ex.act.engine_port] {
+            let (n_now, n_end) = (e.value, e.value_after(h));
+            if n_now != 0.0
+                && n_now.signum() != n_end.signum()
+                && let Some(t0) = roots::bisect_secant(|t| e.value_after(t), 0.0, h, 1e-12 * h)
+                && t0 > 0.0
+            {
+                h = t0;
+            }
         }
         if let Some(Trigger::AtTime { t_s }) = ex.pending()
             && t_s - t < h
         {
             h = (t_s - t).max(0.0);
         }
-        let (rudder, engine) = (ex.rudder, ex.engine);
-        let mut new = rk4(model, &state, &deriv, &rudder, &engine, h);
+        let act = ex.act;
+        let mut new = rk4(model, &state, &deriv, &act, h);
         let mut heading_event = false;
         if let Some(Trigger::HeadingChange { change_rad }) = ex.pending()
             && heading_reached(change_rad, new.psi - psi0)
         {
             // Locate the crossing on the Hermite interpolant of ψ and redo the step to it.
-            let end = Controls {
-                rudder_rad: rudder.value_after(h),
-                propeller_rps: engine.value_after(h),
-            };
+            let end = act.after(h);
             let d_end = model.derivative(&new, &end);
             let seg = roots::Hermite::new(state.psi - psi0, deriv.psi, new.psi - psi0, d_end.psi, h);
             if let Some(tau) = seg.crossing(change_rad) {
                 h = tau;
-                new = rk4(model, &state, &deriv, &rudder, &engine, h);
+                new = rk4(model, &state, &deriv, &act, h);
                 // One Newton correction on the RK4 solution itself, so the order fires
                 // at the trigger heading to round-off rather than to the interpolation error.
                 let miss = new.psi - psi0 - change_rad;
@@ -318,14 +356,15 @@ pub fn run<D: Dynamics + ?Sized>(
                     let h2 = h - miss / new.r;
                     if h2 > 0.0 && h2 <= dt {
                         h = h2;
-                        new = rk4(model, &state, &deriv, &rudder, &engine, h);
+                        new = rk4(model, &state, &deriv, &act, h);
                     }
                 }
             }
             heading_event = true;
         }
-        ex.rudder.advance(h);
-        ex.engine.advance(h);
+        ex.act.rudder.advance(h);
+        ex.act.engine.advance(h);
+        ex.act.engine_port.advance(h);
         t += h;
         if let Some(Trigger::AtTime { t_s }) = ex.pending()
             && (t - t_s).abs() <= ex.eps_t

@@ -37,10 +37,18 @@ pub enum Action {
         rps: f64,
     },
     /// A telegraph order: the engine ramps to these revolutions [1/s] at its
-    /// reversal rate, through its lag.
+    /// reversal rate, through its lag (every shaft of a twin screw).
     Engine {
         /// Ordered revolutions [1/s].
         rps: f64,
+    },
+    /// Telegraph orders to the two shafts of a twin screw, each ramping at the
+    /// reversal rate through the lag.
+    Engines {
+        /// Starboard shaft [1/s].
+        starboard_rps: f64,
+        /// Port shaft [1/s].
+        port_rps: f64,
     },
 }
 

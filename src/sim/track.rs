@@ -17,8 +17,22 @@ pub struct Sample {
     pub rudder_rad: f64,
     /// Ordered rudder angle [rad].
     pub rudder_order_rad: f64,
-    /// Propeller revolutions [1/s].
+    /// Propeller revolutions [1/s] (of a twin screw: the starboard shaft).
     pub propeller_rps: f64,
+    /// Revolutions of the port shaft of a twin screw [1/s] (equal to `propeller_rps`
+    /// unless the shafts were ordered apart).
+    pub propeller_rps_port: f64,
+}
+
+impl Sample {
+    /// The controls in force at this sample.
+    pub fn controls(&self) -> crate::physics::Controls {
+        crate::physics::Controls {
+            rudder_rad: self.rudder_rad,
+            propeller_rps: self.propeller_rps,
+            propeller_rps_port: self.propeller_rps_port,
+        }
+    }
 }
 
 /// An order that fired.

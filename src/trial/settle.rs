@@ -4,7 +4,7 @@
 //! |ṙ|·L²/U² and |u̇|·L/U² both stay below [`SETTLED_ACCELERATION`] for one
 //! `window_s` (one L/U of the approach) without interruption.
 
-use crate::physics::{Controls, ShipModel, State};
+use crate::physics::{ShipModel, State};
 use crate::sim::track::Sample;
 
 /// Bound on the nondimensional accelerations for a settled state.
@@ -61,10 +61,7 @@ pub const SETTLED_ACCELERATION_FINE: f64 = 1e-5;
 /// fold of an instability loop it could otherwise land on the unstable branch,
 /// which no trial can reach. Otherwise the simulated state is returned.
 pub fn steady_state(model: &ShipModel, s: &Sample) -> State {
-    let c = Controls {
-        rudder_rad: s.rudder_rad,
-        propeller_rps: s.propeller_rps,
-    };
+    let c = s.controls();
     let Some(eq) = model.steady_turn(&s.state, &c) else {
         return s.state;
     };

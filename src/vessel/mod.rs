@@ -207,6 +207,28 @@ pub struct Rudder {
     pub rate_rad_s: f64,
 }
 
+/// A symmetric twin-screw, twin-rudder arrangement. The vessel's `propeller` and
+/// `rudder` describe the starboard unit at +y; the port unit at −y is its mirror
+/// image (C2⁺↔C2⁻, γ_R⁺↔γ_R⁻: each unit has its own inner and outer side), turning
+/// the way `port_rotation` says.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Twin {
+    /// y_P of the starboard shaft [m] (> 0); the port shaft is at −y_P.
+    pub propeller_y_m: f64,
+    /// y_R of the starboard rudder [m] (≥ 0); the port rudder is at −y_R.
+    pub rudder_y_m: f64,
+    /// Sense of rotation of the port propeller.
+    pub port_rotation: Option<Rotation>,
+}
+
+impl Twin {
+    /// Outward turning (starboard right-handed, port left-handed: the textbook's
+    /// "the same as the side").
+    pub fn outward_turning(&self, starboard: Option<Rotation>) -> bool {
+        starboard == Some(Rotation::Right) && self.port_rotation == Some(Rotation::Left)
+    }
+}
+
 /// A validated vessel in SI units and radians, at the scale of its file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Vessel {
@@ -236,10 +258,12 @@ pub struct Vessel {
     pub test_speed_m_s: f64,
     /// Hull coefficients.
     pub hull: MmgHull,
-    /// The propeller.
+    /// The propeller (of a twin screw: the starboard unit).
     pub propeller: Propeller,
-    /// The rudder.
+    /// The rudder (of twin rudders: the starboard one).
     pub rudder: Rudder,
+    /// A symmetric twin-screw arrangement, when there are two units.
+    pub twin: Option<Twin>,
     /// The engine, when described.
     pub engine: Option<Engine>,
     /// Low-speed hull parameters (used for crash stops).
@@ -292,20 +316,44 @@ impl Vessel {
         v.rudder.area_m2 *= k * k;
         v.rudder.span_m *= k;
         v.rudder.rate_rad_s /= sk;
+        if let Some(t) = &mut v.twin {
+            t.propeller_y_m *= k;
+            t.rudder_y_m *= k;
+        }
         v
     }
 
     /// The left-handed (or right-handed) copy of this ship: its exact mirror
     /// image — rotation reversed and the swirl asymmetries C2⁺↔C2⁻, γ_R⁺↔γ_R⁻ swapped.
+    ///
+    /// Of a twin screw the new starboard unit is the mirror of the old port unit,
+    /// which is itself the mirror of the described starboard unit: the asymmetries
+    /// stay, and the two senses of rotation are exchanged and reversed.
     pub fn mirrored(&self) -> Vessel {
+        let flip = |r: Option<Rotation>| {
+            r.map(|r| match r {
+                Rotation::Right => Rotation::Left,
+                Rotation::Left => Rotation::Right,
+            })
+        };
         let mut v = self.clone();
-        std::mem::swap(&mut v.propeller.wake_c2_plus, &mut v.propeller.wake_c2_minus);
-        std::mem::swap(&mut v.rudder.gamma_plus, &mut v.rudder.gamma_minus);
-        v.propeller.rotation = self.propeller.rotation.map(|r| match r {
-            Rotation::Right => Rotation::Left,
-            Rotation::Left => Rotation::Right,
-        });
+        match &mut v.twin {
+            Some(t) => {
+                v.propeller.rotation = flip(self.twin.and_then(|t| t.port_rotation));
+                t.port_rotation = flip(self.propeller.rotation);
+            }
+            None => {
+                std::mem::swap(&mut v.propeller.wake_c2_plus, &mut v.propeller.wake_c2_minus);
+                std::mem::swap(&mut v.rudder.gamma_plus, &mut v.rudder.gamma_minus);
+                v.propeller.rotation = flip(self.propeller.rotation);
+            }
+        }
         v
+    }
+
+    /// Number of propellers (1 or 2).
+    pub fn propeller_count(&self) -> usize {
+        if self.twin.is_some() { 2 } else { 1 }
     }
 
     /// Load and validate a vessel file.

@@ -13,10 +13,10 @@ pub struct VesselFile {
     pub particulars: Particulars,
     /// Hull force model.
     pub hull: HullSection,
-    /// Propellers (exactly one for now).
+    /// Propellers: one on the centreline, or a symmetric twin-screw pair.
     #[serde(default)]
     pub propeller: Vec<PropellerSection>,
-    /// Rudders (exactly one for now).
+    /// Rudders: one behind each propeller.
     #[serde(default)]
     pub rudder: Vec<RudderSection>,
     /// Engine and telegraph (needed for stopping trials).
@@ -208,6 +208,9 @@ pub struct PropellerSection {
     /// x'_P, longitudinal position / L (negative aft of midship).
     #[serde(rename = "x_L")]
     pub x_l: Option<f64>,
+    /// Lateral position of the shaft y_P [m], positive to starboard: 0 (default) for a
+    /// single screw; a twin screw has one unit at +y_P and one at −y_P.
+    pub y_m: Option<f64>,
     /// Thrust deduction factor t_P.
     pub thrust_deduction: Option<f64>,
     /// Wake fraction in straight running w_P0.
@@ -323,6 +326,9 @@ pub struct RudderSection {
     /// x'_R, rudder position / L (−0.5 at the aft perpendicular).
     #[serde(rename = "x_L")]
     pub x_l: Option<f64>,
+    /// Lateral position of the rudder stock y_R [m], positive to starboard: 0 (default)
+    /// for a single rudder; twin rudders sit at ±y_R, each behind its propeller.
+    pub y_m: Option<f64>,
     /// Steering resistance deduction t_R.
     pub t_R: Option<f64>,
     /// Rudder-force increase factor a_H.
