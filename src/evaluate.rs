@@ -8,7 +8,9 @@ use crate::physics::stability::{self, LinearStability};
 use crate::sim::program::{Action, Program, Trigger};
 use crate::sim::{self, EngineResponse, Settings, Start, track::Track};
 use crate::trial::spiral::SpiralPoint;
-use crate::trial::{self, Manoeuvre, Metrics, TrialFile, TrialSpec, crash_stop, pullout, spiral, turning, zigzag};
+use crate::trial::{
+    self, Manoeuvre, Metrics, TrialFile, TrialSpec, crash_stop, pullout, spin, spiral, turning, zigzag,
+};
 use crate::units::KNOT_M_S;
 use crate::vessel::Telegraph;
 use crate::vessel::Vessel;
@@ -214,6 +216,34 @@ pub fn run_trial(
             let m = crash_stop::measure_acceleration(&track, u_end, l, set.time_limit_s);
             (set.time_limit_s, m, track)
         }
+        Manoeuvre::Spin { ahead, astern } => {
+            let (n_ahead, response) = telegraph(model, ahead)?;
+            let (n_astern, _) = telegraph(model, astern)?;
+            // From rest: the four-quadrant curve scaled at the test speed's approach, and the
+            // step and time limit from the test speed's L/U.
+            let u_test = v.test_speed_m_s;
+            let n_full = model.self_propulsion_rps(u_test).unwrap_or(rps);
+            let low = model.low_speed(u_test, n_full);
+            let program = spin::plan(n_ahead, n_astern, spec.side);
+            let l_over_u_test = l / u_test;
+            let set = Settings {
+                dt_s: opts.step_l_over_u * l_over_u_test,
+                time_limit_s: spec
+                    .time_limit_s
+                    .unwrap_or(spin::DEFAULT_TIME_LIMIT_L_OVER_U * l_over_u_test),
+                approach_speed_m_s: u_test,
+                engine: response,
+            };
+            let rest = Start {
+                state: crate::physics::State::default(),
+                rudder_rad: 0.0,
+                propeller_rps: 0.0,
+            };
+            let mut stop = spin::stop_rule(spec.side);
+            let track = sim::run(&low, &rest, &program, &set, &mut stop)?;
+            let m = spin::measure(&track, spec.side, l, set.time_limit_s);
+            (set.time_limit_s, m, track)
+        }
         Manoeuvre::PullOut { rudder_rad } => {
             let (m, track) = pullout::run(model, &start, dt, rudder_rad, spec.side)?;
             (pullout::PHASE_LIMIT_L_OVER_U * l_over_u, m, track)
@@ -232,7 +262,10 @@ pub fn run_trial(
         spiral: spiral_points,
         force_model: match spec.manoeuvre {
             _ if low_only.is_some() => "low-speed",
-            Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } | Manoeuvre::Acceleration { .. } => "low-speed",
+            Manoeuvre::CrashStop { .. }
+            | Manoeuvre::Stopping { .. }
+            | Manoeuvre::Acceleration { .. }
+            | Manoeuvre::Spin { .. } => "low-speed",
             _ => "mmg",
         },
         environment: *model.environment(),

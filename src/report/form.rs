@@ -153,12 +153,29 @@ pub fn build(v: &VesselResult) -> Form {
             )
         })
         .unwrap_or_default();
+    let (each, at_p, at_r) = match ves.twin {
+        Some(t) => (
+            " each",
+            format!(
+                ", at ±{} m, {}",
+                num(t.propeller_y_m),
+                if t.outward_turning(ves.propeller.rotation) {
+                    "outward turning"
+                } else {
+                    "not outward turning"
+                }
+            ),
+            format!(", at ±{} m", num(t.rudder_y_m)),
+        ),
+        None => ("", String::new(), String::new()),
+    };
     form.arrangement = format!(
-        "Rudders: 1 (A_R {} m², hard over {:.0}°, {:.2} °/s). Propellers: 1 (D_P {} m{rps}).",
+        "Rudders: {n} (A_R {} m²{each}, hard over {:.0}°, {:.2} °/s{at_r}). Propellers: {n} (D_P {} m{at_p}{rps}).",
         num(ves.rudder.area_m2),
         ves.rudder.max_rad.to_degrees(),
         ves.rudder.rate_rad_s.to_degrees(),
-        num(ves.propeller.diameter_m)
+        num(ves.propeller.diameter_m),
+        n = ves.propeller_count(),
     );
     criteria_rows(&v.criteria, &mut form);
     if let Some(st) = &v.stability {
@@ -282,9 +299,15 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
             FigureTable {
                 name: name.to_string(),
                 subtitle: format!(
-                    "{} at {:.2} kn, propeller {:.3} rps ({}), step {:.3} s, {} model{}{side_word}",
+                    "{} {} kn, propeller {:.3} rps ({}), step {:.3} s, {} model{}{side_word}",
                     first.spec.manoeuvre.kind(),
-                    to_kn(first.approach_speed_m_s),
+                    match first.spec.manoeuvre {
+                        // From rest: the speed and revolutions are full ahead's reference.
+                        crate::trial::Manoeuvre::Spin { .. } | crate::trial::Manoeuvre::Acceleration { .. } => {
+                            format!("from rest; full ahead at {:.2}", to_kn(first.approach_speed_m_s))
+                        }
+                        _ => format!("at {:.2}", to_kn(first.approach_speed_m_s)),
+                    },
                     first.propeller_rps,
                     if first.rps_solved { "self-propulsion" } else { "given" },
                     first.dt_s,

@@ -346,7 +346,8 @@ pub fn write_plots(
         }
         let base = super::base_name(&t.spec.name);
         match t.spec.manoeuvre {
-            Manoeuvre::Turning { .. } => {
+            // A spin is drawn like a turning circle: the midship track with the ship's outline.
+            Manoeuvre::Turning { .. } | Manoeuvre::Spin { .. } => {
                 if done.contains(&base) {
                     continue;
                 }

@@ -7,6 +7,7 @@ pub mod metrics;
 pub mod pullout;
 pub mod schema;
 pub mod settle;
+pub mod spin;
 pub mod spiral;
 pub mod turning;
 pub mod zigzag;
@@ -95,6 +96,13 @@ pub enum Manoeuvre {
         /// The order given at t = 0.
         order: crate::vessel::Telegraph,
     },
+    /// Spin on the spot of a twin screw from rest: the outer engine ahead, the inner astern.
+    Spin {
+        /// Order of the engine going ahead.
+        ahead: crate::vessel::Telegraph,
+        /// Order of the engine going astern.
+        astern: crate::vessel::Telegraph,
+    },
 }
 
 impl Manoeuvre {
@@ -108,6 +116,7 @@ impl Manoeuvre {
             Manoeuvre::CrashStop { .. } => "crash-stop",
             Manoeuvre::Stopping { .. } => "stopping",
             Manoeuvre::Acceleration { .. } => "acceleration",
+            Manoeuvre::Spin { .. } => "spin",
         }
     }
 
@@ -119,7 +128,7 @@ impl Manoeuvre {
             | Manoeuvre::Spiral { rudder_rad }
             | Manoeuvre::PullOut { rudder_rad }
             | Manoeuvre::CrashStop { rudder_rad } => rudder_rad,
-            Manoeuvre::Stopping { .. } | Manoeuvre::Acceleration { .. } => 0.0,
+            Manoeuvre::Stopping { .. } | Manoeuvre::Acceleration { .. } | Manoeuvre::Spin { .. } => 0.0,
         }
     }
 
@@ -131,6 +140,11 @@ impl Manoeuvre {
             Manoeuvre::Spiral { .. } => "spiral".to_string(),
             Manoeuvre::CrashStop { rudder_rad: 0.0 } => "crash-stop".to_string(),
             Manoeuvre::Acceleration { order } => format!("acceleration-{}", order.name().replace('_', "-")),
+            Manoeuvre::Spin { ahead, astern } => format!(
+                "spin-{}-{}",
+                ahead.name().replace('_', "-"),
+                astern.name().replace('_', "-")
+            ),
             Manoeuvre::Stopping {
                 order,
                 approach_speed_m_s,
@@ -194,7 +208,7 @@ pub struct TrialFile {
 /// The telegraph order named by a trial's `engine` key (or `default`), one of `allowed`.
 fn telegraph_order(
     c: &mut Checker,
-    k: &str,
+    field: &str,
     given: Option<&str>,
     default: crate::vessel::Telegraph,
     allowed: &[crate::vessel::Telegraph],
@@ -209,7 +223,7 @@ fn telegraph_order(
         .unwrap_or_default();
     let list: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
     c.error(
-        &format!("{k}.engine"),
+        field,
         format!("expected one of {}, found `{name}`{hint}", list.join(", ")),
     );
     None
@@ -396,7 +410,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             use crate::vessel::Telegraph::{FullAhead, HalfAhead, SlowAhead};
             let Some(order) = telegraph_order(
                 &mut c,
-                &k,
+                &format!("{k}.engine"),
                 t.engine.as_deref(),
                 FullAhead,
                 &[SlowAhead, HalfAhead, FullAhead],
@@ -427,11 +441,81 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             });
             continue;
         }
+        if t.kind == TrialKindName::Spin {
+            use crate::vessel::Telegraph::{FullAhead, FullAstern, HalfAhead, HalfAstern, SlowAhead, SlowAstern};
+            reject(
+                &mut c,
+                &k,
+                "a spin",
+                &[
+                    ("rudder_deg", t.rudder_deg.is_some()),
+                    ("check_deg", t.check_deg.is_some()),
+                    ("executes", t.executes.is_some()),
+                    ("engine", t.engine.is_some()),
+                    ("speeds_kn", t.speeds_kn.is_some()),
+                ],
+            );
+            if vessel.twin.is_none() {
+                c.error(
+                    &k,
+                    format!(
+                        "a spin on the spot needs a twin screw (two [[propeller]] at ±y_m), but {} has one propeller",
+                        vessel.file
+                    ),
+                );
+                continue;
+            }
+            let ahead = telegraph_order(
+                &mut c,
+                &format!("{k}.ahead"),
+                t.ahead.as_deref(),
+                SlowAhead,
+                &[SlowAhead, HalfAhead, FullAhead],
+            );
+            let astern = telegraph_order(
+                &mut c,
+                &format!("{k}.astern"),
+                t.astern.as_deref(),
+                HalfAstern,
+                &[SlowAstern, HalfAstern, FullAstern],
+            );
+            let (Some(ahead), Some(astern)) = (ahead, astern) else {
+                continue;
+            };
+            if !(engine_has(&mut c, &k, &vessel, ahead, "a spin") & engine_has(&mut c, &k, &vessel, astern, "a spin")) {
+                continue;
+            }
+            let m = Manoeuvre::Spin { ahead, astern };
+            let sides: &[Side] = match t.side.unwrap_or(SideSpec::Both) {
+                SideSpec::Both => &[Side::Starboard, Side::Port],
+                SideSpec::Starboard => &[Side::Starboard],
+                SideSpec::Port => &[Side::Port],
+            };
+            for &side in sides {
+                let name = format!("{}-{}", t.name.clone().unwrap_or_else(|| m.base_name()), side.as_str());
+                if trials.iter().any(|x: &TrialSpec| x.name == name) {
+                    c.error(
+                        &format!("{k}.kind"),
+                        format!("expected unique trial names, found `{name}` twice (give one a `name`)"),
+                    );
+                }
+                trials.push(TrialSpec {
+                    name,
+                    manoeuvre: m,
+                    side,
+                    time_limit_s: t.time_limit_s,
+                });
+            }
+            continue;
+        }
+        if t.ahead.is_some() || t.astern.is_some() {
+            c.error(&k, "`ahead` and `astern` apply to a spin only");
+        }
         if t.kind == TrialKindName::Stopping {
             use crate::vessel::Telegraph::{FullAstern, HalfAstern, SlowAstern, Stop};
             let Some(order) = telegraph_order(
                 &mut c,
-                &k,
+                &format!("{k}.engine"),
                 t.engine.as_deref(),
                 Stop,
                 &[Stop, SlowAstern, HalfAstern, FullAstern],
@@ -507,7 +591,9 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             c.error(&k, "`engine` and `speeds_kn` apply to a stopping trial only");
         }
         let manoeuvre = match t.kind {
-            TrialKindName::Stopping | TrialKindName::Acceleration => unreachable!("handled above"),
+            TrialKindName::Stopping | TrialKindName::Acceleration | TrialKindName::Spin => {
+                unreachable!("handled above")
+            }
             TrialKindName::CrashStop => {
                 reject(&mut c, &k, "a crash stop", &zigzag_only);
                 let deg = t.rudder_deg.unwrap_or(0.0);

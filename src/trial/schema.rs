@@ -50,6 +50,8 @@ pub enum TrialKindName {
     Stopping,
     /// Acceleration from rest to a telegraph order ahead.
     Acceleration,
+    /// Spin on the spot of a twin screw: one engine ahead, the other astern.
+    Spin,
 }
 
 /// `side = "port" | "starboard" | "both"`.
@@ -86,6 +88,10 @@ pub struct TrialRaw {
     pub engine: Option<String>,
     /// Approach speeds of a stopping trial [kn].
     pub speeds_kn: Option<Vec<f64>>,
+    /// Spin: telegraph order of the engine going ahead (default `slow_ahead`).
+    pub ahead: Option<String>,
+    /// Spin: telegraph order of the engine going astern (default `half_astern`).
+    pub astern: Option<String>,
 }
 
 /// `wind = { speed_kn, from_deg }`

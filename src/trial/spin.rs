@@ -1,0 +1,106 @@
+//! Spin on the spot of a twin-screw ship (reference page `low-speed-astern-twin-wind.md`
+//! §5; the textbook's "turning the ship on the spot when the propellers are working
+//! against each other"; A.601 low-speed manoeuvring).
+//!
+//! Program: from rest with both shafts stopped and the rudders amidships, at t = 0 the
+//! engine on the outer side of the intended turn is ordered ahead and the other astern
+//! (spin to starboard = port ahead + starboard astern); each ramps at the engine's
+//! reversal rate. The run ends when the heading has changed 360° to that side, or at the
+//! time limit. The textbook gives the astern engine one step more (its example: slow
+//! ahead against half astern), the defaults here, because a propeller gives less thrust
+//! astern. Figures are of the midship point; the excursion is its distance from where it
+//! started — how nearly "on the spot" the spin is. IMO sets no limit: advisory.
+
+use super::{Metrics, Side};
+use crate::sim::program::{Action, Program, Trigger};
+use crate::sim::track::{Component, Track};
+use crate::units::{KNOT_M_S, to_deg};
+use std::f64::consts::PI;
+
+/// Default time limit as a multiple of L/U at the vessel's test speed.
+pub const DEFAULT_TIME_LIMIT_L_OVER_U: f64 = 200.0;
+
+/// The program: the shaft on the outer side of the turn to `ahead_rps`, the other to
+/// `astern_rps` (< 0), both at t = 0.
+pub fn plan(ahead_rps: f64, astern_rps: f64, side: Side) -> Program {
+    let (starboard_rps, port_rps) = match side {
+        Side::Starboard => (astern_rps, ahead_rps),
+        Side::Port => (ahead_rps, astern_rps),
+    };
+    Program::new().then(
+        Trigger::AtTime { t_s: 0.0 },
+        Action::Engines {
+            starboard_rps,
+            port_rps,
+        },
+    )
+}
+
+/// The stop rule: 360° of heading change to the side.
+pub fn stop_rule(side: Side) -> impl FnMut(&Track) -> bool {
+    move |track: &Track| {
+        let psi0 = track.samples[0].state.psi;
+        side.sign() * (track.last().state.psi - psi0) >= 2.0 * PI
+    }
+}
+
+/// Measure the spin figures from a track.
+pub fn measure(track: &Track, side: Side, length_m: f64, time_limit_s: f64) -> Metrics {
+    let mut m = Metrics::new();
+    let start = track.samples[0].state;
+    let sign = side.sign();
+    let reached = track
+        .samples
+        .iter()
+        .map(|s| sign * (s.state.psi - start.psi))
+        .fold(f64::NEG_INFINITY, f64::max);
+    let why = |deg: f64| {
+        format!(
+            "heading change never reached {deg}° within the time limit of {time_limit_s:.1} s (largest change {:.1}°)",
+            to_deg(reached)
+        )
+    };
+    let at = |deg: f64| {
+        let (i, tau) = track.first_crossing(0, Component::Psi, sign, sign * start.psi + deg.to_radians())?;
+        Some((track.samples[i].t + tau, i, tau))
+    };
+    let dist = |s: &crate::physics::State| (s.x - start.x).hypot(s.y - start.y);
+    for (name, deg) in [("time_to_90_s", 90.0), ("time_to_180_s", 180.0)] {
+        match at(deg) {
+            Some((t, ..)) => m.set(name, t),
+            None => m.undetermined(name, why(deg)),
+        }
+    }
+    let full = at(360.0);
+    // The largest excursion up to the end of the turn (every sample, and the end point).
+    let end = full.map_or(track.samples.len() - 1, |(_, i, _)| i);
+    let mut max_exc = track.samples[..=end].iter().map(|s| dist(&s.state)).fold(0.0, f64::max);
+    match full {
+        Some((t, i, tau)) => {
+            let s = track.state_at(i, tau);
+            let exc = dist(&s);
+            max_exc = max_exc.max(exc);
+            m.set("time_to_360_s", t);
+            m.set("mean_yaw_rate_deg_s", 360.0 / t);
+            m.set("yaw_rate_at_360_deg_s", sign * to_deg(s.r));
+            m.set("speed_at_360_kn", s.speed() / KNOT_M_S);
+            m.set("excursion_at_360_m", exc);
+            m.set("excursion_at_360_L", exc / length_m);
+        }
+        None => {
+            for k in [
+                "time_to_360_s",
+                "mean_yaw_rate_deg_s",
+                "yaw_rate_at_360_deg_s",
+                "speed_at_360_kn",
+                "excursion_at_360_m",
+                "excursion_at_360_L",
+            ] {
+                m.undetermined(k, why(360.0));
+            }
+        }
+    }
+    m.set("max_excursion_m", max_exc);
+    m.set("max_excursion_L", max_exc / length_m);
+    m
+}
