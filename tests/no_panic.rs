@@ -16,7 +16,7 @@ fn base() -> String {
 }
 
 /// The bundled vessel files of every kind: MMG, estimated, low-speed, with windage and engine, seed propulsion.
-const BASES: [&str; 7] = [
+const BASES: [&str; 8] = [
     "trials/vessels/kvlcc2-model.toml",
     "trials/vessels/estimated-kvlcc2.toml",
     "trials/vessels/esso-osaka-model.toml",
@@ -24,6 +24,7 @@ const BASES: [&str; 7] = [
     "trials/fleet/18-coaster.toml",
     "trials/vessels/seed-bulk-carrier.toml",
     "trials/vessels/kvlcc2-seed.toml",
+    "trials/vessels/twin-screw-ferry.toml",
 ];
 
 #[derive(Debug, Clone)]

@@ -746,6 +746,18 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
     }
     let mut w0 = taylor_wake(cb);
     let mut kt_sources: Sources = Vec::new();
+    let twin = out.propeller.len() == 2;
+    if twin
+        && out
+            .propeller
+            .iter()
+            .any(|p| p.thrust_deduction.is_none() || p.x_l.is_none())
+    {
+        warnings.push(
+            "twin screw: Holtrop's thrust deduction and x'_P = −0.5 are single-screw estimates; give `thrust_deduction` and `x_L` for each propeller"
+                .to_string(),
+        );
+    }
     for (i, pr) in out.propeller.iter_mut().enumerate() {
         let k = format!("propeller[{i}]");
         set(
