@@ -1,5 +1,6 @@
 //! KVLCC2 benchmarks at the default (converged) step: one 35° turning circle,
-//! one 10°/10° zig-zag, one crash stop, and the whole `check` programme for one vessel.
+//! one 10°/10° zig-zag, one crash stop, and the whole `check` programme for one vessel;
+//! and the twin-screw ferry's spin on the spot (half ahead against half astern).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use seatrial::evaluate::{Options, run_trial};
@@ -50,6 +51,21 @@ fn bench(c: &mut Criterion) {
     });
     c.bench_function("check_programme_kvlcc2", |b| {
         b.iter(|| seatrial::evaluate::check_vessel(black_box(&full), 0, &opts))
+    });
+    let ferry =
+        seatrial::vessel::Vessel::load(Path::new("trials/vessels/twin-screw-ferry.toml")).expect("bundled vessel");
+    let ferry_model = ShipModel::new(&ferry);
+    let spin = seatrial::trial::TrialSpec {
+        name: "spin".into(),
+        manoeuvre: seatrial::trial::Manoeuvre::Spin {
+            ahead: seatrial::vessel::Telegraph::HalfAhead,
+            astern: seatrial::vessel::Telegraph::HalfAstern,
+        },
+        side: seatrial::trial::Side::Starboard,
+        time_limit_s: None,
+    };
+    c.bench_function("spin_twin_screw_ferry", |b| {
+        b.iter(|| run_trial(black_box(&ferry_model), &spin, ferry.test_speed_m_s, None, &opts).unwrap())
     });
 }
 
