@@ -4,35 +4,16 @@
 //! and against the same KVLCC2 with its open-water K_T curve and the four-quadrant
 //! B4-70 astern (vessels/kvlcc2-seed.toml against vessels/kvlcc2.toml).
 
-use seatrial::evaluate::{Options, run_trial};
+mod common;
+
+use common::{get, vessel as load};
 use seatrial::physics::{Controls, ShipModel, State};
-use seatrial::trial::{Manoeuvre, Metrics, Side, TrialSpec};
+use seatrial::trial::{Manoeuvre, Side};
 use seatrial::units::KNOT_M_S;
 use seatrial::vessel::Vessel;
-use std::path::Path;
 
-fn load(name: &str) -> Vessel {
-    Vessel::load(Path::new(&format!("trials/vessels/{name}.toml"))).unwrap()
-}
-
-fn run(v: &Vessel, manoeuvre: Manoeuvre) -> Metrics {
-    let spec = TrialSpec {
-        name: "t".into(),
-        manoeuvre,
-        side: Side::Starboard,
-        time_limit_s: None,
-    };
-    let opts = Options {
-        keep_tracks: false,
-        ..Options::default()
-    };
-    run_trial(&ShipModel::new(v), &spec, v.test_speed_m_s, None, &opts)
-        .unwrap()
-        .metrics
-}
-
-fn get(m: &Metrics, k: &str) -> f64 {
-    m.value(k).unwrap_or_else(|| panic!("{k}: {:?}", m.get(k)))
+fn run(v: &Vessel, m: Manoeuvre) -> seatrial::trial::Metrics {
+    common::run(v, m, Side::Starboard)
 }
 
 /// T_e of the KVLCC2 seed file: 54 355.36 kW × 0.70 / 15.5 kn.

@@ -4,36 +4,17 @@
 //! The example ferry (trials/vessels/twin-screw-ferry.toml) is assumed throughout: no public
 //! twin-screw coefficient set exists, so these are checks of the model, not of a ship.
 
-use seatrial::evaluate::{Options, run_trial};
+mod common;
+
+use common::{get, run};
 use seatrial::physics::{Controls, Regime, ShipModel, State};
 use seatrial::sim::program::{Action, Program, Trigger};
 use seatrial::sim::{self, Settings, Start};
-use seatrial::trial::{Manoeuvre, Metrics, Side, TrialSpec};
+use seatrial::trial::{Manoeuvre, Side};
 use seatrial::vessel::{Rotation, Telegraph, Vessel};
-use std::path::Path;
 
 fn ferry() -> Vessel {
-    Vessel::load(Path::new("trials/vessels/twin-screw-ferry.toml")).unwrap()
-}
-
-fn run(v: &Vessel, manoeuvre: Manoeuvre, side: Side) -> Metrics {
-    let spec = TrialSpec {
-        name: "t".into(),
-        manoeuvre,
-        side,
-        time_limit_s: None,
-    };
-    let opts = Options {
-        keep_tracks: false,
-        ..Options::default()
-    };
-    run_trial(&ShipModel::new(v), &spec, v.test_speed_m_s, None, &opts)
-        .unwrap()
-        .metrics
-}
-
-fn get(m: &Metrics, k: &str) -> f64 {
-    m.value(k).unwrap_or_else(|| panic!("{k}: {:?}", m.get(k)))
+    common::vessel("twin-screw-ferry")
 }
 
 /// The ferry in the low-speed regime, and its four-quadrant scale factor.

@@ -258,6 +258,27 @@ fn engine_has(c: &mut Checker, k: &str, vessel: &Vessel, order: crate::vessel::T
     }
 }
 
+/// Which of these optional fields a trial table gives.
+fn given<'a>(t: &schema::TrialRaw, names: &[&'a str]) -> Vec<(&'a str, bool)> {
+    names
+        .iter()
+        .map(|&n| {
+            let present = match n {
+                "rudder_deg" => t.rudder_deg.is_some(),
+                "check_deg" => t.check_deg.is_some(),
+                "executes" => t.executes.is_some(),
+                "side" => t.side.is_some(),
+                "engine" => t.engine.is_some(),
+                "speeds_kn" => t.speeds_kn.is_some(),
+                "ahead" => t.ahead.is_some(),
+                "astern" => t.astern.is_some(),
+                _ => false,
+            };
+            (n, present)
+        })
+        .collect()
+}
+
 /// Report each given field that does not apply to this kind of trial.
 fn reject(c: &mut Checker, k: &str, what: &str, fields: &[(&str, bool)]) {
     for (field, given) in fields {
@@ -424,13 +445,18 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 &mut c,
                 &k,
                 "an acceleration trial",
-                &[
-                    ("rudder_deg", t.rudder_deg.is_some()),
-                    ("check_deg", t.check_deg.is_some()),
-                    ("executes", t.executes.is_some()),
-                    ("side", t.side.is_some()),
-                    ("speeds_kn", t.speeds_kn.is_some()),
-                ],
+                &given(
+                    t,
+                    &[
+                        "rudder_deg",
+                        "check_deg",
+                        "executes",
+                        "side",
+                        "speeds_kn",
+                        "ahead",
+                        "astern",
+                    ],
+                ),
             );
             let m = Manoeuvre::Acceleration { order };
             trials.push(TrialSpec {
@@ -440,76 +466,6 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 time_limit_s: t.time_limit_s,
             });
             continue;
-        }
-        if t.kind == TrialKindName::Spin {
-            use crate::vessel::Telegraph::{FullAhead, FullAstern, HalfAhead, HalfAstern, SlowAhead, SlowAstern};
-            reject(
-                &mut c,
-                &k,
-                "a spin",
-                &[
-                    ("rudder_deg", t.rudder_deg.is_some()),
-                    ("check_deg", t.check_deg.is_some()),
-                    ("executes", t.executes.is_some()),
-                    ("engine", t.engine.is_some()),
-                    ("speeds_kn", t.speeds_kn.is_some()),
-                ],
-            );
-            if vessel.twin.is_none() {
-                c.error(
-                    &k,
-                    format!(
-                        "a spin on the spot needs a twin screw (two [[propeller]] at ±y_m), but {} has one propeller",
-                        vessel.file
-                    ),
-                );
-                continue;
-            }
-            let ahead = telegraph_order(
-                &mut c,
-                &format!("{k}.ahead"),
-                t.ahead.as_deref(),
-                SlowAhead,
-                &[SlowAhead, HalfAhead, FullAhead],
-            );
-            let astern = telegraph_order(
-                &mut c,
-                &format!("{k}.astern"),
-                t.astern.as_deref(),
-                HalfAstern,
-                &[SlowAstern, HalfAstern, FullAstern],
-            );
-            let (Some(ahead), Some(astern)) = (ahead, astern) else {
-                continue;
-            };
-            if !(engine_has(&mut c, &k, &vessel, ahead, "a spin") & engine_has(&mut c, &k, &vessel, astern, "a spin")) {
-                continue;
-            }
-            let m = Manoeuvre::Spin { ahead, astern };
-            let sides: &[Side] = match t.side.unwrap_or(SideSpec::Both) {
-                SideSpec::Both => &[Side::Starboard, Side::Port],
-                SideSpec::Starboard => &[Side::Starboard],
-                SideSpec::Port => &[Side::Port],
-            };
-            for &side in sides {
-                let name = format!("{}-{}", t.name.clone().unwrap_or_else(|| m.base_name()), side.as_str());
-                if trials.iter().any(|x: &TrialSpec| x.name == name) {
-                    c.error(
-                        &format!("{k}.kind"),
-                        format!("expected unique trial names, found `{name}` twice (give one a `name`)"),
-                    );
-                }
-                trials.push(TrialSpec {
-                    name,
-                    manoeuvre: m,
-                    side,
-                    time_limit_s: t.time_limit_s,
-                });
-            }
-            continue;
-        }
-        if t.ahead.is_some() || t.astern.is_some() {
-            c.error(&k, "`ahead` and `astern` apply to a spin only");
         }
         if t.kind == TrialKindName::Stopping {
             use crate::vessel::Telegraph::{FullAstern, HalfAstern, SlowAstern, Stop};
@@ -537,12 +493,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 &mut c,
                 &k,
                 "a stopping trial",
-                &[
-                    ("rudder_deg", t.rudder_deg.is_some()),
-                    ("check_deg", t.check_deg.is_some()),
-                    ("executes", t.executes.is_some()),
-                    ("side", t.side.is_some()),
-                ],
+                &given(t, &["rudder_deg", "check_deg", "executes", "side", "ahead", "astern"]),
             );
             let speeds: Vec<f64> = match &t.speeds_kn {
                 Some(v) if v.is_empty() => {
@@ -588,11 +539,62 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             continue;
         }
         if t.engine.is_some() || t.speeds_kn.is_some() {
-            c.error(&k, "`engine` and `speeds_kn` apply to a stopping trial only");
+            c.error(
+                &k,
+                "`engine` and `speeds_kn` apply to stopping and acceleration trials only",
+            );
+        }
+        if t.kind != TrialKindName::Spin {
+            reject(
+                &mut c,
+                &k,
+                "this kind of trial (they are a spin's)",
+                &given(t, &["ahead", "astern"]),
+            );
         }
         let manoeuvre = match t.kind {
-            TrialKindName::Stopping | TrialKindName::Acceleration | TrialKindName::Spin => {
-                unreachable!("handled above")
+            TrialKindName::Stopping | TrialKindName::Acceleration => unreachable!("handled above"),
+            TrialKindName::Spin => {
+                use crate::vessel::Telegraph::{FullAhead, FullAstern, HalfAhead, HalfAstern, SlowAhead, SlowAstern};
+                reject(
+                    &mut c,
+                    &k,
+                    "a spin",
+                    &given(t, &["rudder_deg", "check_deg", "executes"]),
+                );
+                if vessel.twin.is_none() {
+                    c.error(
+                        &k,
+                        format!(
+                            "a spin on the spot needs a twin screw (two [[propeller]] at ±y_m), but {} has one propeller",
+                            vessel.file
+                        ),
+                    );
+                    continue;
+                }
+                let ahead = telegraph_order(
+                    &mut c,
+                    &format!("{k}.ahead"),
+                    t.ahead.as_deref(),
+                    SlowAhead,
+                    &[SlowAhead, HalfAhead, FullAhead],
+                );
+                let astern = telegraph_order(
+                    &mut c,
+                    &format!("{k}.astern"),
+                    t.astern.as_deref(),
+                    HalfAstern,
+                    &[SlowAstern, HalfAstern, FullAstern],
+                );
+                let (Some(ahead), Some(astern)) = (ahead, astern) else {
+                    continue;
+                };
+                if !(engine_has(&mut c, &k, &vessel, ahead, "a spin")
+                    & engine_has(&mut c, &k, &vessel, astern, "a spin"))
+                {
+                    continue;
+                }
+                Manoeuvre::Spin { ahead, astern }
             }
             TrialKindName::CrashStop => {
                 reject(&mut c, &k, "a crash stop", &zigzag_only);

@@ -49,17 +49,8 @@ pub fn measure(track: &Track, side: Side, length_m: f64, time_limit_s: f64) -> M
     let mut m = Metrics::new();
     let start = track.samples[0].state;
     let sign = side.sign();
-    let reached = track
-        .samples
-        .iter()
-        .map(|s| sign * (s.state.psi - start.psi))
-        .fold(f64::NEG_INFINITY, f64::max);
-    let why = |deg: f64| {
-        format!(
-            "heading change never reached {deg}° within the time limit of {time_limit_s:.1} s (largest change {:.1}°)",
-            to_deg(reached)
-        )
-    };
+    let reached = super::turning::largest_heading_change(track, sign);
+    let why = |deg: f64| super::turning::never_reached(deg, time_limit_s, reached);
     let at = |deg: f64| {
         let (i, tau) = track.first_crossing(0, Component::Psi, sign, sign * start.psi + deg.to_radians())?;
         Some((track.samples[i].t + tau, i, tau))

@@ -48,6 +48,24 @@ pub fn original_frame(start: &State, s: &State) -> (f64, f64) {
     (dx * cp + dy * sp, -dx * sp + dy * cp)
 }
 
+/// The largest heading change [rad] of a track to the side of `sign` (±1).
+pub(crate) fn largest_heading_change(track: &Track, sign: f64) -> f64 {
+    let psi0 = track.samples[0].state.psi;
+    track
+        .samples
+        .iter()
+        .map(|s| sign * (s.state.psi - psi0))
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+/// Why a heading-change figure is undetermined.
+pub(crate) fn never_reached(deg: f64, time_limit_s: f64, reached_rad: f64) -> String {
+    format!(
+        "heading change never reached {deg}° within the time limit of {time_limit_s:.1} s (largest change {:.1}°)",
+        to_deg(reached_rad)
+    )
+}
+
 /// Measure the turning-circle figures from a track. The steady figures are
 /// those of the exact equilibrium turn at the final controls, found by Newton's
 /// method from the settled end of the track (so they do not depend on the
@@ -60,17 +78,8 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
     let u0 = start.speed();
     let sign = side.sign();
     let l = length_m;
-    let reached = track
-        .samples
-        .iter()
-        .map(|s| sign * (s.state.psi - start.psi))
-        .fold(f64::NEG_INFINITY, f64::max);
-    let why = |deg: f64| {
-        format!(
-            "heading change never reached {deg}° within the time limit of {time_limit_s:.1} s (largest change {:.1}°)",
-            to_deg(reached)
-        )
-    };
+    let reached = largest_heading_change(track, sign);
+    let why = |deg: f64| never_reached(deg, time_limit_s, reached);
     let at = |deg: f64| -> Option<(f64, State)> {
         let (i, tau) = track.first_crossing(0, Component::Psi, sign, sign * start.psi + deg.to_radians())?;
         Some((track.samples[i].t + tau, track.state_at(i, tau)))

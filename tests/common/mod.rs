@@ -1,0 +1,36 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use seatrial::evaluate::{Options, run_trial};
+use seatrial::physics::ShipModel;
+use seatrial::trial::{Manoeuvre, Metrics, Side, TrialSpec};
+use seatrial::vessel::Vessel;
+use std::path::Path;
+
+/// A bundled vessel by file stem.
+pub fn vessel(stem: &str) -> Vessel {
+    Vessel::load(Path::new(&format!("trials/vessels/{stem}.toml"))).unwrap()
+}
+
+/// Run one manoeuvre to one side at the vessel's test speed and self-propulsion point, without
+/// keeping the track.
+pub fn run(v: &Vessel, manoeuvre: Manoeuvre, side: Side) -> Metrics {
+    let spec = TrialSpec {
+        name: "t".into(),
+        manoeuvre,
+        side,
+        time_limit_s: None,
+    };
+    let opts = Options {
+        keep_tracks: false,
+        ..Options::default()
+    };
+    run_trial(&ShipModel::new(v), &spec, v.test_speed_m_s, None, &opts)
+        .unwrap()
+        .metrics
+}
+
+/// A metric that must be determined.
+pub fn get(m: &Metrics, k: &str) -> f64 {
+    m.value(k).unwrap_or_else(|| panic!("{k}: {:?}", m.get(k)))
+}
