@@ -157,14 +157,6 @@ fn rk4<D: Dynamics + ?Sized>(model: &D, s: &State, k1: &State, act: &Actuators, 
     }
 }
 
-fn heading_reached(change_rad: f64, dpsi: f64) -> bool {
-    if change_rad >= 0.0 {
-        dpsi >= change_rad
-    } else {
-        dpsi <= change_rad
-    }
-}
-
 /// Carries out a program: fires its orders in sequence and holds the actuators.
 struct Executor<'p> {
     program: &'p Program,
@@ -206,7 +198,7 @@ impl Executor<'_> {
         while let Some(o) = self.program.orders.get(self.next) {
             let due = match o.trigger {
                 Trigger::AtTime { t_s } => t >= t_s - self.eps_t,
-                Trigger::HeadingChange { change_rad } => located || heading_reached(change_rad, state.psi - self.psi0),
+                state_trigger => located || state_trigger.holds(state, self.psi0),
             };
             if !due {
                 break;
@@ -338,29 +330,37 @@ pub fn run<D: Dynamics + ?Sized>(
         }
         let act = ex.act;
         let mut new = rk4(model, &state, &deriv, &act, h);
-        let mut heading_event = false;
-        if let Some(Trigger::HeadingChange { change_rad }) = ex.pending()
-            && heading_reached(change_rad, new.psi - psi0)
+        let mut state_event = false;
+        if let Some(trigger) = ex.pending()
+            && trigger.holds(&new, psi0)
+            && let (Some((q0, level, _)), Some((q1, ..))) = (trigger.watch(&state, psi0), trigger.watch(&new, psi0))
         {
-            // Locate the crossing on the Hermite interpolant of ψ and redo the step to it.
+            // Locate the crossing on the Hermite interpolant of the watched quantity (heading
+            // change or surge speed) and redo the step to it.
             let end = act.after(h);
             let d_end = model.derivative(&new, &end);
-            let seg = roots::Hermite::new(state.psi - psi0, deriv.psi, new.psi - psi0, d_end.psi, h);
-            if let Some(tau) = seg.crossing(change_rad) {
+            let seg = roots::Hermite::new(q0, trigger.rate(&deriv), q1, trigger.rate(&d_end), h);
+            if let Some(tau) = seg.crossing(level) {
                 h = tau;
                 new = rk4(model, &state, &deriv, &act, h);
                 // One Newton correction on the RK4 solution itself, so the order fires
-                // at the trigger heading to round-off rather than to the interpolation error.
-                let miss = new.psi - psi0 - change_rad;
-                if miss != 0.0 && new.r != 0.0 {
-                    let h2 = h - miss / new.r;
-                    if h2 > 0.0 && h2 <= dt {
-                        h = h2;
-                        new = rk4(model, &state, &deriv, &act, h);
+                // at the trigger level to round-off rather than to the interpolation error.
+                if let Some((q, ..)) = trigger.watch(&new, psi0) {
+                    let miss = q - level;
+                    let rate = match trigger {
+                        Trigger::HeadingChange { .. } => new.r,
+                        _ => trigger.rate(&model.derivative(&new, &act.after(h))),
+                    };
+                    if miss != 0.0 && rate != 0.0 {
+                        let h2 = h - miss / rate;
+                        if h2 > 0.0 && h2 <= dt {
+                            h = h2;
+                            new = rk4(model, &state, &deriv, &act, h);
+                        }
                     }
                 }
             }
-            heading_event = true;
+            state_event = true;
         }
         ex.act.rudder.advance(h);
         ex.act.engine.advance(h);
@@ -373,7 +373,7 @@ pub fn run<D: Dynamics + ?Sized>(
         }
         state = new;
         check_state(&state, t, u0, max_speed, ahead_only)?;
-        ex.fire_due(t, &state, heading_event, track.samples.len(), &mut track.fired);
+        ex.fire_due(t, &state, state_event, track.samples.len(), &mut track.fired);
         deriv = model.derivative(&state, &ex.controls());
         track.samples.push(ex.sample(t, state, deriv));
         if stop.done(&track) {

@@ -20,6 +20,43 @@ pub enum Trigger {
         /// Signed heading change from the initial heading [rad].
         change_rad: f64,
     },
+    /// When the surge speed through the water u falls to `u_m_s` (from above).
+    SurgeBelow {
+        /// Surge speed [m/s].
+        u_m_s: f64,
+    },
+}
+
+impl Trigger {
+    /// For a state trigger: the watched quantity at `state` (heading change from `psi0`, or
+    /// surge speed), the level it must reach, and the direction (+1: fires at q ≥ level,
+    /// −1: at q ≤ level). `None` for a time trigger.
+    pub fn watch(&self, state: &crate::physics::State, psi0: f64) -> Option<(f64, f64, f64)> {
+        match *self {
+            Trigger::AtTime { .. } => None,
+            Trigger::HeadingChange { change_rad } => Some((
+                state.psi - psi0,
+                change_rad,
+                if change_rad >= 0.0 { 1.0 } else { -1.0 },
+            )),
+            Trigger::SurgeBelow { u_m_s } => Some((state.u, u_m_s, -1.0)),
+        }
+    }
+
+    /// Whether a state trigger holds at `state`.
+    pub fn holds(&self, state: &crate::physics::State, psi0: f64) -> bool {
+        self.watch(state, psi0)
+            .is_some_and(|(q, level, dir)| dir * (q - level) >= 0.0)
+    }
+
+    /// The time derivative of the watched quantity, from the state's derivative.
+    pub fn rate(&self, deriv: &crate::physics::State) -> f64 {
+        match self {
+            Trigger::AtTime { .. } => 1.0,
+            Trigger::HeadingChange { .. } => deriv.psi,
+            Trigger::SurgeBelow { .. } => deriv.u,
+        }
+    }
 }
 
 /// What an order does.
