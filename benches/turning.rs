@@ -34,6 +34,7 @@ fn bench(c: &mut Criterion) {
         },
         side: seatrial::trial::Side::Starboard,
         time_limit_s: None,
+        script: None,
     };
     c.bench_function("zigzag_10_10_kvlcc2", |b| {
         b.iter(|| run_trial(black_box(&model), &zz, speed, rps, &opts).unwrap())
@@ -45,6 +46,7 @@ fn bench(c: &mut Criterion) {
         manoeuvre: seatrial::trial::Manoeuvre::CrashStop { rudder_rad: 0.0 },
         side: seatrial::trial::Side::Starboard,
         time_limit_s: None,
+        script: None,
     };
     c.bench_function("crash_stop_kvlcc2", |b| {
         b.iter(|| run_trial(black_box(&full_model), &crash, full.test_speed_m_s, None, &opts).unwrap())
@@ -63,6 +65,7 @@ fn bench(c: &mut Criterion) {
         },
         side: seatrial::trial::Side::Starboard,
         time_limit_s: None,
+        script: None,
     };
     c.bench_function("spin_twin_screw_ferry", |b| {
         b.iter(|| run_trial(black_box(&ferry_model), &spin, ferry.test_speed_m_s, None, &opts).unwrap())

@@ -244,6 +244,22 @@ pub fn run_trial(
             let m = spin::measure(&track, spec.side, l, set.time_limit_s);
             (set.time_limit_s, m, track)
         }
+        Manoeuvre::Script => {
+            let script = spec
+                .script
+                .as_ref()
+                .ok_or_else(|| Error::input(v.file.clone(), "trial", "a script trial without its orders"))?;
+            let (program, owner, response) = script_program(model, script)?;
+            let low = script.moves_engines().then(|| model.low_speed(approach_speed_m_s, rps));
+            let run_model = low.as_ref().unwrap_or(model);
+            let mut set = settings(0.0);
+            set.time_limit_s = script.duration_s;
+            set.engine = response;
+            let mut stop = trial::script::stop_rule(script.end_heading_change_rad);
+            let track = sim::run(run_model, &start, &program, &set, &mut stop)?;
+            let m = trial::script::measure(&track, script, &owner, l);
+            (set.time_limit_s, m, track)
+        }
         Manoeuvre::PullOut { rudder_rad } => {
             let (m, track) = pullout::run(model, &start, dt, rudder_rad, spec.side)?;
             (pullout::PHASE_LIMIT_L_OVER_U * l_over_u, m, track)
@@ -266,10 +282,50 @@ pub fn run_trial(
             | Manoeuvre::Stopping { .. }
             | Manoeuvre::Acceleration { .. }
             | Manoeuvre::Spin { .. } => "low-speed",
+            Manoeuvre::Script if spec.script.as_ref().is_some_and(|s| s.moves_engines()) => "low-speed",
             _ => "mmg",
         },
         environment: *model.environment(),
     })
+}
+
+/// A script's program: each script order becomes a rudder order and/or an engine order with
+/// its trigger. Returns the program, the script order each program order came from, and the
+/// engine's response.
+fn script_program(
+    model: &ShipModel,
+    script: &trial::script::Script,
+) -> Result<(Program, Vec<usize>, EngineResponse), Error> {
+    use trial::script::EngineOrder;
+    let mut program = Program::new();
+    let mut owner = Vec::new();
+    let mut response = EngineResponse::default();
+    for (k, o) in script.orders.iter().enumerate() {
+        if let Some(d) = o.rudder_rad {
+            program = program.then(o.trigger, Action::Rudder { angle_rad: d });
+            owner.push(k);
+        }
+        let action = match o.engine {
+            None => continue,
+            Some(EngineOrder::All(order)) => {
+                let (n, r) = telegraph(model, order)?;
+                response = r;
+                Action::Engine { rps: n }
+            }
+            Some(EngineOrder::Apart { starboard, port }) => {
+                let (ns, r) = telegraph(model, starboard)?;
+                let (np, _) = telegraph(model, port)?;
+                response = r;
+                Action::Engines {
+                    starboard_rps: ns,
+                    port_rps: np,
+                }
+            }
+        };
+        program = program.then(o.trigger, action);
+        owner.push(k);
+    }
+    Ok((program, owner, response))
 }
 
 /// The revolutions of a telegraph order and the engine's response, with full
@@ -342,6 +398,7 @@ pub fn check_vessel(vessel: &Vessel, index: usize, opts: &Options) -> VesselResu
             manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
             side: trial::Side::Starboard,
             time_limit_s: None,
+            script: None,
         });
     }
     let calm = crate::physics::environment::Environment::default();

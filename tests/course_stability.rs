@@ -29,6 +29,7 @@ fn trial(v: &Vessel, m: Manoeuvre, side: Side) -> (Metrics, Option<Vec<seatrial:
         manoeuvre: m,
         side,
         time_limit_s: None,
+        script: None,
     };
     let r = run_trial(&model, &spec, MODEL_SPEED, None, &Options::default()).unwrap();
     (r.metrics, r.spiral)

@@ -22,6 +22,7 @@ fn crash(v: &Vessel) -> (Metrics, sim::track::Track) {
         manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
         side: Side::Starboard,
         time_limit_s: None,
+        script: None,
     };
     let r = run_trial(&model, &spec, v.test_speed_m_s, None, &Options::default()).unwrap();
     (r.metrics, r.track.unwrap())
@@ -324,6 +325,7 @@ fn crash_stop_converges_in_the_time_step() {
         manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
         side: Side::Starboard,
         time_limit_s: None,
+        script: None,
     };
     let run = |step: f64| {
         let opts = Options {
@@ -402,6 +404,7 @@ fn esso_osaka_crash_stop() {
         manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
         side: Side::Starboard,
         time_limit_s: None,
+        script: None,
     };
     let r = run_trial(&model, &spec, v.test_speed_m_s, None, &Options::default()).unwrap();
     assert_eq!(r.force_model, "low-speed");
@@ -426,6 +429,7 @@ fn esso_osaka_crash_stop() {
         },
         side: Side::Port,
         time_limit_s: None,
+        script: None,
     };
     let t = run_trial(&model, &turn, v.test_speed_m_s, None, &Options::default()).unwrap();
     assert_eq!(t.force_model, "low-speed");
@@ -452,4 +456,21 @@ fn acceleration_from_rest() {
     let track = a.track.as_ref().unwrap();
     assert_eq!(track.samples[0].state.u, 0.0);
     assert!(track.samples.iter().all(|s| s.state.is_finite()));
+}
+
+/// An engine that reverses "instantly" (1e-300 s, found by the property test): the kink of the
+/// ramp is closer to the step start than the time tolerance and is not given a step of its own,
+/// and every figure stays finite — between the 11.5 s reversal and a step change of n.
+#[test]
+fn near_instant_reversal_gives_finite_figures() {
+    let mut v = Vessel::load(Path::new("trials/vessels/esso-osaka-model.toml")).unwrap();
+    let (normal, _) = crash(&v);
+    v.engine.as_mut().unwrap().reversal_time_s = 1e-300;
+    let (instant, _) = crash(&v);
+    for (k, m) in instant.iter() {
+        if let Ok(x) = m {
+            assert!(x.is_finite(), "{k} = {x}");
+        }
+    }
+    assert!(get(&instant, "track_reach_L") < get(&normal, "track_reach_L"));
 }

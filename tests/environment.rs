@@ -25,6 +25,7 @@ fn turning_spec(side: Side) -> TrialSpec {
         },
         side,
         time_limit_s: None,
+        script: None,
     }
 }
 

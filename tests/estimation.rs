@@ -19,6 +19,7 @@ fn turn(v: &Vessel) -> (Metrics, f64) {
         },
         side: Side::Starboard,
         time_limit_s: None,
+        script: None,
     };
     let r = run_trial(&model, &spec, 1.179, None, &Options::default()).unwrap();
     (r.metrics, r.propeller_rps)

@@ -144,6 +144,7 @@ proptest! {
                     manoeuvre: Manoeuvre::Turning { rudder_rad: v.rudder.max_rad.min(35f64.to_radians()) },
                     side: Side::Starboard,
                     time_limit_s: Some(20.0 * v.length_pp_m / v.test_speed_m_s),
+                    script: None,
                 }];
                 if v.engine.as_ref().is_some_and(|e| e.full_astern.is_some()) && v.propeller.rotation.is_some() {
                     specs.push(TrialSpec {
@@ -151,6 +152,7 @@ proptest! {
                         manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
                         side: Side::Starboard,
                         time_limit_s: Some(60.0 * v.length_pp_m / v.test_speed_m_s),
+                        script: None,
                     });
                 }
                 // Either figures or an error; never a panic or a non-finite figure.

@@ -30,6 +30,7 @@ fn spec(side: Side, rudder_deg: f64) -> TrialSpec {
         },
         side,
         time_limit_s: None,
+        script: None,
     }
 }
 

@@ -32,6 +32,7 @@ fn zigzag(v: &Vessel, delta: f64, psi_c: f64, side: Side, step: Option<f64>) -> 
         },
         side,
         time_limit_s: None,
+        script: None,
     };
     run_trial(&model, &spec, MODEL_SPEED, None, &opts).unwrap().metrics
 }
@@ -150,6 +151,7 @@ fn executes_fire_at_the_check_angle() {
         },
         side: Side::Starboard,
         time_limit_s: None,
+        script: None,
     };
     let r = run_trial(&model, &spec, MODEL_SPEED, None, &Options::default()).unwrap();
     let track = r.track.unwrap();

@@ -218,7 +218,10 @@ pub fn evaluate(
                 // Course-stability trials are advisory: IMO sets no limit.
                 Manoeuvre::Spiral { .. } | Manoeuvre::PullOut { .. } => {}
                 // Stopping from other speeds and coasting are booklet figures (A.601), not criteria.
-                Manoeuvre::Stopping { .. } | Manoeuvre::Acceleration { .. } | Manoeuvre::Spin { .. } => {}
+                Manoeuvre::Stopping { .. }
+                | Manoeuvre::Acceleration { .. }
+                | Manoeuvre::Spin { .. }
+                | Manoeuvre::Script => {}
                 Manoeuvre::CrashStop { rudder_rad } => {
                     if rudder_rad != 0.0 {
                         continue;

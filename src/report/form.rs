@@ -240,7 +240,7 @@ fn criteria_rows(verdicts: &[Verdict], form: &mut Form) {
 fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
     let mut groups: Vec<(&str, Vec<&TrialResult>)> = Vec::new();
     for t in trials {
-        let b = base_name(&t.spec.name);
+        let b = super::group_name(t);
         match groups.iter_mut().find(|(n, _)| *n == b) {
             Some((_, g)) => g.push(t),
             None => groups.push((b, vec![t])),
@@ -250,7 +250,7 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
         .into_iter()
         .map(|(name, ts)| {
             let first = ts[0];
-            let single = ts.len() == 1 && base_name(&first.spec.name) == first.spec.name;
+            let single = ts.len() == 1 && super::group_name(first) == first.spec.name;
             let (port, stbd) = if single {
                 (ts.first(), None)
             } else {

@@ -52,6 +52,15 @@ pub fn label_and_unit(name: &str) -> (String, &'static str) {
     (name.replace('_', " "), "-")
 }
 
+/// The name a trial's figures are grouped under (port and starboard runs side by side): its
+/// name without the side, except for a script, whose name is its own (it has no side).
+pub fn group_name(t: &crate::evaluate::TrialResult) -> &str {
+    match t.spec.manoeuvre {
+        crate::trial::Manoeuvre::Script => &t.spec.name,
+        _ => base_name(&t.spec.name),
+    }
+}
+
 /// The trial name without its side suffix (`turning-35-starboard` → `turning-35`).
 pub fn base_name(name: &str) -> &str {
     name.strip_suffix("-starboard")

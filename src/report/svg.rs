@@ -344,19 +344,15 @@ pub fn write_plots(
         if t.track.is_none() {
             continue;
         }
-        let base = super::base_name(&t.spec.name);
+        let base = super::group_name(t);
         match t.spec.manoeuvre {
             // A spin is drawn like a turning circle: the midship track with the ship's outline.
-            Manoeuvre::Turning { .. } | Manoeuvre::Spin { .. } => {
+            Manoeuvre::Turning { .. } | Manoeuvre::Spin { .. } | Manoeuvre::Script => {
                 if done.contains(&base) {
                     continue;
                 }
                 done.push(base);
-                let pair: Vec<&TrialResult> = r
-                    .trials
-                    .iter()
-                    .filter(|x| super::base_name(&x.spec.name) == base)
-                    .collect();
+                let pair: Vec<&TrialResult> = r.trials.iter().filter(|x| super::group_name(x) == base).collect();
                 save(base, turning(&pair, l, b, &format!("{} — {base}", v.name)))?;
             }
             Manoeuvre::Zigzag { .. } => save(&t.spec.name, zigzag(t, &format!("{} — {}", v.name, t.spec.name)))?,

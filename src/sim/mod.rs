@@ -203,7 +203,13 @@ impl Executor<'_> {
             if !due {
                 break;
             }
-            located = false;
+            // An order with the same trigger right behind this one is due at the same instant.
+            located = located
+                && self
+                    .program
+                    .orders
+                    .get(self.next + 1)
+                    .is_some_and(|n| n.trigger == o.trigger);
             let a = &mut self.act;
             match o.action {
                 Action::Rudder { angle_rad } => a.rudder.order = angle_rad,
@@ -307,7 +313,9 @@ pub fn run<D: Dynamics + ?Sized>(
             ex.act.engine.time_to_order(),
             ex.act.engine_port.time_to_order(),
         ] {
-            if to_order > 0.0 && to_order < h {
+            // A kink closer than the time tolerance to the start is not worth a step of its own
+            // (an actuator that gets there in 1e-300 s is there now).
+            if to_order > ex.eps_t && to_order < h {
                 h = to_order;
             }
         }
@@ -318,7 +326,7 @@ pub fn run<D: Dynamics + ?Sized>(
             if n_now != 0.0
                 && n_now.signum() != n_end.signum()
                 && let Some(t0) = roots::bisect_secant(|t| e.value_after(t), 0.0, h, 1e-12 * h)
-                && t0 > 0.0
+                && t0 > ex.eps_t
             {
                 h = t0;
             }

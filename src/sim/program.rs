@@ -34,11 +34,9 @@ impl Trigger {
     pub fn watch(&self, state: &crate::physics::State, psi0: f64) -> Option<(f64, f64, f64)> {
         match *self {
             Trigger::AtTime { .. } => None,
-            Trigger::HeadingChange { change_rad } => Some((
-                state.psi - psi0,
-                change_rad,
-                if change_rad >= 0.0 { 1.0 } else { -1.0 },
-            )),
+            Trigger::HeadingChange { change_rad } => {
+                Some((state.psi - psi0, change_rad, if change_rad >= 0.0 { 1.0 } else { -1.0 }))
+            }
             Trigger::SurgeBelow { u_m_s } => Some((state.u, u_m_s, -1.0)),
         }
     }

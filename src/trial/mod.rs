@@ -6,6 +6,7 @@ pub mod crash_stop;
 pub mod metrics;
 pub mod pullout;
 pub mod schema;
+pub mod script;
 pub mod settle;
 pub mod spin;
 pub mod spiral;
@@ -96,6 +97,9 @@ pub enum Manoeuvre {
         /// The order given at t = 0.
         order: crate::vessel::Telegraph,
     },
+    /// A custom order script (Williamson turn, man-overboard, any sequence of orders);
+    /// the orders are in the [`TrialSpec`]'s `script`.
+    Script,
     /// Spin on the spot of a twin screw from rest: the outer engine ahead, the inner astern.
     Spin {
         /// Order of the engine going ahead.
@@ -117,6 +121,7 @@ impl Manoeuvre {
             Manoeuvre::Stopping { .. } => "stopping",
             Manoeuvre::Acceleration { .. } => "acceleration",
             Manoeuvre::Spin { .. } => "spin",
+            Manoeuvre::Script => "script",
         }
     }
 
@@ -128,7 +133,10 @@ impl Manoeuvre {
             | Manoeuvre::Spiral { rudder_rad }
             | Manoeuvre::PullOut { rudder_rad }
             | Manoeuvre::CrashStop { rudder_rad } => rudder_rad,
-            Manoeuvre::Stopping { .. } | Manoeuvre::Acceleration { .. } | Manoeuvre::Spin { .. } => 0.0,
+            Manoeuvre::Stopping { .. }
+            | Manoeuvre::Acceleration { .. }
+            | Manoeuvre::Spin { .. }
+            | Manoeuvre::Script => 0.0,
         }
     }
 
@@ -140,6 +148,7 @@ impl Manoeuvre {
             Manoeuvre::Spiral { .. } => "spiral".to_string(),
             Manoeuvre::CrashStop { rudder_rad: 0.0 } => "crash-stop".to_string(),
             Manoeuvre::Acceleration { order } => format!("acceleration-{}", order.name().replace('_', "-")),
+            Manoeuvre::Script => "script".to_string(),
             Manoeuvre::Spin { ahead, astern } => format!(
                 "spin-{}-{}",
                 ahead.name().replace('_', "-"),
@@ -177,6 +186,8 @@ pub struct TrialSpec {
     pub side: Side,
     /// Explicit time limit [s]; `None` takes the manoeuvre's default multiple of L/U.
     pub time_limit_s: Option<f64>,
+    /// The orders of a [`Manoeuvre::Script`] (`None` for the standard kinds).
+    pub script: Option<std::sync::Arc<script::Script>>,
 }
 
 /// Conditions of a trial file.
@@ -258,6 +269,184 @@ fn engine_has(c: &mut Checker, k: &str, vessel: &Vessel, order: crate::vessel::T
     }
 }
 
+/// Validate a script trial's orders.
+fn script(c: &mut Checker, k: &str, t: &schema::TrialRaw, vessel: &Vessel) -> Option<script::Script> {
+    use crate::vessel::Telegraph;
+    let all = [
+        Telegraph::FullAhead,
+        Telegraph::HalfAhead,
+        Telegraph::SlowAhead,
+        Telegraph::Stop,
+        Telegraph::SlowAstern,
+        Telegraph::HalfAstern,
+        Telegraph::FullAstern,
+    ];
+    let Some(duration) = t.duration_s else {
+        c.error(
+            k,
+            "expected `duration_s` (the length of the run) for a script, found none",
+        );
+        return None;
+    };
+    let ok_d = c.range(&format!("{k}.duration_s"), duration, Open(0.0), Closed(1e6), "s");
+    let end = t.end_heading_change_deg.and_then(|e| {
+        let ok = c.range(
+            &format!("{k}.end_heading_change_deg"),
+            e,
+            Closed(-3600.0),
+            Closed(3600.0),
+            "deg",
+        );
+        if ok && e == 0.0 {
+            c.error(
+                &format!("{k}.end_heading_change_deg"),
+                "expected a non-zero heading change, found 0",
+            );
+        }
+        (ok && e != 0.0).then(|| e.to_radians())
+    });
+    let raw = match &t.order {
+        Some(o) if !o.is_empty() && o.len() <= script::MAX_ORDERS => o,
+        Some(o) => {
+            c.error(
+                &format!("{k}.order"),
+                format!("expected 1 to {} orders, found {}", script::MAX_ORDERS, o.len()),
+            );
+            return None;
+        }
+        None => {
+            c.error(
+                k,
+                "expected `order = [ … ]` (the script's orders) for a script, found none",
+            );
+            return None;
+        }
+    };
+    let max_deg = vessel.rudder.max_rad.to_degrees();
+    let mut orders = Vec::new();
+    for (i, o) in raw.iter().enumerate() {
+        let f = format!("{k}.order[{i}]");
+        let triggers = [
+            o.at_s.is_some(),
+            o.heading_change_deg.is_some(),
+            o.surge_below_kn.is_some(),
+        ];
+        if triggers.iter().filter(|x| **x).count() != 1 {
+            c.error(
+                &f,
+                "expected exactly one trigger: `at_s`, `heading_change_deg` or `surge_below_kn`",
+            );
+            continue;
+        }
+        let trigger = if let Some(ts) = o.at_s {
+            c.range(
+                &format!("{f}.at_s"),
+                ts,
+                Closed(0.0),
+                Closed(duration.max(0.0)),
+                "s (within duration_s)",
+            )
+            .then_some(crate::sim::program::Trigger::AtTime { t_s: ts })
+        } else if let Some(h) = o.heading_change_deg {
+            let ok = c.range(
+                &format!("{f}.heading_change_deg"),
+                h,
+                Closed(-3600.0),
+                Closed(3600.0),
+                "deg",
+            );
+            if ok && h == 0.0 {
+                c.error(
+                    &format!("{f}.heading_change_deg"),
+                    "expected a non-zero heading change, found 0",
+                );
+            }
+            (ok && h != 0.0).then(|| crate::sim::program::Trigger::HeadingChange {
+                change_rad: h.to_radians(),
+            })
+        } else {
+            let kn = o.surge_below_kn.unwrap_or(f64::NAN);
+            c.range(&format!("{f}.surge_below_kn"), kn, Closed(0.0), Closed(60.0), "kn")
+                .then_some(crate::sim::program::Trigger::SurgeBelow { u_m_s: kn * KNOT_M_S })
+        };
+        let rudder = o.rudder_deg.and_then(|d| {
+            c.range(
+                &format!("{f}.rudder_deg"),
+                d,
+                Closed(-max_deg),
+                Closed(max_deg),
+                &format!("deg (within the rudder's ±{})", fmt_deg(max_deg)),
+            )
+            .then(|| d.to_radians())
+        });
+        let mut named = |field: &str, name: &Option<String>| {
+            let name = name.as_deref()?;
+            let order = telegraph_order(c, &format!("{f}.{field}"), Some(name), Telegraph::Stop, &all)?;
+            engine_has(c, &f, vessel, order, "a script's engine order").then_some(order)
+        };
+        let engine = match (&o.engine, &o.port_engine, &o.starboard_engine) {
+            (None, None, None) => None,
+            (Some(_), None, None) => named("engine", &o.engine).map(script::EngineOrder::All),
+            (None, Some(_), Some(_)) if vessel.twin.is_some() => {
+                match (
+                    named("starboard_engine", &o.starboard_engine),
+                    named("port_engine", &o.port_engine),
+                ) {
+                    (Some(starboard), Some(port)) => Some(script::EngineOrder::Apart { starboard, port }),
+                    _ => None,
+                }
+            }
+            (None, Some(_), Some(_)) => {
+                c.error(
+                    &f,
+                    format!(
+                        "`port_engine` and `starboard_engine` need a twin screw; {} has one propeller",
+                        vessel.file
+                    ),
+                );
+                None
+            }
+            (Some(_), ..) => {
+                c.error(
+                    &f,
+                    "expected `engine` or `port_engine` with `starboard_engine`, found both kinds",
+                );
+                None
+            }
+            _ => {
+                c.error(&f, "expected `port_engine` and `starboard_engine` together, found one");
+                None
+            }
+        };
+        let actions = [
+            o.rudder_deg.is_some(),
+            o.engine.is_some() || o.port_engine.is_some() || o.starboard_engine.is_some(),
+        ];
+        if !actions.iter().any(|x| *x) {
+            c.error(
+                &f,
+                "expected an action: `rudder_deg`, `engine`, or `port_engine` with `starboard_engine`",
+            );
+            continue;
+        }
+        if let Some(trigger) = trigger
+            && (o.rudder_deg.is_none() || rudder.is_some())
+            && (!actions[1] || engine.is_some())
+        {
+            orders.push(script::ScriptOrder {
+                trigger,
+                rudder_rad: rudder,
+                engine,
+            });
+        }
+    }
+    (ok_d && orders.len() == raw.len()).then_some(script::Script {
+        orders,
+        duration_s: duration,
+        end_heading_change_rad: end,
+    })
+}
+
 /// Which of these optional fields a trial table gives.
 fn given<'a>(t: &schema::TrialRaw, names: &[&'a str]) -> Vec<(&'a str, bool)> {
     names
@@ -272,6 +461,10 @@ fn given<'a>(t: &schema::TrialRaw, names: &[&'a str]) -> Vec<(&'a str, bool)> {
                 "speeds_kn" => t.speeds_kn.is_some(),
                 "ahead" => t.ahead.is_some(),
                 "astern" => t.astern.is_some(),
+                "order" => t.order.is_some(),
+                "duration_s" => t.duration_s.is_some(),
+                "end_heading_change_deg" => t.end_heading_change_deg.is_some(),
+                "time_limit_s" => t.time_limit_s.is_some(),
                 _ => false,
             };
             (n, present)
@@ -319,6 +512,7 @@ pub fn standard_programme(max_rudder_deg: f64) -> Vec<TrialSpec> {
                 manoeuvre: m,
                 side,
                 time_limit_s: None,
+                script: None,
             });
         }
     }
@@ -464,9 +658,47 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 manoeuvre: m,
                 side: Side::Starboard,
                 time_limit_s: t.time_limit_s,
+                script: None,
             });
             continue;
         }
+        if t.kind == TrialKindName::Script {
+            reject(
+                &mut c,
+                &k,
+                "a script (its orders carry the angles and the engine)",
+                &given(
+                    t,
+                    &[
+                        "rudder_deg",
+                        "check_deg",
+                        "executes",
+                        "side",
+                        "engine",
+                        "speeds_kn",
+                        "ahead",
+                        "astern",
+                        "time_limit_s",
+                    ],
+                ),
+            );
+            if let Some(s) = script(&mut c, &k, t, &vessel) {
+                trials.push(TrialSpec {
+                    name: t.name.clone().unwrap_or_else(|| "script".to_string()),
+                    manoeuvre: Manoeuvre::Script,
+                    side: Side::Starboard,
+                    time_limit_s: Some(s.duration_s),
+                    script: Some(std::sync::Arc::new(s)),
+                });
+            }
+            continue;
+        }
+        reject(
+            &mut c,
+            &k,
+            "this kind of trial (they are a script's)",
+            &given(t, &["order", "duration_s", "end_heading_change_deg"]),
+        );
         if t.kind == TrialKindName::Stopping {
             use crate::vessel::Telegraph::{FullAstern, HalfAstern, SlowAstern, Stop};
             let Some(order) = telegraph_order(
@@ -534,6 +766,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                     manoeuvre: m,
                     side: Side::Starboard,
                     time_limit_s: t.time_limit_s,
+                    script: None,
                 });
             }
             continue;
@@ -553,7 +786,9 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             );
         }
         let manoeuvre = match t.kind {
-            TrialKindName::Stopping | TrialKindName::Acceleration => unreachable!("handled above"),
+            TrialKindName::Stopping | TrialKindName::Acceleration | TrialKindName::Script => {
+                unreachable!("handled above")
+            }
             TrialKindName::Spin => {
                 use crate::vessel::Telegraph::{FullAhead, FullAstern, HalfAhead, HalfAstern, SlowAhead, SlowAstern};
                 reject(
@@ -733,6 +968,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 manoeuvre,
                 side,
                 time_limit_s: t.time_limit_s,
+                script: None,
             });
         }
     }

@@ -52,6 +52,8 @@ pub enum TrialKindName {
     Acceleration,
     /// Spin on the spot of a twin screw: one engine ahead, the other astern.
     Spin,
+    /// A custom sequence of orders (`order`, `duration_s`).
+    Script,
 }
 
 /// `side = "port" | "starboard" | "both"`.
@@ -92,6 +94,33 @@ pub struct TrialRaw {
     pub ahead: Option<String>,
     /// Spin: telegraph order of the engine going astern (default `half_astern`).
     pub astern: Option<String>,
+    /// Script: the orders, in firing sequence.
+    pub order: Option<Vec<OrderRaw>>,
+    /// Script: length of the run [s].
+    pub duration_s: Option<f64>,
+    /// Script: the heading change [deg] that ends the run (signed, + to starboard).
+    pub end_heading_change_deg: Option<f64>,
+}
+
+/// One order of a script: one trigger (`at_s`, `heading_change_deg` or `surge_below_kn`)
+/// and at least one action (`rudder_deg`, `engine`, or `port_engine` with `starboard_engine`).
+#[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct OrderRaw {
+    /// Fires at this time from the start [s].
+    pub at_s: Option<f64>,
+    /// Fires when the heading has changed this much from the initial heading [deg] (+ starboard).
+    pub heading_change_deg: Option<f64>,
+    /// Fires when the surge speed through the water has fallen to this [kn].
+    pub surge_below_kn: Option<f64>,
+    /// Rudder order [deg], + to starboard.
+    pub rudder_deg: Option<f64>,
+    /// Telegraph order to every shaft.
+    pub engine: Option<String>,
+    /// Twin screw: telegraph order to the port shaft (with `starboard_engine`).
+    pub port_engine: Option<String>,
+    /// Twin screw: telegraph order to the starboard shaft (with `port_engine`).
+    pub starboard_engine: Option<String>,
 }
 
 /// `wind = { speed_kn, from_deg }`

@@ -20,6 +20,7 @@ pub fn run(v: &Vessel, manoeuvre: Manoeuvre, side: Side) -> Metrics {
         manoeuvre,
         side,
         time_limit_s: None,
+        script: None,
     };
     let opts = Options {
         keep_tracks: false,

@@ -1,0 +1,183 @@
+//! Custom order scripts (`kind = "script"`): any sequence of rudder and engine orders,
+//! each waiting for its trigger — a time, a heading change, or the surge speed falling to a
+//! value — run on the same simulator loop as the standard trials. The Williamson turn of
+//! A.601 (hard over; opposite hard over when 60° off the original course; midships when
+//! about 20° short of the reciprocal course) is three orders:
+//!
+//! ```toml
+//! [[trial]]
+//! kind = "script"
+//! name = "williamson-starboard"
+//! duration_s = 1200
+//! end_heading_change_deg = -180          # end on the reciprocal course
+//! order = [
+//!   { at_s = 0, rudder_deg = 35 },
+//!   { heading_change_deg = 60, rudder_deg = -35 },
+//!   { heading_change_deg = -160, rudder_deg = 0 },
+//! ]
+//! ```
+//!
+//! Orders are armed one after another (order k only after order k − 1 has fired), so a
+//! heading change can be asked for on the way back. The run ends at `duration_s`, or when the
+//! heading change reaches `end_heading_change_deg` (located inside the step). Figures are of
+//! the midship point in the frame of the original heading, at the end: `advance` along it and
+//! `lateral_offset` to starboard of the original track line — the Williamson turn's measure of
+//! how nearly the ship came back onto its own track. Nothing is judged.
+
+use super::{Metrics, turning::original_frame};
+use crate::sim::program::Trigger;
+use crate::sim::track::{Component, End, Track};
+use crate::units::{KNOT_M_S, to_deg};
+use crate::vessel::Telegraph;
+
+/// Largest number of orders in a script (their firing times are reported as `order_1_s` …).
+pub const MAX_ORDERS: usize = 20;
+
+/// Names of the firing-time metrics.
+const ORDER_TIMES: [&str; MAX_ORDERS] = [
+    "order_1_s",
+    "order_2_s",
+    "order_3_s",
+    "order_4_s",
+    "order_5_s",
+    "order_6_s",
+    "order_7_s",
+    "order_8_s",
+    "order_9_s",
+    "order_10_s",
+    "order_11_s",
+    "order_12_s",
+    "order_13_s",
+    "order_14_s",
+    "order_15_s",
+    "order_16_s",
+    "order_17_s",
+    "order_18_s",
+    "order_19_s",
+    "order_20_s",
+];
+
+/// What an order does to the engines.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum EngineOrder {
+    /// Every shaft to this telegraph order.
+    All(Telegraph),
+    /// The two shafts of a twin screw apart.
+    Apart {
+        /// Starboard shaft.
+        starboard: Telegraph,
+        /// Port shaft.
+        port: Telegraph,
+    },
+}
+
+/// One order of a script.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ScriptOrder {
+    /// When it fires.
+    pub trigger: Trigger,
+    /// Rudder angle [rad], positive to starboard.
+    pub rudder_rad: Option<f64>,
+    /// Telegraph order(s).
+    pub engine: Option<EngineOrder>,
+}
+
+/// A validated script.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Script {
+    /// The orders, in firing sequence.
+    pub orders: Vec<ScriptOrder>,
+    /// Length of the run [s] (unless the end heading comes first).
+    pub duration_s: f64,
+    /// Heading change [rad] that ends the run, if any.
+    pub end_heading_change_rad: Option<f64>,
+}
+
+impl Script {
+    /// Whether any order moves an engine (the run then uses the low-speed model, valid
+    /// astern and through zero speed; a rudder-only script runs on the MMG model).
+    pub fn moves_engines(&self) -> bool {
+        self.orders.iter().any(|o| o.engine.is_some())
+    }
+}
+
+/// The stop rule: the end heading change, when the script has one.
+pub fn stop_rule(end_heading_change_rad: Option<f64>) -> impl FnMut(&Track) -> bool {
+    move |track: &Track| {
+        let Some(end) = end_heading_change_rad else {
+            return false;
+        };
+        let psi0 = track.samples[0].state.psi;
+        let d = track.last().state.psi - psi0;
+        if end >= 0.0 { d >= end } else { d <= end }
+    }
+}
+
+/// Measure a script's figures.
+/// `owner[i]` is the script order that program order `i` came from.
+pub fn measure(track: &Track, script: &Script, owner: &[usize], length_m: f64) -> Metrics {
+    let mut m = Metrics::new();
+    let start = track.samples[0].state;
+    for (k, name) in ORDER_TIMES.iter().enumerate().take(script.orders.len()) {
+        match track.fired.iter().find(|f| owner.get(f.order) == Some(&k)) {
+            Some(f) => m.set(name, f.t),
+            None => m.undetermined(
+                name,
+                format!(
+                    "order {} had not fired when the run ended at {:.1} s",
+                    k + 1,
+                    track.last().t
+                ),
+            ),
+        }
+    }
+    // The end: the end heading, located in the last step (where the stop rule fired), or
+    // the last sample.
+    let end = match script.end_heading_change_rad {
+        Some(e) if track.end == End::Complete => {
+            let sign = if e >= 0.0 { 1.0 } else { -1.0 };
+            let from = track.samples.len().saturating_sub(2);
+            track
+                .first_crossing(from, Component::Psi, sign, sign * (start.psi + e))
+                .map(|(i, tau)| (track.samples[i].t + tau, track.state_at(i, tau)))
+        }
+        Some(_) => None,
+        None => Some((track.last().t, track.last().state)),
+    };
+    let Some((t_end, s_end)) = end else {
+        let why = format!(
+            "the heading change never reached {:.1}° within the duration of {:.1} s",
+            to_deg(script.end_heading_change_rad.unwrap_or(0.0)),
+            script.duration_s
+        );
+        for k in [
+            "end_time_s",
+            "heading_change_deg",
+            "advance_m",
+            "advance_L",
+            "lateral_offset_m",
+            "lateral_offset_L",
+            "speed_at_end_kn",
+        ] {
+            m.undetermined(k, why.clone());
+        }
+        return m;
+    };
+    let (xi, eta) = original_frame(&start, &s_end);
+    m.set("end_time_s", t_end);
+    m.set("heading_change_deg", to_deg(s_end.psi - start.psi));
+    m.set("advance_m", xi);
+    m.set("advance_L", xi / length_m);
+    m.set("lateral_offset_m", eta);
+    m.set("lateral_offset_L", eta / length_m);
+    m.set("speed_at_end_kn", s_end.speed() / KNOT_M_S);
+    let (mut max_xi, mut max_eta) = (0.0_f64, 0.0_f64);
+    for s in track.samples.iter().take_while(|s| s.t <= t_end) {
+        let (x, e) = original_frame(&start, &s.state);
+        max_xi = max_xi.max(x);
+        max_eta = max_eta.max(e.abs());
+    }
+    m.set("max_advance_L", max_xi / length_m);
+    m.set("max_lateral_offset_L", max_eta / length_m);
+    m
+}
