@@ -121,6 +121,17 @@ fn draw_outlines(
     Ok(())
 }
 
+/// The legend of the labelled series, boxed, at `position`.
+fn draw_legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) -> Result<(), String> {
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE.mix(0.9))
+        .position(position)
+        .draw()
+        .map_err(fail)
+}
+
 /// A marked point with its label.
 fn draw_mark(chart: &mut Chart, p: (f64, f64), colour: RGBColor, text: String, at: (f64, f64)) -> Result<(), String> {
     chart
@@ -189,13 +200,7 @@ pub fn turning(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<S
                 draw_mark(&mut chart, p, colour, format!("tactical diameter {td:.2} L"), at)?;
             }
         }
-        chart
-            .configure_series_labels()
-            .border_style(BLACK)
-            .background_style(WHITE.mix(0.9))
-            .position(SeriesLabelPosition::LowerMiddle)
-            .draw()
-            .map_err(fail)?;
+        draw_legend(&mut chart, SeriesLabelPosition::LowerMiddle)?;
         root.present().map_err(fail)?;
     }
     Ok(svg)
@@ -265,13 +270,7 @@ pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
                 }
             }
         }
-        chart
-            .configure_series_labels()
-            .border_style(BLACK)
-            .background_style(WHITE.mix(0.9))
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
-            .map_err(fail)?;
+        draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
         root.present().map_err(fail)?;
     }
     Ok(svg)
