@@ -256,7 +256,13 @@ pub fn run_trial(
             set.time_limit_s = script.duration_s;
             set.engine = response;
             let mut stop = trial::script::stop_rule(script.end_heading_change_rad);
-            let track = sim::run(run_model, &start, &program, &set, &mut stop)?;
+            let rest = Start {
+                state: crate::physics::State::default(),
+                rudder_rad: 0.0,
+                propeller_rps: 0.0,
+            };
+            let from = if script.from_rest { &rest } else { &start };
+            let track = sim::run(run_model, from, &program, &set, &mut stop)?;
             let m = trial::script::measure(&track, script, &owner, l);
             (set.time_limit_s, m, track)
         }

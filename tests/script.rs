@@ -152,3 +152,40 @@ fn bad_scripts_are_refused() {
         .to_string();
     assert!(e.contains("`duration_s` does not apply"), "{e}");
 }
+
+/// A.601's accelerating turn from rest (full ahead and hard over together): it runs on the
+/// low-speed model from u = 0 and turns far tighter than the turn at full speed (the rudder
+/// works in the propeller race before the hull has way on) — here 0.62 L of advance at 90°
+/// against 3.08 L; and a script from rest without an engine order is refused.
+#[test]
+fn accelerating_turn_from_rest() {
+    let tf = trial::load(Path::new("trials/kvlcc2-williamson.toml")).unwrap();
+    let r = run_file(&tf, 0, &Options::default());
+    let t = r.trials.iter().find(|t| t.spec.name == "accelerating-turn").unwrap();
+    assert_eq!(t.force_model, "low-speed");
+    let track = t.track.as_ref().unwrap();
+    assert_eq!(track.samples[0].state.u, 0.0);
+    let m = &t.metrics;
+    let full = run(
+        &common::vessel("kvlcc2"),
+        Manoeuvre::Turning {
+            rudder_rad: 35f64.to_radians(),
+        },
+        Side::Starboard,
+    );
+    println!(
+        "accelerating turn: 90° at {:.0} s, advance {:.3} L, {:.2} kn; at full speed {:.3} L",
+        get(m, "end_time_s"),
+        get(m, "advance_L"),
+        get(m, "speed_at_end_kn"),
+        get(&full, "advance_L")
+    );
+    assert!(get(m, "advance_L") < 0.5 * get(&full, "advance_L"));
+    assert!(get(m, "max_advance_L") >= get(m, "advance_L"));
+    let e = load(
+        "[[trial]]\nkind = \"script\"\nfrom_rest = true\nduration_s = 100\norder = [{ at_s = 0, rudder_deg = 35 }]\n",
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("from rest needs an engine order"), "{e}");
+}

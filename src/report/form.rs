@@ -306,6 +306,9 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
                         crate::trial::Manoeuvre::Spin { .. } | crate::trial::Manoeuvre::Acceleration { .. } => {
                             format!("from rest; full ahead at {:.2}", to_kn(first.approach_speed_m_s))
                         }
+                        crate::trial::Manoeuvre::Script if first.spec.script.as_ref().is_some_and(|s| s.from_rest) => {
+                            format!("from rest; full ahead at {:.2}", to_kn(first.approach_speed_m_s))
+                        }
                         _ => format!("at {:.2}", to_kn(first.approach_speed_m_s)),
                     },
                     first.propeller_rps,

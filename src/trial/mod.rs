@@ -440,10 +440,19 @@ fn script(c: &mut Checker, k: &str, t: &schema::TrialRaw, vessel: &Vessel) -> Op
             });
         }
     }
+    let from_rest = t.from_rest.unwrap_or(false);
+    if from_rest && !orders.iter().any(|o| o.engine.is_some()) && orders.len() == raw.len() {
+        c.error(
+            &format!("{k}.from_rest"),
+            "a script from rest needs an engine order (nothing would move it), found none",
+        );
+        return None;
+    }
     (ok_d && orders.len() == raw.len()).then_some(script::Script {
         orders,
         duration_s: duration,
         end_heading_change_rad: end,
+        from_rest,
     })
 }
 
@@ -464,6 +473,7 @@ fn given<'a>(t: &schema::TrialRaw, names: &[&'a str]) -> Vec<(&'a str, bool)> {
                 "order" => t.order.is_some(),
                 "duration_s" => t.duration_s.is_some(),
                 "end_heading_change_deg" => t.end_heading_change_deg.is_some(),
+                "from_rest" => t.from_rest.is_some(),
                 "time_limit_s" => t.time_limit_s.is_some(),
                 _ => false,
             };
@@ -697,7 +707,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             &mut c,
             &k,
             "this kind of trial (they are a script's)",
-            &given(t, &["order", "duration_s", "end_heading_change_deg"]),
+            &given(t, &["order", "duration_s", "end_heading_change_deg", "from_rest"]),
         );
         if t.kind == TrialKindName::Stopping {
             use crate::vessel::Telegraph::{FullAstern, HalfAstern, SlowAstern, Stop};

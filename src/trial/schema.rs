@@ -100,6 +100,8 @@ pub struct TrialRaw {
     pub duration_s: Option<f64>,
     /// Script: the heading change [deg] that ends the run (signed, + to starboard).
     pub end_heading_change_deg: Option<f64>,
+    /// Script: start at rest with the engines stopped (default false: the steady approach).
+    pub from_rest: Option<bool>,
 }
 
 /// One order of a script: one trigger (`at_s`, `heading_change_deg` or `surge_below_kn`)

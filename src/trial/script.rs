@@ -17,6 +17,10 @@
 //! ]
 //! ```
 //!
+//! With `from_rest = true` the run starts at rest with the engines stopped (A.601's
+//! accelerating turn: `{ at_s = 0, engine = "full_ahead", rudder_deg = 35 }`); it then needs
+//! an engine order, and runs on the low-speed model.
+//!
 //! Orders are armed one after another (order k only after order k − 1 has fired), so a
 //! heading change can be asked for on the way back. The run ends at `duration_s`, or when the
 //! heading change reaches `end_heading_change_deg` (located inside the step). Figures are of
@@ -91,13 +95,16 @@ pub struct Script {
     pub duration_s: f64,
     /// Heading change [rad] that ends the run, if any.
     pub end_heading_change_rad: Option<f64>,
+    /// Start at rest with the engines stopped (A.601's accelerating turn from rest) instead
+    /// of the steady approach.
+    pub from_rest: bool,
 }
 
 impl Script {
     /// Whether any order moves an engine (the run then uses the low-speed model, valid
     /// astern and through zero speed; a rudder-only script runs on the MMG model).
     pub fn moves_engines(&self) -> bool {
-        self.orders.iter().any(|o| o.engine.is_some())
+        self.from_rest || self.orders.iter().any(|o| o.engine.is_some())
     }
 }
 
@@ -171,7 +178,7 @@ pub fn measure(track: &Track, script: &Script, owner: &[usize], length_m: f64) -
     m.set("lateral_offset_m", eta);
     m.set("lateral_offset_L", eta / length_m);
     m.set("speed_at_end_kn", s_end.speed() / KNOT_M_S);
-    let (mut max_xi, mut max_eta) = (0.0_f64, 0.0_f64);
+    let (mut max_xi, mut max_eta) = (xi, eta.abs());
     for s in track.samples.iter().take_while(|s| s.t <= t_end) {
         let (x, e) = original_frame(&start, &s.state);
         max_xi = max_xi.max(x);
