@@ -167,6 +167,31 @@ pub enum Command {
         #[command(flatten)]
         output: OutputArgs,
     },
+    /// The IMO A.601(15) manoeuvring information of a vessel (wheelhouse poster /
+    /// booklet): turning circles at full sea speed, the accelerating turn from rest,
+    /// the Williamson turn, stopping from full, half and slow ahead speeds, coasting and
+    /// acceleration, as far as the vessel file's engine allows. Predictions, not trials.
+    ///
+    /// Example: seatrial poster trials/vessels/kvlcc2.toml --report poster.md
+    Poster {
+        /// A vessel file.
+        vessel: PathBuf,
+        /// Output format on standard output (json: the stable JSON document of its trials).
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+        /// Also write the JSON document to this file (atomically).
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
+        /// Also write the Markdown poster to this file (atomically).
+        #[arg(long, value_name = "FILE")]
+        report: Option<PathBuf>,
+        /// Integration time step as a fraction of L/U.
+        #[arg(long, default_value_t = crate::sim::DEFAULT_STEP_L_OVER_U, value_name = "FRACTION")]
+        step_l_over_u: f64,
+        /// Print nothing on standard output.
+        #[arg(long, short)]
+        quiet: bool,
+    },
     /// Merge the JSON reports of shards into one JSON/JUnit/Markdown report,
     /// in the input order (from each vessel's `index`), whatever the order of
     /// the part files.
@@ -310,6 +335,21 @@ where
             quiet,
         ),
         Command::Validate { file } => validate(&file),
+        Command::Poster {
+            vessel,
+            format,
+            json,
+            report,
+            step_l_over_u,
+            quiet,
+        } => poster(
+            &vessel,
+            format,
+            json.as_deref(),
+            report.as_deref(),
+            step_l_over_u,
+            quiet,
+        ),
         Command::Loads {
             kind: LoadsKind::Anchor,
             vessel,
@@ -614,6 +654,63 @@ fn merge(
         print_error(&e);
         EXIT_ERROR
     })
+}
+
+fn poster(vessel: &Path, format: Format, json: Option<&Path>, md: Option<&Path>, step: f64, quiet: bool) -> u8 {
+    if !(step.is_finite() && step > 0.0 && step <= 1.0) {
+        eprintln!("error: --step-l-over-u: expected a value > 0 and ≤ 1, found {step}");
+        return EXIT_ERROR;
+    }
+    let v = match Vessel::load(vessel) {
+        Ok(v) => v,
+        Err(e) => {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    };
+    for w in &v.warnings {
+        eprintln!("warning: {}: {w}", v.file);
+    }
+    let opts = Options {
+        step_l_over_u: step,
+        standards: Selection::Both,
+        keep_tracks: false,
+    };
+    let r = evaluate::poster_vessel(&v, 0, &opts);
+    let document = || -> std::io::Result<Vec<u8>> {
+        let mut w = report::json::DocumentWriter::new(Vec::new())?;
+        w.push(&report::json::vessel_value(&r))?;
+        w.finish()
+    };
+    let outcome = (|| -> Result<(), Error> {
+        let io = |e: std::io::Error| Error::Output {
+            path: "<json>".into(),
+            source: e,
+        };
+        if let Some(p) = json {
+            report::write_atomic(p, &document().map_err(io)?)?;
+        }
+        if let Some(p) = md {
+            report::write_atomic(p, report::poster::markdown(&r).as_bytes())?;
+        }
+        if !quiet {
+            match format {
+                Format::Text => print!("{}", report::poster::text(&r)),
+                Format::Markdown => print!("{}", report::poster::markdown(&r)),
+                Format::Json => print!("{}", String::from_utf8_lossy(&document().map_err(io)?)),
+            }
+        }
+        Ok(())
+    })();
+    if let Err(e) = outcome {
+        print_error(&e);
+        return EXIT_ERROR;
+    }
+    if let Some(e) = &r.error {
+        eprintln!("error: {e}");
+        return EXIT_ERROR;
+    }
+    EXIT_PASS
 }
 
 /// The exit status of a set of results: 2 beats 1 beats 0.

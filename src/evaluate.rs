@@ -385,6 +385,21 @@ pub fn run_file(tf: &TrialFile, index: usize, opts: &Options) -> VesselResult {
     )
 }
 
+/// Run the A.601 manoeuvring-information programme on a vessel (see
+/// [`trial::poster::programme`]) in calm deep water; criteria its trials define are judged
+/// as in `check` (the poster itself gates nothing).
+pub fn poster_vessel(vessel: &Vessel, index: usize, opts: &Options) -> VesselResult {
+    let model = ShipModel::new(vessel);
+    let n_full = model.self_propulsion_rps(vessel.test_speed_m_s);
+    let speed_at = |order: Telegraph| {
+        let n = vessel.engine.as_ref()?.rps(order, n_full?)?;
+        model.self_propelled_speed(n)
+    };
+    let specs = trial::poster::programme(vessel, speed_at);
+    let calm = crate::physics::environment::Environment::default();
+    run_specs(vessel, &specs, vessel.test_speed_m_s, None, &calm, index, opts)
+}
+
 /// Run the standard IMO programme on a vessel at its test speed (see
 /// [`trial::standard_programme`]) and judge every criterion; the stopping
 /// criterion is reported as `not_run` until the crash-stop trial exists.

@@ -882,3 +882,56 @@ fn schema_completions_and_man() {
     assert!(man.contains(".TH seatrial 1"));
     seatrial().args(["schema", "ship"]).assert().code(2);
 }
+
+/// `poster`: the A.601 manoeuvring information, as text, Markdown (snapshot) and the JSON
+/// document of its trials; a vessel without an engine gets the turning and Williamson
+/// sections only; a bad file exits 2.
+#[test]
+fn poster_of_the_manoeuvring_information() {
+    let out = stdout_of(seatrial().args(["poster", "trials/vessels/kvlcc2.toml"]), 0);
+    let text = String::from_utf8(out).unwrap();
+    for s in [
+        "MANOEUVRING INFORMATION (IMO A.601(15)) — KVLCC2",
+        "hard over to hard over (35° to 35°) in 30.0 s",
+        "Turning circles at full sea speed",
+        "Accelerating turn from rest",
+        "Williamson turn",
+        "Stopping: full astern ordered",
+        "Coasting: engine stopped",
+        "Acceleration from rest",
+    ] {
+        assert!(text.contains(s), "`{s}` not in:\n{text}");
+    }
+    let md = stdout_of(
+        seatrial().args(["poster", "trials/vessels/kvlcc2.toml", "--format", "markdown"]),
+        0,
+    );
+    insta::assert_snapshot!("kvlcc2_poster_markdown", String::from_utf8(md).unwrap());
+    let j = json_of(&stdout_of(
+        seatrial().args(["poster", "trials/vessels/twin-screw-ferry.toml", "--format", "json"]),
+        0,
+    ));
+    let names: Vec<&str> = j["vessels"][0]["trials"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|t| t["name"].as_str().unwrap())
+        .collect();
+    assert!(
+        names.contains(&"stopping-from-half-ahead") && names.contains(&"williamson-port"),
+        "{names:?}"
+    );
+    let f = Fixture::new();
+    let text = std::fs::read_to_string("trials/vessels/kvlcc2.toml").unwrap();
+    let no_engine = &text[..text.find("[engine]").unwrap()];
+    let v = f.write("vessel.toml", no_engine);
+    let out = String::from_utf8(stdout_of(seatrial().arg("poster").arg(&v), 0)).unwrap();
+    assert!(out.contains("Williamson turn") && !out.contains("Stopping") && !out.contains("Accelerating"));
+    let bad = f.vessel_with("beam_m = 58.0", "beam_m = -58.0");
+    seatrial()
+        .arg("poster")
+        .arg(&bad)
+        .assert()
+        .code(2)
+        .stderr(predicate::str::contains("particulars.beam_m"));
+}

@@ -476,6 +476,21 @@ impl ShipModel {
         crate::sim::roots::bisect_secant(x, lo, hi, 1e-13)
     }
 
+    /// The speed [m/s] at which the ship runs straight at `rps` with the rudder amidships (the
+    /// inverse of [`Self::self_propulsion_rps`]): a bracketed root solve of the surge force in
+    /// u, between a thousandth and three times the test speed. `None` when there is none there.
+    pub fn self_propelled_speed(&self, rps: f64) -> Option<f64> {
+        let x = |u: f64| {
+            self.forces(&State { u, ..State::default() }, &Controls::uniform(0.0, rps))
+                .x
+        };
+        let u_test = self.vessel.test_speed_m_s;
+        let (lo, hi) = (1e-3 * u_test, 3.0 * u_test);
+        (x(lo) > 0.0 && x(hi) < 0.0)
+            .then(|| crate::sim::roots::bisect_secant(x, lo, hi, 1e-12 * u_test))
+            .flatten()
+    }
+
     /// The steady turn at fixed controls: the (u, v, r) at which u̇ = v̇ = ṙ = 0,
     /// found by Newton's method from `guess` (a settled sample of a simulated
     /// turn). Returns `None` when Newton does not converge.

@@ -5,6 +5,7 @@ pub mod form;
 pub mod json;
 pub mod junit;
 pub mod markdown;
+pub mod poster;
 pub mod sink;
 pub mod summary;
 pub mod svg;

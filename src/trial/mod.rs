@@ -4,6 +4,7 @@
 
 pub mod crash_stop;
 pub mod metrics;
+pub mod poster;
 pub mod pullout;
 pub mod schema;
 pub mod script;

@@ -1,0 +1,254 @@
+//! The A.601(15) manoeuvring information (wheelhouse poster / booklet) of one vessel, built
+//! from the results of [`crate::trial::poster::programme`] and rendered as text or Markdown.
+//! Every figure is a prediction; the page says so.
+
+use crate::evaluate::{TrialResult, VesselResult};
+use crate::trial::poster::names;
+use crate::units::to_kn;
+use std::fmt::Write;
+
+/// One section: a title, column heads, rows of (label, unit, cells), notes.
+struct Section {
+    title: String,
+    columns: Vec<&'static str>,
+    rows: Vec<(&'static str, &'static str, Vec<String>)>,
+    notes: Vec<String>,
+}
+
+/// A figure of a trial: its value to four significant figures, or `n/d` (not determined);
+/// `abs:` before the metric's name shows its magnitude.
+fn cell(t: Option<&TrialResult>, metric: &str) -> String {
+    let (metric, abs) = match metric.strip_prefix("abs:") {
+        Some(m) => (m, true),
+        None => (metric, false),
+    };
+    match t.map(|t| t.metrics.get(metric)) {
+        Some(Some(Ok(x))) => super::form::num(if abs { x.abs() } else { *x }),
+        Some(Some(Err(_))) => "n/d".into(),
+        _ => "–".into(),
+    }
+}
+
+fn find<'a>(v: &'a VesselResult, name: &str) -> Option<&'a TrialResult> {
+    v.trials.iter().find(|t| t.spec.name == name)
+}
+
+/// A section of port and starboard runs of `base`, or `None` when the programme had none.
+fn sided(
+    v: &VesselResult,
+    base: &str,
+    title: String,
+    rows: &[(&'static str, &'static str, &'static str)],
+) -> Option<Section> {
+    let (p, s) = (find(v, &format!("{base}-port")), find(v, &format!("{base}-starboard")));
+    p.or(s)?;
+    Some(Section {
+        title,
+        columns: vec!["port", "starboard"],
+        rows: rows
+            .iter()
+            .map(|&(label, unit, m)| (label, unit, vec![cell(p, m), cell(s, m)]))
+            .collect(),
+        notes: Vec::new(),
+    })
+}
+
+/// A section of single runs (columns = runs).
+fn single(
+    runs: &[(&'static str, Option<&TrialResult>)],
+    title: String,
+    rows: &[(&'static str, &'static str, &'static str)],
+) -> Option<Section> {
+    let present: Vec<&(&'static str, Option<&TrialResult>)> = runs.iter().filter(|(_, t)| t.is_some()).collect();
+    if present.is_empty() {
+        return None;
+    }
+    Some(Section {
+        title,
+        columns: present.iter().map(|(c, _)| *c).collect(),
+        rows: rows
+            .iter()
+            .map(|&(label, unit, m)| (label, unit, present.iter().map(|(_, t)| cell(*t, m)).collect()))
+            .collect(),
+        notes: Vec::new(),
+    })
+}
+
+fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
+    let Some(ves) = &v.vessel else {
+        return (v.file.clone(), Vec::new(), Vec::new());
+    };
+    let kn = to_kn(ves.test_speed_m_s);
+    let header = vec![
+        format!(
+            "Loading condition of the file: L_pp {} m, B {} m, draught {} m, displacement {} m³; full sea speed {} kn (the test speed); calm, deep water.",
+            super::form::num(ves.length_pp_m),
+            super::form::num(ves.beam_m),
+            super::form::num(ves.draught_m),
+            super::form::num(ves.displacement_m3),
+            super::form::num(kn)
+        ),
+        format!(
+            "Steering gear: hard over to hard over ({0:.0}° to {0:.0}°) in {1:.1} s.",
+            ves.rudder.max_rad.to_degrees(),
+            2.0 * ves.rudder.max_rad / ves.rudder.rate_rad_s
+        ),
+        "Predicted by seatrial from the vessel file, not measured on trials.".into(),
+    ];
+    let mut header = header;
+    if ves.scale_ratio != 1.0 {
+        header.insert(
+            1,
+            format!(
+                "Model scale 1:{}: every figure is at the scale of the file.",
+                super::form::num(ves.scale_ratio)
+            ),
+        );
+    }
+    let hard = ves.rudder.max_rad.min(35f64.to_radians()).to_degrees();
+    let mut out = Vec::new();
+    out.extend(sided(
+        v,
+        names::TURNING,
+        format!("Turning circles at full sea speed, rudder {hard:.0}°"),
+        &[
+            ("advance", "m", "advance_m"),
+            ("transfer", "m", "transfer_m"),
+            ("tactical diameter", "m", "tactical_diameter_m"),
+            ("time to 90°", "s", "time_to_90_s"),
+            ("time to 180°", "s", "time_to_180_s"),
+            ("time to 270°", "s", "time_to_270_s"),
+            ("time to 360°", "s", "time_to_360_s"),
+            ("speed at 90°", "kn", "speed_at_90_kn"),
+            ("speed at 180°", "kn", "speed_at_180_kn"),
+            ("speed at 360°", "kn", "speed_at_360_kn"),
+        ],
+    ));
+    out.extend(sided(
+        v,
+        names::ACCELERATING_TURN,
+        format!("Accelerating turn from rest: full ahead and rudder {hard:.0}° together, to 90°"),
+        &[
+            ("time to 90°", "s", "end_time_s"),
+            ("advance", "m", "advance_m"),
+            ("transfer", "m", "abs:lateral_offset_m"),
+            ("speed at 90°", "kn", "speed_at_end_kn"),
+        ],
+    ));
+    if let Some(mut s) = sided(
+        v,
+        names::WILLIAMSON,
+        format!(
+            "Williamson turn (man overboard): {hard:.0}°, opposite {hard:.0}° at 60°, midships 20° short of the reciprocal course"
+        ),
+        &[
+            ("on the reciprocal course after", "s", "end_time_s"),
+            ("lateral offset from the original track", "m", "lateral_offset_m"),
+            ("advance then", "m", "advance_m"),
+            ("speed then", "kn", "speed_at_end_kn"),
+        ],
+    ) {
+        s.notes
+            .push("lateral offset: + to starboard of the original track line, as seen on the original heading".into());
+        out.push(s);
+    }
+    let stop_rows = [
+        ("approach speed", "kn", ""),
+        ("head reach", "m", "head_reach_m"),
+        ("track reach", "m", "track_reach_m"),
+        ("lateral deviation", "m", "lateral_deviation_m"),
+        ("time to stop", "s", "time_to_stop_s"),
+        ("heading change", "deg", "heading_change_deg"),
+    ];
+    let runs = [
+        ("full sea speed", find(v, names::CRASH_STOP)),
+        ("half ahead speed", find(v, names::STOP_FROM_HALF)),
+        ("slow ahead speed", find(v, names::STOP_FROM_SLOW)),
+    ];
+    if let Some(mut s) = single(
+        &runs,
+        "Stopping: full astern ordered, rudder amidships".into(),
+        &stop_rows,
+    ) {
+        let speeds: Vec<String> = runs
+            .iter()
+            .filter_map(|(_, t)| t.map(|t| super::form::num(to_kn(t.approach_speed_m_s))))
+            .collect();
+        s.rows[0].2 = speeds;
+        s.notes.push("heading change: + the head went to starboard".into());
+        out.push(s);
+    }
+    out.extend(single(
+        &[("full sea speed", find(v, names::COASTING))],
+        "Coasting: engine stopped at full sea speed".into(),
+        &[
+            ("time to half speed", "s", "time_to_half_speed_s"),
+            ("reach to half speed", "L", "reach_to_half_speed_L"),
+            ("time to a fifth of the speed", "s", "time_to_fifth_speed_s"),
+            ("reach to a fifth of the speed", "L", "reach_to_fifth_speed_L"),
+        ],
+    ));
+    out.extend(single(
+        &[("full ahead", find(v, names::ACCELERATION))],
+        "Acceleration from rest".into(),
+        &[
+            ("steady speed", "kn", "steady_speed_kn"),
+            ("time to half speed", "s", "time_to_half_speed_s"),
+            ("reach to half speed", "L", "reach_to_half_speed_L"),
+            ("time to 90 % speed", "s", "time_to_90pc_speed_s"),
+            ("reach to 90 % speed", "L", "reach_to_90pc_speed_L"),
+        ],
+    ));
+    (ves.name.clone(), header, out)
+}
+
+/// The page as plain text.
+pub fn text(v: &VesselResult) -> String {
+    let (name, header, secs) = sections(v);
+    let mut o = String::new();
+    let _ = writeln!(o, "MANOEUVRING INFORMATION (IMO A.601(15)) — {name}");
+    for h in &header {
+        let _ = writeln!(o, "  {h}");
+    }
+    if let Some(e) = &v.error {
+        let _ = writeln!(o, "\n  error: {e}");
+    }
+    for s in &secs {
+        let _ = writeln!(o, "\n{}", s.title);
+        let heads: String = s.columns.iter().map(|c| format!(" {c:>17}")).collect();
+        let _ = writeln!(o, "  {:<40} {:>4}{heads}", "", "unit");
+        for (label, unit, cells) in &s.rows {
+            let cells: String = cells.iter().map(|c| format!(" {c:>17}")).collect();
+            let _ = writeln!(o, "  {label:<40} {unit:>4}{cells}");
+        }
+        for n in &s.notes {
+            let _ = writeln!(o, "  {n}");
+        }
+    }
+    o
+}
+
+/// The page as Markdown.
+pub fn markdown(v: &VesselResult) -> String {
+    let (name, header, secs) = sections(v);
+    let mut o = String::new();
+    let _ = writeln!(o, "# Manoeuvring information (IMO A.601(15)) — {name}\n");
+    for h in &header {
+        let _ = writeln!(o, "{h}  ");
+    }
+    if let Some(e) = &v.error {
+        let _ = writeln!(o, "\n**error:** {e}");
+    }
+    for s in &secs {
+        let _ = writeln!(o, "\n## {}\n", s.title);
+        let _ = writeln!(o, "| | unit | {} |", s.columns.join(" | "));
+        let _ = writeln!(o, "|---|---|{}", "---:|".repeat(s.columns.len()));
+        for (label, unit, cells) in &s.rows {
+            let _ = writeln!(o, "| {label} | {unit} | {} |", cells.join(" | "));
+        }
+        for n in &s.notes {
+            let _ = writeln!(o, "\n{n}");
+        }
+    }
+    o
+}

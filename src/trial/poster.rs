@@ -1,0 +1,160 @@
+//! The A.601(15) manoeuvring-information programme (the wheelhouse poster and the
+//! manoeuvring booklet; `imo-criteria.md`, "what users also ask for"): turning circles at
+//! full sea speed, the accelerating turn from rest, the Williamson turn, the crash stop,
+//! stopping from lower speeds, coasting, and acceleration — as many as the vessel file's
+//! engine allows. Full sea speed is the file's test speed; the lower speeds are those at
+//! which the ship self-propels at half and slow ahead.
+
+use super::script::{EngineOrder, Script, ScriptOrder};
+use super::{Manoeuvre, Side, TrialSpec};
+use crate::sim::program::Trigger;
+use crate::vessel::{Telegraph, Vessel};
+use std::f64::consts::PI;
+use std::sync::Arc;
+
+/// Names of the poster's trials.
+pub mod names {
+    /// Turning circle at full sea speed (the side is appended).
+    pub const TURNING: &str = "turning";
+    /// Accelerating turn from rest (the side is appended).
+    pub const ACCELERATING_TURN: &str = "accelerating-turn";
+    /// Williamson turn (the side is appended).
+    pub const WILLIAMSON: &str = "williamson";
+    /// Full astern from full sea speed.
+    pub const CRASH_STOP: &str = "crash-stop";
+    /// Engine stopped at full sea speed.
+    pub const COASTING: &str = "coasting";
+    /// Full ahead from rest.
+    pub const ACCELERATION: &str = "acceleration";
+    /// Full astern from the half-ahead speed.
+    pub const STOP_FROM_HALF: &str = "stopping-from-half-ahead";
+    /// Full astern from the slow-ahead speed.
+    pub const STOP_FROM_SLOW: &str = "stopping-from-slow-ahead";
+}
+
+fn spec(name: String, manoeuvre: Manoeuvre, side: Side, script: Option<Script>) -> TrialSpec {
+    TrialSpec {
+        name,
+        manoeuvre,
+        side,
+        time_limit_s: None,
+        script: script.map(Arc::new),
+    }
+}
+
+/// The programme for a vessel; `speed_at(order)` gives the self-propelled speed [m/s] at a
+/// telegraph order (None when the engine has no such order or no such speed exists).
+pub fn programme(vessel: &Vessel, speed_at: impl Fn(Telegraph) -> Option<f64>) -> Vec<TrialSpec> {
+    let max = vessel.rudder.max_rad.min(35f64.to_radians());
+    let l_over_u = vessel.length_pp_m / vessel.test_speed_m_s;
+    let mut out = Vec::new();
+    let sides = [Side::Starboard, Side::Port];
+    for side in sides {
+        out.push(spec(
+            format!("{}-{}", names::TURNING, side.as_str()),
+            Manoeuvre::Turning { rudder_rad: max },
+            side,
+            None,
+        ));
+    }
+    let engine = vessel.engine.as_ref();
+    if engine.is_some() {
+        for side in sides {
+            let s = side.sign();
+            out.push(spec(
+                format!("{}-{}", names::ACCELERATING_TURN, side.as_str()),
+                Manoeuvre::Script,
+                side,
+                Some(Script {
+                    orders: vec![ScriptOrder {
+                        trigger: Trigger::AtTime { t_s: 0.0 },
+                        rudder_rad: Some(s * max),
+                        engine: Some(EngineOrder::All(Telegraph::FullAhead)),
+                    }],
+                    duration_s: 200.0 * l_over_u,
+                    end_heading_change_rad: Some(s * PI / 2.0),
+                    from_rest: true,
+                }),
+            ));
+        }
+    }
+    for side in sides {
+        let s = side.sign();
+        let order = |trigger, rudder: f64| ScriptOrder {
+            trigger,
+            rudder_rad: Some(rudder),
+            engine: None,
+        };
+        out.push(spec(
+            format!("{}-{}", names::WILLIAMSON, side.as_str()),
+            Manoeuvre::Script,
+            side,
+            Some(Script {
+                orders: vec![
+                    order(Trigger::AtTime { t_s: 0.0 }, s * max),
+                    order(
+                        Trigger::HeadingChange {
+                            change_rad: s * 60f64.to_radians(),
+                        },
+                        -s * max,
+                    ),
+                    order(
+                        Trigger::HeadingChange {
+                            change_rad: -s * 160f64.to_radians(),
+                        },
+                        0.0,
+                    ),
+                ],
+                duration_s: 80.0 * l_over_u,
+                end_heading_change_rad: Some(-s * PI),
+                from_rest: false,
+            }),
+        ));
+    }
+    let Some(engine) = engine else {
+        return out;
+    };
+    let astern = engine.full_astern.is_some() && vessel.propeller.rotation.is_some();
+    if astern {
+        out.push(spec(
+            names::CRASH_STOP.into(),
+            Manoeuvre::CrashStop { rudder_rad: 0.0 },
+            Side::Starboard,
+            None,
+        ));
+        for (name, order) in [
+            (names::STOP_FROM_HALF, Telegraph::HalfAhead),
+            (names::STOP_FROM_SLOW, Telegraph::SlowAhead),
+        ] {
+            if let Some(u) = speed_at(order) {
+                out.push(spec(
+                    name.into(),
+                    Manoeuvre::Stopping {
+                        order: Telegraph::FullAstern,
+                        approach_speed_m_s: u,
+                    },
+                    Side::Starboard,
+                    None,
+                ));
+            }
+        }
+    }
+    out.push(spec(
+        names::COASTING.into(),
+        Manoeuvre::Stopping {
+            order: Telegraph::Stop,
+            approach_speed_m_s: vessel.test_speed_m_s,
+        },
+        Side::Starboard,
+        None,
+    ));
+    out.push(spec(
+        names::ACCELERATION.into(),
+        Manoeuvre::Acceleration {
+            order: Telegraph::FullAhead,
+        },
+        Side::Starboard,
+        None,
+    ));
+    out
+}
