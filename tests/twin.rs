@@ -257,3 +257,38 @@ fn bad_twin_input_is_refused() {
     let e = seatrial::trial::load(&t).unwrap_err().to_string();
     assert!(e.contains("needs a twin screw"), "{e}");
 }
+
+/// Step convergence of the spin: halving the default step (0.2 L/U at the test speed) changes
+/// the time to 360° and the largest excursion by less than 0.1 %.
+#[test]
+fn spin_converges_in_the_time_step() {
+    use seatrial::evaluate::{Options, run_trial};
+    use seatrial::trial::TrialSpec;
+    let v = ferry();
+    let spec = TrialSpec {
+        name: "spin".into(),
+        manoeuvre: Manoeuvre::Spin {
+            ahead: Telegraph::HalfAhead,
+            astern: Telegraph::HalfAstern,
+        },
+        side: Side::Starboard,
+        time_limit_s: None,
+        script: None,
+    };
+    let at = |step: f64| {
+        let opts = Options {
+            keep_tracks: false,
+            step_l_over_u: step,
+            ..Options::default()
+        };
+        run_trial(&ShipModel::new(&v), &spec, v.test_speed_m_s, None, &opts)
+            .unwrap()
+            .metrics
+    };
+    let (a, b) = (at(0.2), at(0.1));
+    for k in ["time_to_360_s", "max_excursion_L"] {
+        let rel = (get(&a, k) - get(&b, k)).abs() / get(&b, k);
+        println!("{k}: {:.6} vs {:.6} ({rel:.1e})", get(&a, k), get(&b, k));
+        assert!(rel < 1e-3, "{k}: {rel}");
+    }
+}
