@@ -192,6 +192,16 @@ rudder_deg = 10
 check_deg = 10
 side = "port"
 executes = 5
+
+[[trial]]
+kind = "script"
+duration_s = 60
+end_heading_change_deg = -30
+order = [
+  { at_s = 0, rudder_deg = 20 },
+  { heading_change_deg = 10, rudder_deg = -20 },
+  { surge_below_kn = 1.5, engine = "stop" },
+]
 "#;
 
 proptest! {
