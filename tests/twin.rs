@@ -292,3 +292,23 @@ fn spin_converges_in_the_time_step() {
         assert!(rel < 1e-3, "{k}: {rel}");
     }
 }
+
+/// Spinning at rest, the outer unit of a twin sees inflow (u − y_P r > 0) while U = 0: the
+/// Esso wake model's q = (v + x_P r)/U must not divide by zero there.
+#[test]
+fn wake_of_a_spinning_twin_at_rest_is_finite() {
+    let mut v = ferry();
+    v.propeller.wake_esso = Some((0.871, -0.359));
+    let (model, _) = low(&v);
+    let s = State {
+        r: 0.01,
+        ..State::default()
+    };
+    let c = Controls {
+        rudder_rad: 0.0,
+        propeller_rps: -1.0,
+        propeller_rps_port: 1.0,
+    };
+    let f = model.forces(&s, &c);
+    assert!(f.x.is_finite() && f.y.is_finite() && f.n.is_finite(), "{f:?}");
+}

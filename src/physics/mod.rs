@@ -313,9 +313,11 @@ impl ShipModel {
             let u_p = if u_k > 0.0 {
                 let lateral = s.v + p.x_l * l * s.r;
                 match p.wake_esso {
-                    // Esso Osaka: w_P = w_P0 − τ|q| − C_P q², q = v' + x'_P r' (U > 0 here since u > 0).
+                    // Esso Osaka: w_P = w_P0 − τ|q| − C_P q², q = v' + x'_P r'.
                     Some((tau, c_p)) => {
-                        let q = lateral / s.u.hypot(s.v);
+                        // U ≥ u_k > 0 for a single screw; a twin unit can see inflow (u_k > 0)
+                        // while the ship spins at rest (U = 0): never divide by less than u_k.
+                        let q = lateral / s.u.hypot(s.v).max(u_k);
                         u_k * (1.0 - (p.wake_fraction - tau * q.abs() - c_p * q * q))
                     }
                     None => u_k * propeller::one_minus_wake(p, (-lateral).atan2(u_k)),

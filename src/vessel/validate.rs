@@ -691,7 +691,7 @@ fn arrangement(f: &VesselFile, c: &mut Checker) -> Option<(Option<super::Twin>, 
         return Some((None, false));
     }
     let half_beam = f.particulars.beam_m / 2.0;
-    let mut sides = |table: &str, ys: [Option<f64>; 2], allow_zero: bool| -> Option<(f64, bool)> {
+    let mut sides = |table: &str, ys: [Option<f64>; 2]| -> Option<(f64, bool)> {
         let (Some(a), Some(b)) = (ys[0], ys[1]) else {
             let i = if ys[0].is_none() { 0 } else { 1 };
             c.error(
@@ -700,21 +700,21 @@ fn arrangement(f: &VesselFile, c: &mut Checker) -> Option<(Option<super::Twin>, 
             );
             return None;
         };
-        let ok = a.is_finite() && b.is_finite() && a == -b && (a != 0.0 || allow_zero) && a.abs() < half_beam;
+        let ok = a.is_finite() && b.is_finite() && a == -b && a != 0.0 && a.abs() < half_beam;
         if !ok {
             c.error(
                 &format!("{table}[1].y_m"),
                 format!(
-                    "expected the mirror of {table}[0].y_m = {a} (a symmetric pair at ±y, |y| < B/2 = {half_beam} m), found {b}"
+                    "expected the mirror of {table}[0].y_m = {a} (a symmetric pair at ±y, 0 < |y| < B/2 = {half_beam} m), found {b}"
                 ),
             );
             return None;
         }
         Some((a.abs(), a < 0.0))
     };
-    let (y_p, port_first) = sides("propeller", [f.propeller[0].y_m, f.propeller[1].y_m], false)?;
-    let (y_r, rudder_port_first) = sides("rudder", [f.rudder[0].y_m, f.rudder[1].y_m], true)?;
-    if y_r > 0.0 && rudder_port_first != port_first {
+    let (y_p, port_first) = sides("propeller", [f.propeller[0].y_m, f.propeller[1].y_m])?;
+    let (y_r, rudder_port_first) = sides("rudder", [f.rudder[0].y_m, f.rudder[1].y_m])?;
+    if rudder_port_first != port_first {
         c.error(
             "rudder",
             "expected the rudders in the same order as the propellers (each behind its own), found them the other way round",
