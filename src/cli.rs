@@ -185,6 +185,13 @@ pub enum Command {
         /// Also write the Markdown poster to this file (atomically).
         #[arg(long, value_name = "FILE")]
         report: Option<PathBuf>,
+        /// Also write SVG figures (turning circles, Williamson and accelerating turns, stops)
+        /// under `--out`/<vessel-file-stem>/.
+        #[arg(long)]
+        plots: bool,
+        /// Root folder of the figures.
+        #[arg(long, default_value = "seatrial-out")]
+        out: PathBuf,
         /// Integration time step as a fraction of L/U.
         #[arg(long, default_value_t = crate::sim::DEFAULT_STEP_L_OVER_U, value_name = "FRACTION")]
         step_l_over_u: f64,
@@ -340,6 +347,8 @@ where
             format,
             json,
             report,
+            plots,
+            out,
             step_l_over_u,
             quiet,
         } => poster(
@@ -347,6 +356,7 @@ where
             format,
             json.as_deref(),
             report.as_deref(),
+            plots.then_some(out.as_path()),
             step_l_over_u,
             quiet,
         ),
@@ -656,7 +666,15 @@ fn merge(
     })
 }
 
-fn poster(vessel: &Path, format: Format, json: Option<&Path>, md: Option<&Path>, step: f64, quiet: bool) -> u8 {
+fn poster(
+    vessel: &Path,
+    format: Format,
+    json: Option<&Path>,
+    md: Option<&Path>,
+    plots: Option<&Path>,
+    step: f64,
+    quiet: bool,
+) -> u8 {
     if !(step.is_finite() && step > 0.0 && step <= 1.0) {
         eprintln!("error: --step-l-over-u: expected a value > 0 and ≤ 1, found {step}");
         return EXIT_ERROR;
@@ -674,9 +692,25 @@ fn poster(vessel: &Path, format: Format, json: Option<&Path>, md: Option<&Path>,
     let opts = Options {
         step_l_over_u: step,
         standards: Selection::Both,
-        keep_tracks: false,
+        keep_tracks: plots.is_some(),
     };
-    let r = evaluate::poster_vessel(&v, 0, &opts);
+    let mut r = evaluate::poster_vessel(&v, 0, &opts);
+    if let Some(out) = plots {
+        match report::svg::write_plots(&r, out, &stem(vessel)) {
+            Ok(files) => {
+                for f in files {
+                    eprintln!("wrote {}", out.join(f).display());
+                }
+            }
+            Err(e) => {
+                print_error(&e);
+                return EXIT_ERROR;
+            }
+        }
+        for t in &mut r.trials {
+            t.track = None;
+        }
+    }
     let document = || -> std::io::Result<Vec<u8>> {
         let mut w = report::json::DocumentWriter::new(Vec::new())?;
         w.push(&report::json::vessel_value(&r))?;

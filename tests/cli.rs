@@ -922,6 +922,25 @@ fn poster_of_the_manoeuvring_information() {
         "{names:?}"
     );
     let f = Fixture::new();
+    let out = f.path("figures");
+    seatrial()
+        .args(["poster", "trials/vessels/kvlcc2.toml", "--plots", "--quiet", "--out"])
+        .arg(&out)
+        .assert()
+        .code(0);
+    for svg in [
+        "turning",
+        "williamson-starboard",
+        "accelerating-turn-port",
+        "crash-stop",
+    ] {
+        let p = out.join("kvlcc2").join(format!("{svg}.svg"));
+        assert!(
+            std::fs::read_to_string(&p).unwrap().starts_with("<svg"),
+            "{}",
+            p.display()
+        );
+    }
     let text = std::fs::read_to_string("trials/vessels/kvlcc2.toml").unwrap();
     let no_engine = &text[..text.find("[engine]").unwrap()];
     let v = f.write("vessel.toml", no_engine);
