@@ -173,9 +173,11 @@ pub enum Command {
     /// acceleration, as far as the vessel file's engine allows. Predictions, not trials.
     ///
     /// Example: seatrial poster trials/vessels/kvlcc2.toml --report poster.md
+    /// (several files: one page each, e.g. the full-load and the ballast condition)
     Poster {
-        /// A vessel file.
-        vessel: PathBuf,
+        /// Vessel files, one page each (e.g. the full-load and the ballast condition).
+        #[arg(required = true)]
+        vessels: Vec<PathBuf>,
         /// Output format on standard output (json: the stable JSON document of its trials).
         #[arg(long, value_enum, default_value_t = Format::Text)]
         format: Format,
@@ -343,7 +345,7 @@ where
         ),
         Command::Validate { file } => validate(&file),
         Command::Poster {
-            vessel,
+            vessels,
             format,
             json,
             report,
@@ -352,7 +354,7 @@ where
             step_l_over_u,
             quiet,
         } => poster(
-            &vessel,
+            &vessels,
             format,
             json.as_deref(),
             report.as_deref(),
@@ -667,7 +669,7 @@ fn merge(
 }
 
 fn poster(
-    vessel: &Path,
+    vessels: &[PathBuf],
     format: Format,
     json: Option<&Path>,
     md: Option<&Path>,
@@ -679,42 +681,56 @@ fn poster(
         eprintln!("error: --step-l-over-u: expected a value > 0 and ≤ 1, found {step}");
         return EXIT_ERROR;
     }
-    let v = match Vessel::load(vessel) {
-        Ok(v) => v,
-        Err(e) => {
-            print_error(&e);
-            return EXIT_ERROR;
-        }
-    };
-    for w in &v.warnings {
-        eprintln!("warning: {}: {w}", v.file);
-    }
     let opts = Options {
         step_l_over_u: step,
         standards: Selection::Both,
         keep_tracks: plots.is_some(),
     };
-    let mut r = evaluate::poster_vessel(&v, 0, &opts);
-    if let Some(out) = plots {
-        match report::svg::write_plots(&r, out, &stem(vessel)) {
-            Ok(files) => {
-                for f in files {
-                    eprintln!("wrote {}", out.join(f).display());
-                }
-            }
+    // One page per vessel file (e.g. full load and ballast); a bad file does not stop the rest.
+    let mut results = Vec::new();
+    for (index, path) in vessels.iter().enumerate() {
+        let v = match Vessel::load(path) {
+            Ok(v) => v,
             Err(e) => {
                 print_error(&e);
-                return EXIT_ERROR;
+                results.push(evaluate::failed(&crate::input::display_path(path), index, &e));
+                continue;
+            }
+        };
+        for w in &v.warnings {
+            eprintln!("warning: {}: {w}", v.file);
+        }
+        let mut r = evaluate::poster_vessel(&v, index, &opts);
+        if let Some(out) = plots {
+            match report::svg::write_plots(&r, out, &stem(path)) {
+                Ok(files) => {
+                    for f in files {
+                        eprintln!("wrote {}", out.join(f).display());
+                    }
+                }
+                Err(e) => {
+                    print_error(&e);
+                    return EXIT_ERROR;
+                }
+            }
+            for t in &mut r.trials {
+                t.track = None;
             }
         }
-        for t in &mut r.trials {
-            t.track = None;
+        if let Some(e) = &r.error {
+            eprintln!("error: {}: {e}", r.file);
         }
+        results.push(r);
     }
     let document = || -> std::io::Result<Vec<u8>> {
         let mut w = report::json::DocumentWriter::new(Vec::new())?;
-        w.push(&report::json::vessel_value(&r))?;
+        for r in &results {
+            w.push(&report::json::vessel_value(r))?;
+        }
         w.finish()
+    };
+    let pages = |render: fn(&VesselResult) -> String, between: &str| {
+        results.iter().map(render).collect::<Vec<_>>().join(between)
     };
     let outcome = (|| -> Result<(), Error> {
         let io = |e: std::io::Error| Error::Output {
@@ -725,12 +741,12 @@ fn poster(
             report::write_atomic(p, &document().map_err(io)?)?;
         }
         if let Some(p) = md {
-            report::write_atomic(p, report::poster::markdown(&r).as_bytes())?;
+            report::write_atomic(p, pages(report::poster::markdown, "\n---\n\n").as_bytes())?;
         }
         if !quiet {
             match format {
-                Format::Text => print!("{}", report::poster::text(&r)),
-                Format::Markdown => print!("{}", report::poster::markdown(&r)),
+                Format::Text => print!("{}", pages(report::poster::text, "\n")),
+                Format::Markdown => print!("{}", pages(report::poster::markdown, "\n---\n\n")),
                 Format::Json => print!("{}", String::from_utf8_lossy(&document().map_err(io)?)),
             }
         }
@@ -740,8 +756,7 @@ fn poster(
         print_error(&e);
         return EXIT_ERROR;
     }
-    if let Some(e) = &r.error {
-        eprintln!("error: {e}");
+    if results.iter().any(|r| r.error.is_some()) {
         return EXIT_ERROR;
     }
     EXIT_PASS

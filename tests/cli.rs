@@ -953,4 +953,17 @@ fn poster_of_the_manoeuvring_information() {
         .assert()
         .code(2)
         .stderr(predicate::str::contains("particulars.beam_m"));
+    // Two loading conditions, one page each; a bad file among them still lets the rest run.
+    let out = seatrial()
+        .args(["poster", "trials/vessels/kvlcc2.toml"])
+        .arg(&bad)
+        .arg("trials/vessels/twin-screw-ferry.toml")
+        .assert()
+        .code(2)
+        .get_output()
+        .stdout
+        .clone();
+    let out = String::from_utf8(out).unwrap();
+    assert_eq!(out.matches("MANOEUVRING INFORMATION").count(), 3);
+    assert!(out.contains("— Twin-screw ferry (assumed)") && out.contains("particulars.beam_m"));
 }
