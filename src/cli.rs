@@ -188,7 +188,7 @@ pub enum Command {
         #[arg(long, value_name = "FILE")]
         report: Option<PathBuf>,
         /// Also write SVG figures (turning circles, Williamson and accelerating turns, stops)
-        /// under `--out`/<vessel-file-stem>/.
+        /// under `--out`/`<vessel-file-stem>`/.
         #[arg(long)]
         plots: bool,
         /// Root folder of the figures.

@@ -41,15 +41,15 @@ impl Default for Options {
 pub struct TrialResult {
     /// The trial.
     pub spec: TrialSpec,
-    /// Approach speed [m/s].
+    /// Approach speed \[m/s\].
     pub approach_speed_m_s: f64,
-    /// Propeller revolutions at the approach [1/s].
+    /// Propeller revolutions at the approach \[1/s\].
     pub propeller_rps: f64,
     /// Whether the revolutions were solved (self-propulsion) or given.
     pub rps_solved: bool,
-    /// The time limit used [s].
+    /// The time limit used \[s\].
     pub time_limit_s: f64,
-    /// The time step used [s].
+    /// The time step used \[s\].
     pub dt_s: f64,
     /// Figures.
     pub metrics: Metrics,

@@ -16,7 +16,7 @@ use std::path::{Path, PathBuf};
 pub struct Member {
     /// Path on disk.
     pub path: PathBuf,
-    /// Test-speed override [kn] from a fleet file.
+    /// Test-speed override \[kn\] from a fleet file.
     pub speed_kn: Option<f64>,
 }
 
@@ -35,7 +35,7 @@ pub struct FleetFile {
 pub struct MemberRaw {
     /// Vessel file, relative to the fleet file.
     pub file: String,
-    /// Test-speed override [kn].
+    /// Test-speed override \[kn\].
     pub speed_kn: Option<f64>,
 }
 

@@ -14,7 +14,7 @@ use crate::vessel::{Bound, Checker};
 use serde::Deserialize;
 use std::path::Path;
 
-/// Air density the textbook uses [kg/m³].
+/// Air density the textbook uses \[kg/m³\].
 pub const AIR_DENSITY_TEXTBOOK: f64 = 1.29;
 
 /// The parts of a vessel file the anchoring calculation reads.
@@ -38,13 +38,13 @@ pub struct LoadsVessel {
 /// `[particulars]` as the loads calculation reads it.
 #[derive(Debug, Clone, Deserialize, schemars::JsonSchema)]
 pub struct LoadsParticulars {
-    /// L [m].
+    /// L \[m\].
     pub length_pp_m: f64,
-    /// B [m].
+    /// B \[m\].
     pub beam_m: f64,
-    /// T [m].
+    /// T \[m\].
     pub draught_m: f64,
-    /// Moulded depth H [m].
+    /// Moulded depth H \[m\].
     pub moulded_depth_m: f64,
     /// δ, the displacement completeness (block) coefficient.
     pub block_coefficient: f64,
@@ -54,9 +54,9 @@ pub struct LoadsParticulars {
 #[derive(Debug, Clone, Copy, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct Superstructure {
-    /// Width b [m].
+    /// Width b \[m\].
     pub width_m: f64,
-    /// Height h [m].
+    /// Height h \[m\].
     pub height_m: f64,
 }
 
@@ -76,26 +76,26 @@ pub struct Anchoring {
     pub propeller_parameter_SG: f64,
     /// Z_G, number of propellers.
     pub propeller_count: u32,
-    /// D, propeller (nozzle) outer diameter [m].
+    /// D, propeller (nozzle) outer diameter \[m\].
     pub propeller_diameter_m: f64,
 }
 
 /// Every term of the calculation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AnchorLoads {
-    /// S_n [m²].
+    /// S_n \[m²\].
     pub projected_area_m2: f64,
-    /// ρ_air V²/2 [Pa].
+    /// ρ_air V²/2 \[Pa\].
     pub wind_pressure_pa: f64,
-    /// F_B [N].
+    /// F_B \[N\].
     pub wind_force_n: f64,
-    /// S [m²].
+    /// S \[m²\].
     pub wetted_surface_m2: f64,
-    /// F'_T [N].
+    /// F'_T \[N\].
     pub current_force_n: f64,
-    /// F'_G [N].
+    /// F'_G \[N\].
     pub propeller_force_n: f64,
-    /// F [N].
+    /// F \[N\].
     pub total_n: f64,
 }
 

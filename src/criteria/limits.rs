@@ -12,7 +12,7 @@ pub const FIRST_OVERSHOOT_20_DEG: f64 = 25.0;
 /// Stopping track reach ≤ 15 L (§5.3.4), the Administration may allow up to 20 L.
 pub const TRACK_REACH_L: f64 = 15.0;
 
-/// 10°/10° first overshoot limit [deg] (§5.3.3.1; the same in A.751).
+/// 10°/10° first overshoot limit \[deg\] (§5.3.3.1; the same in A.751).
 pub fn first_overshoot_10(l_over_v_s: f64) -> f64 {
     if l_over_v_s < 10.0 {
         10.0
@@ -23,7 +23,7 @@ pub fn first_overshoot_10(l_over_v_s: f64) -> f64 {
     }
 }
 
-/// 10°/10° second overshoot limit [deg], MSC.137(76) §5.3.3.2.
+/// 10°/10° second overshoot limit \[deg\], MSC.137(76) §5.3.3.2.
 pub fn second_overshoot_10_msc137(l_over_v_s: f64) -> f64 {
     if l_over_v_s < 10.0 {
         25.0
@@ -34,7 +34,7 @@ pub fn second_overshoot_10_msc137(l_over_v_s: f64) -> f64 {
     }
 }
 
-/// 10°/10° second overshoot limit [deg], A.751(18) as cited: the first-overshoot
+/// 10°/10° second overshoot limit \[deg\], A.751(18) as cited: the first-overshoot
 /// limit + 15°.
 pub fn second_overshoot_10_a751(l_over_v_s: f64) -> f64 {
     first_overshoot_10(l_over_v_s) + 15.0

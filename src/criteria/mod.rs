@@ -164,7 +164,7 @@ pub struct Judged<'a> {
     pub trial: &'a TrialSpec,
     /// Its figures.
     pub metrics: &'a Metrics,
-    /// Ship-scale L/V [s] at the trial's approach speed.
+    /// Ship-scale L/V \[s\] at the trial's approach speed.
     pub l_over_v_s: f64,
 }
 

@@ -103,13 +103,13 @@ pub const ISHERWOOD: [[f64; 21]; 19] = [
 /// Inputs of Isherwood's regression besides A_F, A_L and L_oa.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct IsherwoodInputs {
-    /// Beam B [m].
+    /// Beam B \[m\].
     pub beam_m: f64,
-    /// Lateral area of the superstructure A_SS [m²].
+    /// Lateral area of the superstructure A_SS \[m²\].
     pub superstructure_lateral_area_m2: f64,
-    /// Perimeter S of the lateral projection less waterline and masts [m].
+    /// Perimeter S of the lateral projection less waterline and masts \[m\].
     pub perimeter_m: f64,
-    /// Distance C from the bow to the centroid of A_L [m].
+    /// Distance C from the bow to the centroid of A_L \[m\].
     pub centroid_from_bow_m: f64,
     /// Number M of distinct groups of masts or kingposts.
     pub mast_groups: f64,
@@ -153,15 +153,15 @@ pub enum WindMethod {
 /// A vessel's windage (validated, SI).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Windage {
-    /// Frontal projected area A_F [m²].
+    /// Frontal projected area A_F \[m²\].
     pub frontal_area_m2: f64,
-    /// Lateral projected area A_L [m²].
+    /// Lateral projected area A_L \[m²\].
     pub lateral_area_m2: f64,
-    /// Centroid of A_L forward of midship s_L [m].
+    /// Centroid of A_L forward of midship s_L \[m\].
     pub lateral_centroid_m: f64,
-    /// Length overall L_oa [m].
+    /// Length overall L_oa \[m\].
     pub length_overall_m: f64,
-    /// Air density [kg/m³].
+    /// Air density \[kg/m³\].
     pub air_density_kg_m3: f64,
     /// The coefficient method.
     pub method: WindMethod,
@@ -218,11 +218,11 @@ impl Windage {
 /// Wind and current of a run.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Environment {
-    /// True wind speed [m/s] and the direction it comes from [rad, clockwise from north].
+    /// True wind speed \[m/s\] and the direction it comes from [rad, clockwise from north].
     pub wind: Option<(f64, f64)>,
-    /// Current velocity over ground (north, east) [m/s].
+    /// Current velocity over ground (north, east) \[m/s\].
     pub current_m_s: (f64, f64),
-    /// Water depth [m]; `None` for deep water.
+    /// Water depth \[m\]; `None` for deep water.
     pub water_depth_m: Option<f64>,
 }
 

@@ -43,7 +43,7 @@ pub fn advance_angle(v_a: f64, n: f64, d: f64) -> f64 {
     v_a.atan2(0.7 * PI * n * d)
 }
 
-/// Open-water thrust [N] at advance speed `v_a` [m/s] and revolutions `n` [1/s],
+/// Open-water thrust \[N\] at advance speed `v_a` \[m/s\] and revolutions `n` \[1/s\],
 /// multiplied by `scale` (see [`scale_to`]).
 #[inline]
 pub fn thrust(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> f64 {

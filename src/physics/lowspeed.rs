@@ -154,7 +154,7 @@ pub const K_REV: f64 = 0.144;
 /// See [`K_REV`].
 pub const C_PR: f64 = -0.176;
 
-/// Rudder inflow speed u_R [m/s] at low speed and astern (reference page §1c),
+/// Rudder inflow speed u_R \[m/s\] at low speed and astern (reference page §1c),
 /// with the reference's two astern branches joined continuously at u = 0.
 ///
 /// `u` surge, `u_p` = u(1 − w_P) the propeller advance speed (u for sternway),

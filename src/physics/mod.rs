@@ -19,17 +19,17 @@ use nalgebra::{Matrix2, Matrix3, Vector2, Vector3};
 /// Rigid-body state at midship in the earth frame (x north, y east, ψ from north).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct State {
-    /// Surge velocity u [m/s].
+    /// Surge velocity u \[m/s\].
     pub u: f64,
-    /// Sway velocity at midship v_m [m/s], positive to starboard.
+    /// Sway velocity at midship v_m \[m/s\], positive to starboard.
     pub v: f64,
-    /// Yaw rate r [rad/s], positive to starboard.
+    /// Yaw rate r \[rad/s\], positive to starboard.
     pub r: f64,
-    /// North position of midship [m].
+    /// North position of midship \[m\].
     pub x: f64,
-    /// East position of midship [m].
+    /// East position of midship \[m\].
     pub y: f64,
-    /// Heading ψ [rad], clockwise from north, unwrapped.
+    /// Heading ψ \[rad\], clockwise from north, unwrapped.
     pub psi: f64,
 }
 
@@ -53,7 +53,7 @@ impl State {
         (self.u * self.u + self.v * self.v).sqrt()
     }
 
-    /// Drift angle β = atan2(−v, u) [rad].
+    /// Drift angle β = atan2(−v, u) \[rad\].
     #[inline]
     pub fn drift(&self) -> f64 {
         (-self.v).atan2(self.u)
@@ -70,11 +70,11 @@ impl State {
 /// The controls acting at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Controls {
-    /// Rudder angle δ [rad], positive turns to starboard (both rudders of a twin).
+    /// Rudder angle δ \[rad\], positive turns to starboard (both rudders of a twin).
     pub rudder_rad: f64,
-    /// Propeller revolutions n [1/s] (of a twin screw: the starboard shaft).
+    /// Propeller revolutions n \[1/s\] (of a twin screw: the starboard shaft).
     pub propeller_rps: f64,
-    /// Revolutions of the port shaft of a twin screw [1/s] (unused with one propeller).
+    /// Revolutions of the port shaft of a twin screw \[1/s\] (unused with one propeller).
     pub propeller_rps_port: f64,
 }
 
@@ -106,9 +106,9 @@ struct Unit {
     prop: crate::vessel::Propeller,
     /// Its rudder, likewise.
     rudder: crate::vessel::Rudder,
-    /// y_P [m], positive to starboard.
+    /// y_P \[m\], positive to starboard.
     y_p: f64,
-    /// y_R [m].
+    /// y_R \[m\].
     y_r: f64,
     /// +1 right-handed, −1 left-handed, 0 unknown (no lateral force astern).
     h: f64,
@@ -277,7 +277,7 @@ impl ShipModel {
         &self.vessel
     }
 
-    /// L_pp [m].
+    /// L_pp \[m\].
     pub fn length_m(&self) -> f64 {
         self.l
     }
@@ -450,7 +450,7 @@ impl ShipModel {
         self.mass / self.half_rho_l2_d
     }
 
-    /// Propeller revolutions [1/s] at which the ship runs straight at `speed_m_s`
+    /// Propeller revolutions \[1/s\] at which the ship runs straight at `speed_m_s`
     /// with the rudder amidships (X = 0): the self-propulsion point, found by a
     /// bracketed root solve of the surge force.
     pub fn self_propulsion_rps(&self, speed_m_s: f64) -> Option<f64> {
@@ -478,7 +478,7 @@ impl ShipModel {
         crate::sim::roots::bisect_secant(x, lo, hi, 1e-13)
     }
 
-    /// The speed [m/s] at which the ship runs straight at `rps` with the rudder amidships (the
+    /// The speed \[m/s\] at which the ship runs straight at `rps` with the rudder amidships (the
     /// inverse of [`Self::self_propulsion_rps`]): a bracketed root solve of the surge force in
     /// u, between a thousandth and three times the test speed. `None` when there is none there.
     pub fn self_propelled_speed(&self, rps: f64) -> Option<f64> {

@@ -6,11 +6,11 @@ use std::f64::consts::PI;
 /// Inputs of the rudder model at one instant.
 #[derive(Debug, Clone, Copy)]
 pub struct RudderInflow {
-    /// Surge velocity u [m/s].
+    /// Surge velocity u \[m/s\].
     pub u: f64,
-    /// Total speed U [m/s].
+    /// Total speed U \[m/s\].
     pub speed: f64,
-    /// Drift angle β [rad].
+    /// Drift angle β \[rad\].
     pub beta: f64,
     /// Nondimensional yaw rate r' = rL/U.
     pub r_nd: f64,
@@ -24,14 +24,14 @@ pub struct RudderInflow {
     pub eta: f64,
 }
 
-/// Effective inflow speed u_R [m/s] (eq. 22–23).
+/// Effective inflow speed u_R \[m/s\] (eq. 22–23).
 #[inline]
 pub fn u_r(r: &Rudder, f: &RudderInflow) -> f64 {
     let race = 1.0 + r.kappa * ((1.0 + 8.0 * f.kt / (PI * f.j * f.j)).sqrt() - 1.0);
     r.epsilon * f.u * f.one_minus_wp * (f.eta * race * race + (1.0 - f.eta)).sqrt()
 }
 
-/// Lateral inflow v_R [m/s] (eq. 24–25), flow straightening chosen by the sign of β_R.
+/// Lateral inflow v_R \[m/s\] (eq. 24–25), flow straightening chosen by the sign of β_R.
 #[inline]
 pub fn v_r(r: &Rudder, f: &RudderInflow) -> f64 {
     let beta_r = f.beta - r.l_r_l * f.r_nd;
@@ -39,7 +39,7 @@ pub fn v_r(r: &Rudder, f: &RudderInflow) -> f64 {
     f.speed * gamma * beta_r
 }
 
-/// Rudder normal force F_N [N] divided by ½ρ A_R f_α, i.e. U_R² sin α_R, at the
+/// Rudder normal force F_N \[N\] divided by ½ρ A_R f_α, i.e. U_R² sin α_R, at the
 /// angle δ given by its sine and cosine.
 ///
 /// With α_R = δ − θ and tan θ = v_R/u_R, U_R² sin α_R = U_R (u_R sin δ − v_R cos δ):

@@ -80,7 +80,7 @@ pub fn ankudinov_k(h: f64, b_over_t: f64) -> (f64, f64, f64) {
     (k0, k1, k2)
 }
 
-/// The correction factors at depth `h` [m] (> draught).
+/// The correction factors at depth `h` \[m\] (> draught).
 pub fn factors(v: &Vessel, h: f64) -> Factors {
     let (l, b, t) = (v.length_pp_m, v.beam_m, v.draught_m);
     if h / t >= DEEP_WATER_H_OVER_T {
@@ -108,7 +108,7 @@ pub fn factors(v: &Vessel, h: f64) -> Factors {
     }
 }
 
-/// The vessel in water of depth `h` [m] (> draught): hull derivatives, wake and
+/// The vessel in water of depth `h` \[m\] (> draught): hull derivatives, wake and
 /// thrust deduction corrected, in both the MMG and the low-speed hull.
 pub fn apply(v: &Vessel, h: f64) -> Vessel {
     let f = factors(v, h);

@@ -64,11 +64,11 @@ mod tests {
 /// n(t) = c(t) − kT + (n₀ − c₀ + kT) e^{−t/T}.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Engine {
-    /// Shaft revolutions [1/s].
+    /// Shaft revolutions \[1/s\].
     pub value: f64,
-    /// Commanded revolutions (the ramp) [1/s].
+    /// Commanded revolutions (the ramp) \[1/s\].
     pub command: RateLimited,
-    /// First-order lag [s]; 0 for none.
+    /// First-order lag \[s\]; 0 for none.
     pub lag_s: f64,
 }
 

@@ -26,11 +26,11 @@ pub const DEFAULT_STEP_L_OVER_U: f64 = 0.2;
 /// Settings of one run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
-    /// Time step [s].
+    /// Time step \[s\].
     pub dt_s: f64,
-    /// The run ends here if the stop rule has not ended it before [s].
+    /// The run ends here if the stop rule has not ended it before \[s\].
     pub time_limit_s: f64,
-    /// Approach speed [m/s], for divergence checks.
+    /// Approach speed \[m/s\], for divergence checks.
     pub approach_speed_m_s: f64,
     /// How the engine answers a telegraph order.
     pub engine: EngineResponse,
@@ -40,9 +40,9 @@ pub struct Settings {
 /// and an optional first-order lag.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct EngineResponse {
-    /// Ramp rate [1/s²]; infinite for an instant change.
+    /// Ramp rate \[1/s²\]; infinite for an instant change.
     pub ramp_rps_per_s: f64,
-    /// Lag [s]; 0 for none.
+    /// Lag \[s\]; 0 for none.
     pub lag_s: f64,
 }
 
@@ -59,7 +59,7 @@ impl Default for EngineResponse {
 pub trait Dynamics {
     /// Time derivative of the state at the given controls.
     fn derivative(&self, s: &State, c: &Controls) -> State;
-    /// Steering gear rate [rad/s].
+    /// Steering gear rate \[rad/s\].
     fn rudder_rate_rad_s(&self) -> f64;
     /// Whether the model is valid ahead only (the run stops with an error when
     /// the surge speed falls below 5 % of the approach).
@@ -84,9 +84,9 @@ impl Dynamics for ShipModel {
 pub struct Start {
     /// Motion and position at t = 0.
     pub state: State,
-    /// Rudder angle at t = 0 [rad] (the order is the same until a program changes it).
+    /// Rudder angle at t = 0 \[rad\] (the order is the same until a program changes it).
     pub rudder_rad: f64,
-    /// Propeller revolutions [1/s].
+    /// Propeller revolutions \[1/s\].
     pub propeller_rps: f64,
 }
 
@@ -163,7 +163,7 @@ struct Executor<'p> {
     next: usize,
     psi0: f64,
     act: Actuators,
-    /// Tolerance on time triggers [s].
+    /// Tolerance on time triggers \[s\].
     eps_t: f64,
 }
 

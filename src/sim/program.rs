@@ -8,21 +8,21 @@
 /// When an order is given.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Trigger {
-    /// At a time [s] from the start of the program.
+    /// At a time \[s\] from the start of the program.
     AtTime {
-        /// Time from the start [s].
+        /// Time from the start \[s\].
         t_s: f64,
     },
     /// When the heading change ψ − ψ0 reaches `change_rad` (signed: a positive
     /// value fires when the heading has changed that much to starboard, a negative
     /// one when it has changed that much to port).
     HeadingChange {
-        /// Signed heading change from the initial heading [rad].
+        /// Signed heading change from the initial heading \[rad\].
         change_rad: f64,
     },
     /// When the surge speed through the water u falls to `u_m_s` (from above).
     SurgeBelow {
-        /// Surge speed [m/s].
+        /// Surge speed \[m/s\].
         u_m_s: f64,
     },
 }
@@ -60,29 +60,29 @@ impl Trigger {
 /// What an order does.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Action {
-    /// Order the rudder to an angle [rad] (positive to starboard); the steering
+    /// Order the rudder to an angle \[rad\] (positive to starboard); the steering
     /// gear moves it there at its rate.
     Rudder {
-        /// Ordered angle [rad].
+        /// Ordered angle \[rad\].
         angle_rad: f64,
     },
-    /// Set the propeller revolutions [1/s] at once (a controllable test input).
+    /// Set the propeller revolutions \[1/s\] at once (a controllable test input).
     Propeller {
-        /// Revolutions [1/s].
+        /// Revolutions \[1/s\].
         rps: f64,
     },
-    /// A telegraph order: the engine ramps to these revolutions [1/s] at its
+    /// A telegraph order: the engine ramps to these revolutions \[1/s\] at its
     /// reversal rate, through its lag (every shaft of a twin screw).
     Engine {
-        /// Ordered revolutions [1/s].
+        /// Ordered revolutions \[1/s\].
         rps: f64,
     },
     /// Telegraph orders to the two shafts of a twin screw, each ramping at the
     /// reversal rate through the lag.
     Engines {
-        /// Starboard shaft [1/s].
+        /// Starboard shaft \[1/s\].
         starboard_rps: f64,
-        /// Port shaft [1/s].
+        /// Port shaft \[1/s\].
         port_rps: f64,
     },
 }

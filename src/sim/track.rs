@@ -7,19 +7,19 @@ use crate::physics::State;
 /// values between samples can be interpolated by cubic Hermite segments).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sample {
-    /// Time from the start of the program [s].
+    /// Time from the start of the program \[s\].
     pub t: f64,
     /// State at midship.
     pub state: State,
     /// Time derivative of the state.
     pub deriv: State,
-    /// Rudder angle [rad].
+    /// Rudder angle \[rad\].
     pub rudder_rad: f64,
-    /// Ordered rudder angle [rad].
+    /// Ordered rudder angle \[rad\].
     pub rudder_order_rad: f64,
-    /// Propeller revolutions [1/s] (of a twin screw: the starboard shaft).
+    /// Propeller revolutions \[1/s\] (of a twin screw: the starboard shaft).
     pub propeller_rps: f64,
-    /// Revolutions of the port shaft of a twin screw [1/s] (equal to `propeller_rps`
+    /// Revolutions of the port shaft of a twin screw \[1/s\] (equal to `propeller_rps`
     /// unless the shafts were ordered apart).
     pub propeller_rps_port: f64,
 }
@@ -40,7 +40,7 @@ impl Sample {
 pub struct Fired {
     /// Index of the order in its program.
     pub order: usize,
-    /// Time it fired [s].
+    /// Time it fired \[s\].
     pub t: f64,
     /// Index of the sample taken at that instant.
     pub sample: usize,

@@ -58,31 +58,31 @@ impl Side {
 pub enum Manoeuvre {
     /// Turning circle with the rudder held at `rudder_rad`.
     Turning {
-        /// Rudder angle [rad], positive.
+        /// Rudder angle \[rad\], positive.
         rudder_rad: f64,
     },
     /// Zig-zag δ/ψc.
     Zigzag {
-        /// Rudder angle δ [rad], positive.
+        /// Rudder angle δ \[rad\], positive.
         rudder_rad: f64,
-        /// Check angle ψc [rad], positive.
+        /// Check angle ψc \[rad\], positive.
         check_rad: f64,
         /// Number of executes, the first included (≥ 2).
         executes: u32,
     },
     /// Direct spiral from hard over on the first side to the other and back (advisory).
     Spiral {
-        /// Hard-over angle [rad].
+        /// Hard-over angle \[rad\].
         rudder_rad: f64,
     },
     /// Pull-out from a steady turn at `rudder_rad` (advisory).
     PullOut {
-        /// Rudder angle of the steady turn [rad].
+        /// Rudder angle of the steady turn \[rad\].
         rudder_rad: f64,
     },
     /// Full-astern stopping test with the rudder held at `rudder_rad` (0: amidships).
     CrashStop {
-        /// Rudder angle held during the stop [rad], ≥ 0 (to the trial's side).
+        /// Rudder angle held during the stop \[rad\], ≥ 0 (to the trial's side).
         rudder_rad: f64,
     },
     /// Stopping from a given speed with a telegraph order (A.601 booklet):
@@ -90,7 +90,7 @@ pub enum Manoeuvre {
     Stopping {
         /// The order given at t = 0.
         order: crate::vessel::Telegraph,
-        /// Approach speed of this run [m/s].
+        /// Approach speed of this run \[m/s\].
         approach_speed_m_s: f64,
     },
     /// Acceleration from rest to a telegraph order ahead (A.601 booklet).
@@ -126,7 +126,7 @@ impl Manoeuvre {
         }
     }
 
-    /// The rudder angle [rad].
+    /// The rudder angle \[rad\].
     pub fn rudder_rad(&self) -> f64 {
         match *self {
             Manoeuvre::Turning { rudder_rad }
@@ -185,7 +185,7 @@ pub struct TrialSpec {
     pub manoeuvre: Manoeuvre,
     /// First rudder side.
     pub side: Side,
-    /// Explicit time limit [s]; `None` takes the manoeuvre's default multiple of L/U.
+    /// Explicit time limit \[s\]; `None` takes the manoeuvre's default multiple of L/U.
     pub time_limit_s: Option<f64>,
     /// The orders of a [`Manoeuvre::Script`] (`None` for the standard kinds).
     pub script: Option<std::sync::Arc<script::Script>>,
@@ -194,9 +194,9 @@ pub struct TrialSpec {
 /// Conditions of a trial file.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Conditions {
-    /// Approach speed [m/s]; `None` takes the vessel's test speed.
+    /// Approach speed \[m/s\]; `None` takes the vessel's test speed.
     pub approach_speed_m_s: Option<f64>,
-    /// Propeller revolutions [1/s]; `None` solves the self-propulsion point.
+    /// Propeller revolutions \[1/s\]; `None` solves the self-propulsion point.
     pub propeller_rps: Option<f64>,
     /// Wind and current.
     pub environment: crate::physics::environment::Environment,

@@ -42,7 +42,7 @@ fn spec(name: String, manoeuvre: Manoeuvre, side: Side, script: Option<Script>) 
     }
 }
 
-/// The programme for a vessel; `speed_at(order)` gives the self-propelled speed [m/s] at a
+/// The programme for a vessel; `speed_at(order)` gives the self-propelled speed \[m/s\] at a
 /// telegraph order (None when the engine has no such order or no such speed exists).
 pub fn programme(vessel: &Vessel, speed_at: impl Fn(Telegraph) -> Option<f64>) -> Vec<TrialSpec> {
     let max = vessel.rudder.max_rad.min(35f64.to_radians());

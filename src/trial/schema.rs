@@ -1,4 +1,7 @@
 //! The trial script file as written on disk.
+// Field docs here are the JSON Schema's descriptions and carry units in brackets, `[m]`, as the
+// user sees them; they are not intra-doc links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 use serde::Deserialize;
 

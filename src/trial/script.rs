@@ -80,7 +80,7 @@ pub enum EngineOrder {
 pub struct ScriptOrder {
     /// When it fires.
     pub trigger: Trigger,
-    /// Rudder angle [rad], positive to starboard.
+    /// Rudder angle \[rad\], positive to starboard.
     pub rudder_rad: Option<f64>,
     /// Telegraph order(s).
     pub engine: Option<EngineOrder>,
@@ -91,9 +91,9 @@ pub struct ScriptOrder {
 pub struct Script {
     /// The orders, in firing sequence.
     pub orders: Vec<ScriptOrder>,
-    /// Length of the run [s] (unless the end heading comes first).
+    /// Length of the run \[s\] (unless the end heading comes first).
     pub duration_s: f64,
-    /// Heading change [rad] that ends the run, if any.
+    /// Heading change \[rad\] that ends the run, if any.
     pub end_heading_change_rad: Option<f64>,
     /// Start at rest with the engines stopped (A.601's accelerating turn from rest) instead
     /// of the steady approach.

@@ -20,7 +20,7 @@ use crate::sim::track::Track;
 use crate::sim::{self, Settings, Start};
 use serde::Serialize;
 
-/// Rudder angles of one half-sweep [deg], from hard over towards zero; the
+/// Rudder angles of one half-sweep \[deg\], from hard over towards zero; the
 /// sweep continues through the same angles on the other side.
 pub const STEPS_DEG: [f64; 15] = [
     35.0, 25.0, 20.0, 15.0, 10.0, 7.0, 5.0, 4.0, 3.0, 2.0, 1.5, 1.0, 0.5, 0.25, 0.0,
@@ -37,9 +37,9 @@ pub const ZERO_YAW_ND: f64 = 1e-4;
 pub struct SpiralPoint {
     /// `"down"` (from the first side to the other) or `"up"` (back).
     pub sweep: &'static str,
-    /// Rudder angle [deg], positive to starboard.
+    /// Rudder angle \[deg\], positive to starboard.
     pub rudder_deg: f64,
-    /// Steady yaw rate [deg/s], positive to starboard.
+    /// Steady yaw rate \[deg/s\], positive to starboard.
     pub yaw_rate_deg_s: f64,
     /// Steady nondimensional yaw rate r' = rL/U.
     pub yaw_rate_nd: f64,
@@ -49,7 +49,7 @@ pub struct SpiralPoint {
     pub settled: bool,
 }
 
-/// The rudder sequence [rad]: first side hard over to the other, and back.
+/// The rudder sequence \[rad\]: first side hard over to the other, and back.
 pub fn sequence(max_rudder_deg: f64, side: Side) -> Vec<f64> {
     let s = side.sign();
     let mut half: Vec<f64> = STEPS_DEG.iter().copied().filter(|d| *d < max_rudder_deg).collect();

@@ -48,7 +48,7 @@ pub fn original_frame(start: &State, s: &State) -> (f64, f64) {
     (dx * cp + dy * sp, -dx * sp + dy * cp)
 }
 
-/// The largest heading change [rad] of a track to the side of `sign` (±1).
+/// The largest heading change \[rad\] of a track to the side of `sign` (±1).
 pub(crate) fn largest_heading_change(track: &Track, sign: f64) -> f64 {
     let psi0 = track.samples[0].state.psi;
     track

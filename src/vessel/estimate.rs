@@ -13,15 +13,15 @@ use std::f64::consts::PI;
 /// Main particulars the regressions need (SI, even keel unless `trim_m`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Particulars {
-    /// L_pp [m]
+    /// L_pp \[m\]
     pub l: f64,
-    /// B [m]
+    /// B \[m\]
     pub b: f64,
-    /// mean draught d [m]
+    /// mean draught d \[m\]
     pub d: f64,
     /// C_b
     pub cb: f64,
-    /// ∇ [m³]
+    /// ∇ \[m³\]
     pub volume: f64,
 }
 
@@ -157,16 +157,16 @@ pub fn yoshimura_rudder(p: &Particulars, w_p0: f64) -> (f64, f64, f64, f64, f64,
 }
 
 /// Seed propulsion (the textbook): the thrust that balances the resistance at the
-/// approach, T_e = R_0 = N_e η η_s η_g / V_0 [N], from the delivered power N_e [W].
+/// approach, T_e = R_0 = N_e η η_s η_g / V_0 \[N\], from the delivered power N_e \[W\].
 pub fn seed_thrust_n(power_w: f64, eta: f64, eta_s: f64, eta_g: f64, speed_m_s: f64) -> f64 {
     power_w * eta * eta_s * eta_g / speed_m_s
 }
 
-/// The engine data of the seed propulsion model, range-checked: delivered power [W]
+/// The engine data of the seed propulsion model, range-checked: delivered power \[W\]
 /// and the propulsive, shaft and gear efficiencies.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SeedPower {
-    /// N_e [W]
+    /// N_e \[W\]
     pub power_w: f64,
     /// η
     pub eta: f64,
@@ -177,7 +177,7 @@ pub struct SeedPower {
 }
 
 impl SeedPower {
-    /// T_e = N_e η η_s η_g / V [N] at speed `speed_m_s`.
+    /// T_e = N_e η η_s η_g / V \[N\] at speed `speed_m_s`.
     pub fn thrust_n(&self, speed_m_s: f64) -> f64 {
         seed_thrust_n(self.power_w, self.eta, self.eta_s, self.eta_g, speed_m_s)
     }

@@ -46,7 +46,7 @@ pub struct MmgHull {
 /// A propeller (first-quadrant MMG description).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Propeller {
-    /// D_P [m]
+    /// D_P \[m\]
     pub diameter_m: f64,
     /// x'_P (fraction of L, negative aft)
     pub x_l: f64,
@@ -132,14 +132,14 @@ pub struct Engine {
     pub half_astern: Option<Rps>,
     /// Full astern; `None` for an engine without astern capability.
     pub full_astern: Option<Rps>,
-    /// Emergency full ahead to full astern [s].
+    /// Emergency full ahead to full astern \[s\].
     pub reversal_time_s: f64,
-    /// First-order shaft lag after the ramp [s] (0: none).
+    /// First-order shaft lag after the ramp \[s\] (0: none).
     pub time_constant_s: f64,
 }
 
 impl Engine {
-    /// The revolutions [1/s] of an order, given the solved approach
+    /// The revolutions \[1/s\] of an order, given the solved approach
     /// revolutions; `None` when the engine has no such order.
     pub fn rps(&self, order: Telegraph, self_propulsion_rps: f64) -> Option<f64> {
         let full = match self.full_ahead {
@@ -162,7 +162,7 @@ impl Engine {
         }
     }
 
-    /// Ramp rate [1/s²]: the full range (full ahead to full astern, or to stop
+    /// Ramp rate \[1/s²\]: the full range (full ahead to full astern, or to stop
     /// without astern) in `reversal_time_s`.
     pub fn ramp_rps_per_s(&self, self_propulsion_rps: f64) -> f64 {
         let fa = self.rps(Telegraph::FullAhead, self_propulsion_rps).unwrap_or(0.0);
@@ -177,9 +177,9 @@ impl Engine {
 /// A rudder behind the propeller.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rudder {
-    /// A_R [m²]
+    /// A_R \[m²\]
     pub area_m2: f64,
-    /// H_R [m]
+    /// H_R \[m\]
     pub span_m: f64,
     /// f_α
     pub lift_slope: f64,
@@ -201,9 +201,9 @@ pub struct Rudder {
     pub epsilon: f64,
     /// κ
     pub kappa: f64,
-    /// Maximum rudder angle [rad]
+    /// Maximum rudder angle \[rad\]
     pub max_rad: f64,
-    /// Steering gear rate [rad/s]
+    /// Steering gear rate \[rad/s\]
     pub rate_rad_s: f64,
 }
 
@@ -213,9 +213,9 @@ pub struct Rudder {
 /// the way `port_rotation` says.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Twin {
-    /// y_P of the starboard shaft [m] (> 0); the port shaft is at −y_P.
+    /// y_P of the starboard shaft \[m\] (> 0); the port shaft is at −y_P.
     pub propeller_y_m: f64,
-    /// y_R of the starboard rudder [m] (≥ 0); the port rudder is at −y_R.
+    /// y_R of the starboard rudder \[m\] (≥ 0); the port rudder is at −y_R.
     pub rudder_y_m: f64,
     /// Sense of rotation of the port propeller.
     pub port_rotation: Option<Rotation>,
@@ -240,21 +240,21 @@ pub struct Vessel {
     pub file: String,
     /// Model scale λ (1 = full scale).
     pub scale_ratio: f64,
-    /// L_pp [m]
+    /// L_pp \[m\]
     pub length_pp_m: f64,
-    /// B [m]
+    /// B \[m\]
     pub beam_m: f64,
-    /// d [m]
+    /// d \[m\]
     pub draught_m: f64,
-    /// ∇ [m³]
+    /// ∇ \[m³\]
     pub displacement_m3: f64,
-    /// x_G [m], positive forward of midship.
+    /// x_G \[m\], positive forward of midship.
     pub lcg_m: f64,
     /// k_zz / L
     pub yaw_radius_of_gyration_l: f64,
-    /// ρ [kg/m³]
+    /// ρ \[kg/m³\]
     pub water_density_kg_m3: f64,
-    /// Test speed [m/s] at the scale of this file.
+    /// Test speed \[m/s\] at the scale of this file.
     pub test_speed_m_s: f64,
     /// Hull coefficients.
     pub hull: MmgHull,
@@ -270,7 +270,7 @@ pub struct Vessel {
     pub low_speed: LowSpeedHull,
     /// Which low-speed parameters were defaulted, and to what rule.
     pub low_speed_defaults: Vec<String>,
-    /// Stopping track-reach limit [L] (15 unless the Administration allows up to 20).
+    /// Stopping track-reach limit \[L\] (15 unless the Administration allows up to 20).
     pub track_reach_limit_l: f64,
     /// The vessel file chose the low-speed hull model for every run (`model = "low-speed"`).
     pub low_speed_only: bool,
@@ -288,13 +288,13 @@ impl Vessel {
         self.displacement_m3 / (self.length_pp_m * self.beam_m * self.draught_m)
     }
 
-    /// L/V at ship scale [s], as the IMO L/V-dependent limits use it:
+    /// L/V at ship scale \[s\], as the IMO L/V-dependent limits use it:
     /// √λ · L/V at the scale of the file.
     pub fn ship_l_over_v_s(&self, speed_m_s: f64) -> f64 {
         self.scale_ratio.sqrt() * self.length_pp_m / speed_m_s
     }
 
-    /// Ship-scale length between perpendiculars [m].
+    /// Ship-scale length between perpendiculars \[m\].
     pub fn ship_length_m(&self) -> f64 {
         self.length_pp_m * self.scale_ratio
     }

@@ -1,5 +1,8 @@
 //! The vessel file as written on disk (schema v1). Field names are a public
 //! contract: they carry their units and keep their meaning across versions.
+// Field docs here are the JSON Schema's descriptions and carry units in brackets, `[m]`, as the
+// user sees them; they are not intra-doc links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 use serde::{Deserialize, Serialize};
 
