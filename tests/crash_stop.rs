@@ -3,6 +3,8 @@
 //! engine reversal timing, propeller-rotation mirror symmetry, and the KVLCC2
 //! crash stop with its stated assumptions.
 
+mod common;
+
 use seatrial::evaluate::{Options, run_trial};
 use seatrial::physics::{Controls, ShipModel, State};
 use seatrial::sim::program::{Action, Program, Trigger};
@@ -121,20 +123,12 @@ fn appendix3_coasting_then_astern() {
 fn coasting_speed_decay_matches_closed_form() {
     let model = StraightLine { mass: M, k: K };
     let p = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Propeller { rps: 0.0 });
-    let settings = Settings {
-        dt_s: 4.0,
-        time_limit_s: 1000.0,
-        approach_speed_m_s: V0,
-        engine: Default::default(),
-    };
-    let track = sim::run(
+    let track = common::run_for(
         &model,
         &Start::approach(V0, 0.0),
         &p,
-        &settings,
-        &mut |_: &sim::track::Track| false,
-    )
-    .unwrap();
+        &common::settings(4.0, 1000.0, V0),
+    );
     for s in &track.samples {
         let v = V0 / (1.0 + K * V0 * s.t / M);
         assert!((s.state.u - v).abs() < 1e-6 * V0, "t {}: {} vs {v}", s.t, s.state.u);

@@ -1,10 +1,12 @@
 //! Wind and current: bit-identity without windage, still-air drag, beam wind,
 //! and the current's exact displacement of the ground track.
 
+mod common;
+
 use seatrial::evaluate::{Options, run_trial};
 use seatrial::physics::environment::Environment;
 use seatrial::physics::{Controls, ShipModel, State};
-use seatrial::sim::{self, Settings, Start};
+use seatrial::sim::Start;
 use seatrial::trial::{Manoeuvre, Side, TrialSpec, turning};
 use seatrial::vessel::Vessel;
 use std::path::Path;
@@ -64,20 +66,12 @@ fn still_air_drag_only() {
     bare_v.windage = None;
     let bare = ShipModel::new(&bare_v);
     let n = bare.self_propulsion_rps(v.test_speed_m_s).unwrap();
-    let settings = Settings {
-        dt_s: 8.0,
-        time_limit_s: 2000.0,
-        approach_speed_m_s: v.test_speed_m_s,
-        engine: Default::default(),
-    };
-    let track = sim::run(
+    let track = common::run_for(
         &with,
         &Start::approach(v.test_speed_m_s, n),
         &seatrial::sim::program::Program::new(),
-        &settings,
-        &mut |_: &sim::track::Track| false,
-    )
-    .unwrap();
+        &common::settings(8.0, 2000.0, v.test_speed_m_s),
+    );
     let mass =
         v.water_density_kg_m3 * v.displacement_m3 + v.hull.m_x * 0.5 * v.water_density_kg_m3 * 320.0 * 320.0 * 20.8;
     let (cx0, _, _) = w.coefficients(0.0);
@@ -133,20 +127,12 @@ fn beam_wind_from_port() {
     assert!(nf > 0.0, "centroid forward: the bow turns away ({nf})");
     // In the simulation the sway acceleration at the start is to starboard.
     assert!(d0.v > 0.0, "{}", d0.v);
-    let settings = Settings {
-        dt_s: 8.0,
-        time_limit_s: 300.0,
-        approach_speed_m_s: v.test_speed_m_s,
-        engine: Default::default(),
-    };
-    let track = sim::run(
+    let track = common::run_for(
         &model,
         &Start::approach(v.test_speed_m_s, n),
         &seatrial::sim::program::Program::new(),
-        &settings,
-        &mut |_: &sim::track::Track| false,
-    )
-    .unwrap();
+        &common::settings(8.0, 300.0, v.test_speed_m_s),
+    );
     assert!(
         track.samples[3].state.y > 0.0,
         "drifts to the east (starboard of north)"

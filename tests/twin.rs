@@ -8,8 +8,8 @@ mod common;
 
 use common::{get, run};
 use seatrial::physics::{Controls, Regime, ShipModel, State};
+use seatrial::sim::Start;
 use seatrial::sim::program::{Action, Program, Trigger};
-use seatrial::sim::{self, Settings, Start};
 use seatrial::trial::{Manoeuvre, Side};
 use seatrial::vessel::{Rotation, Telegraph, Vessel};
 
@@ -78,18 +78,17 @@ fn equal_thrust_ratio() {
 fn from_rest(v: &Vessel, action: Action, seconds: f64) -> (f64, State) {
     let (model, _) = low(v);
     let program = Program::new().then(Trigger::AtTime { t_s: 0.0 }, action);
-    let settings = Settings {
-        dt_s: 2.0,
-        time_limit_s: seconds,
-        approach_speed_m_s: v.test_speed_m_s,
-        engine: Default::default(),
-    };
     let rest = Start {
         state: State::default(),
         rudder_rad: 0.0,
         propeller_rps: 0.0,
     };
-    let track = sim::run(&model, &rest, &program, &settings, &mut |_: &sim::track::Track| false).unwrap();
+    let track = common::run_for(
+        &model,
+        &rest,
+        &program,
+        &common::settings(2.0, seconds, v.test_speed_m_s),
+    );
     let s = track.last().state;
     (s.psi.to_degrees(), s)
 }

@@ -35,3 +35,31 @@ pub fn run(v: &Vessel, manoeuvre: Manoeuvre, side: Side) -> Metrics {
 pub fn get(m: &Metrics, k: &str) -> f64 {
     m.value(k).unwrap_or_else(|| panic!("{k}: {:?}", m.get(k)))
 }
+
+/// Settings with a fixed step [s], a time limit [s], the approach speed for the divergence
+/// checks [m/s], and an engine that answers at once.
+pub fn settings(dt_s: f64, time_limit_s: f64, approach_speed_m_s: f64) -> seatrial::sim::Settings {
+    seatrial::sim::Settings {
+        dt_s,
+        time_limit_s,
+        approach_speed_m_s,
+        engine: Default::default(),
+    }
+}
+
+/// Run a program to the settings' time limit (no stop rule).
+pub fn run_for<D: seatrial::sim::Dynamics>(
+    model: &D,
+    start: &seatrial::sim::Start,
+    program: &seatrial::sim::program::Program,
+    settings: &seatrial::sim::Settings,
+) -> seatrial::sim::track::Track {
+    seatrial::sim::run(
+        model,
+        start,
+        program,
+        settings,
+        &mut |_: &seatrial::sim::track::Track| false,
+    )
+    .unwrap()
+}
