@@ -332,3 +332,36 @@ fn linear_course_stability_index() {
     assert!((s2.y_v - v.hull.Y_v).abs() < 1e-6 && (s2.n_r - v.hull.N_r).abs() < 1e-6);
     assert!((s2.index - hull.index).abs() < 1e-6);
 }
+
+/// The textbook (ship-forces-textbook.txt, "Vessel speed"): the diameter of the steady turn at
+/// a given rudder angle does not depend on the approach speed, while the early part of the
+/// circle does. In the model the steady turn is speed-free (constant coefficients, the
+/// self-propulsion point at each speed), and the early part depends on the speed through the
+/// steering gear: its rate is in degrees per second, so at a lower speed the rudder is hard
+/// over within fewer ship lengths and the advance is smaller (3.001 L at 8 kn, 3.079 L at
+/// 15.5 kn). The model has no other speed effect (no wave resistance, no Froude-number terms).
+#[test]
+fn steady_turning_diameter_does_not_depend_on_the_approach_speed() {
+    let v = full_vessel();
+    let fast = turn(&v, 15.5 * seatrial::units::KNOT_M_S, Side::Starboard, None);
+    let slow = turn(&v, 8.0 * seatrial::units::KNOT_M_S, Side::Starboard, None);
+    for k in ["steady_turning_diameter_L", "advance_L", "tactical_diameter_L"] {
+        println!("{k}: 15.5 kn {:.6}, 8 kn {:.6}", get(&fast, k), get(&slow, k));
+    }
+    let d = "steady_turning_diameter_L";
+    assert!((get(&fast, d) - get(&slow, d)).abs() < 1e-6);
+    assert!(get(&slow, "advance_L") < get(&fast, "advance_L"));
+    // With the steering rate scaled with the speed (the same rate in degrees per ship length),
+    // the whole circle is the same in ship lengths.
+    let mut scaled = v.clone();
+    scaled.rudder.rate_rad_s *= 8.0 / 15.5;
+    let b = turn(&scaled, 8.0 * seatrial::units::KNOT_M_S, Side::Starboard, None);
+    for k in ["advance_L", "transfer_L", "tactical_diameter_L"] {
+        assert!(
+            (get(&fast, k) - get(&b, k)).abs() < 1e-9,
+            "{k}: {} vs {}",
+            get(&fast, k),
+            get(&b, k)
+        );
+    }
+}
