@@ -17,8 +17,8 @@ fn kvlcc2() -> Vessel {
     Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).unwrap()
 }
 
-fn crash(v: &Vessel) -> (Metrics, sim::track::Track) {
-    let model = ShipModel::new(v);
+/// The crash stop (rudder amidships) of a vessel from its test speed, track kept.
+fn crash_run(v: &Vessel) -> seatrial::evaluate::TrialResult {
     let spec = TrialSpec {
         name: "crash-stop".into(),
         manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
@@ -26,7 +26,11 @@ fn crash(v: &Vessel) -> (Metrics, sim::track::Track) {
         time_limit_s: None,
         script: None,
     };
-    let r = run_trial(&model, &spec, v.test_speed_m_s, None, &Options::default()).unwrap();
+    run_trial(&ShipModel::new(v), &spec, v.test_speed_m_s, None, &Options::default()).unwrap()
+}
+
+fn crash(v: &Vessel) -> (Metrics, sim::track::Track) {
+    let r = crash_run(v);
     (r.metrics, r.track.unwrap())
 }
 
@@ -392,15 +396,7 @@ fn esso_osaka_crash_stop() {
         (-c1 / (0.78 * v.propeller.kt[0]) - 0.68).abs() < 0.01,
         "astern/ahead effective 0.68"
     );
-    let model = ShipModel::new(&v);
-    let spec = TrialSpec {
-        name: "crash-stop".into(),
-        manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
-        side: Side::Starboard,
-        time_limit_s: None,
-        script: None,
-    };
-    let r = run_trial(&model, &spec, v.test_speed_m_s, None, &Options::default()).unwrap();
+    let r = crash_run(&v);
     assert_eq!(r.force_model, "low-speed");
     let (tr, hr, dpsi) = (
         get(&r.metrics, "track_reach_L"),
@@ -411,8 +407,7 @@ fn esso_osaka_crash_stop() {
         "Esso Osaka 3 m crash stop from Fn 0.10: track reach {tr:.2} L, head reach {hr:.2} L, heading {dpsi:+.1}°"
     );
     assert!(dpsi > 0.0 && tr >= hr && tr < 20.0);
-    let mirrored = ShipModel::new(&v.mirrored());
-    let m = run_trial(&mirrored, &spec, v.test_speed_m_s, None, &Options::default()).unwrap();
+    let m = crash_run(&v.mirrored());
     assert!((get(&m.metrics, "heading_change_deg") + dpsi).abs() < 1e-9);
     assert!((get(&m.metrics, "track_reach_L") - tr).abs() < 1e-9);
     // Every trial of a low-speed vessel runs in the low-speed regime.
@@ -425,7 +420,7 @@ fn esso_osaka_crash_stop() {
         time_limit_s: None,
         script: None,
     };
-    let t = run_trial(&model, &turn, v.test_speed_m_s, None, &Options::default()).unwrap();
+    let t = run_trial(&ShipModel::new(&v), &turn, v.test_speed_m_s, None, &Options::default()).unwrap();
     assert_eq!(t.force_model, "low-speed");
     assert!(t.metrics.value("tactical_diameter_L").unwrap() > 1.0);
 }

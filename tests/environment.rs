@@ -184,44 +184,26 @@ fn current_displaces_the_ground_track_only() {
 
 #[test]
 fn bad_environment_input() {
-    use assert_cmd::Command;
-    use predicates::prelude::*;
+    common::conditions_refused(
+        "kvlcc2-wind",
+        "wind = { speed_kn = -5, from_deg = 90 }",
+        &["`conditions.wind.speed_kn`"],
+    );
     let d = tempfile::tempdir().unwrap();
-    std::fs::copy("trials/vessels/kvlcc2-wind.toml", d.path().join("v.toml")).unwrap();
-    let t = d.path().join("t.toml");
-    std::fs::write(
-        &t,
-        "vessel = \"v.toml\"\n[conditions]\nwind = { speed_kn = -5, from_deg = 90 }\n[[trial]]\nkind = \"turning\"\n",
-    )
-    .unwrap();
-    Command::cargo_bin("seatrial")
-        .unwrap()
-        .arg("run")
-        .arg(&t)
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("`conditions.wind.speed_kn`"));
+    let v = d.path().join("v.toml");
     let text = std::fs::read_to_string("trials/vessels/kvlcc2-wind.toml").unwrap();
-    std::fs::write(
-        d.path().join("v.toml"),
-        text.replace("frontal_area_m2 = 1530.0", "frontal_area_m2 = 0"),
-    )
-    .unwrap();
-    Command::cargo_bin("seatrial")
-        .unwrap()
-        .args(["validate"])
-        .arg(d.path().join("v.toml"))
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("`windage.frontal_area_m2`"));
-    std::fs::write(d.path().join("v.toml"), text.replace("tanker-loaded", "tanker-laden")).unwrap();
-    Command::cargo_bin("seatrial")
-        .unwrap()
-        .args(["validate"])
-        .arg(d.path().join("v.toml"))
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("did you mean `tanker-loaded`?"));
+    for (from, to, expect) in [
+        (
+            "frontal_area_m2 = 1530.0",
+            "frontal_area_m2 = 0",
+            "`windage.frontal_area_m2`",
+        ),
+        ("tanker-loaded", "tanker-laden", "did you mean `tanker-loaded`?"),
+    ] {
+        assert!(text.contains(from));
+        std::fs::write(&v, text.replace(from, to)).unwrap();
+        common::refused_by_binary(&["validate".as_ref(), v.as_os_str()], &[expect]);
+    }
 }
 
 /// Shallow water (H/T 1.5) widens the KVLCC2's turning circle; at H/T ≥ 4 the run is
@@ -239,31 +221,16 @@ fn shallow_water() {
     at4.conditions.environment.water_depth_m = Some(4.0 * 20.8);
     let c = seatrial::evaluate::run_file(&at4, 0, &Options::default());
     assert_eq!(a.trials[0].metrics, c.trials[0].metrics);
-    use assert_cmd::Command;
-    use predicates::prelude::*;
-    let d = tempfile::tempdir().unwrap();
-    std::fs::copy("trials/vessels/kvlcc2.toml", d.path().join("v.toml")).unwrap();
-    let t = d.path().join("t.toml");
-    std::fs::write(
-        &t,
-        "vessel = \"v.toml\"\n[conditions]\nwater_depth_m = 20.0\n[[trial]]\nkind = \"turning\"\n",
-    )
-    .unwrap();
-    Command::cargo_bin("seatrial")
-        .unwrap()
-        .arg("run")
-        .arg(&t)
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains("`conditions.water_depth_m`"))
-        .stderr(predicate::str::contains("deeper than the draught"));
+    common::conditions_refused(
+        "kvlcc2",
+        "water_depth_m = 20.0",
+        &["`conditions.water_depth_m`", "deeper than the draught"],
+    );
 }
 
 /// `[windage] method = "isherwood"` loads with its extra inputs and names the missing ones.
 #[test]
 fn isherwood_windage_in_a_vessel_file() {
-    use assert_cmd::Command;
-    use predicates::prelude::*;
     let text = std::fs::read_to_string("trials/vessels/kvlcc2-wind.toml").unwrap().replace(
         "ship_type = \"tanker-loaded\"     # Blendermann (1994)",
         "method = \"isherwood\"\nsuperstructure_lateral_area_m2 = 1000.0\nperimeter_m = 700.0\ncentroid_from_bow_m = 190.0\nmast_groups = 2",
@@ -276,15 +243,10 @@ fn isherwood_windage_in_a_vessel_file() {
     let (cx, _, _) = w.coefficients(0.0);
     assert!(cx < 0.0, "head wind is drag");
     std::fs::write(&p, text.replace("perimeter_m = 700.0\n", "")).unwrap();
-    Command::cargo_bin("seatrial")
-        .unwrap()
-        .arg("validate")
-        .arg(&p)
-        .assert()
-        .code(2)
-        .stderr(predicate::str::contains(
-            "expected `perimeter_m` for method = \"isherwood\"",
-        ));
+    common::refused_by_binary(
+        &["validate".as_ref(), p.as_os_str()],
+        &["expected `perimeter_m` for method = \"isherwood\""],
+    );
 }
 
 /// The KVLCC2's tactical diameter grows steadily as the water shoals from H/T 3 to 1.3, with

@@ -63,3 +63,32 @@ pub fn run_for<D: seatrial::sim::Dynamics>(
     )
     .unwrap()
 }
+
+/// Run the binary with these arguments and expect exit 2 with every fragment on stderr.
+pub fn refused_by_binary(args: &[&std::ffi::OsStr], expect: &[&str]) {
+    let out = assert_cmd::Command::cargo_bin("seatrial")
+        .unwrap()
+        .args(args)
+        .assert()
+        .code(2)
+        .get_output()
+        .clone();
+    let err = String::from_utf8_lossy(&out.stderr);
+    for e in expect {
+        assert!(err.contains(e), "`{e}` not in:\n{err}");
+    }
+}
+
+/// A trial file of `[conditions]` `conditions` and one turning trial on a copy of the bundled
+/// vessel `stem`, run by the binary: expect exit 2 naming these fragments.
+pub fn conditions_refused(stem: &str, conditions: &str, expect: &[&str]) {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::copy(format!("trials/vessels/{stem}.toml"), d.path().join("v.toml")).unwrap();
+    let t = d.path().join("t.toml");
+    std::fs::write(
+        &t,
+        format!("vessel = \"v.toml\"\n[conditions]\n{conditions}\n[[trial]]\nkind = \"turning\"\n"),
+    )
+    .unwrap();
+    refused_by_binary(&["run".as_ref(), t.as_os_str()], expect);
+}
