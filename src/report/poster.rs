@@ -5,6 +5,7 @@
 use crate::evaluate::{TrialResult, VesselResult};
 use crate::trial::poster::names;
 use crate::units::to_kn;
+use Figure::{Magnitude, Value};
 use std::fmt::Write;
 
 /// One section: a title, column heads, rows of (label, unit, cells), notes.
@@ -15,12 +16,28 @@ struct Section {
     notes: Vec<String>,
 }
 
-/// A figure of a trial: its value to four significant figures, or `n/d` (not determined);
-/// `abs:` before the metric's name shows its magnitude.
-fn cell(t: Option<&TrialResult>, metric: &str) -> String {
-    let (metric, abs) = match metric.strip_prefix("abs:") {
-        Some(m) => (m, true),
-        None => (metric, false),
+/// Which figure of a trial a row shows.
+#[derive(Clone, Copy)]
+enum Figure {
+    /// The metric as measured.
+    Value(&'static str),
+    /// Its magnitude (a signed offset shown as a distance).
+    Magnitude(&'static str),
+    /// The run's approach speed [kn].
+    ApproachSpeed,
+}
+
+/// A row: label, unit, figure.
+type Row = (&'static str, &'static str, Figure);
+
+/// A figure of a trial to four significant figures, `n/d` when not determined, `–` when absent.
+fn cell(t: Option<&TrialResult>, figure: Figure) -> String {
+    let (metric, abs) = match figure {
+        Figure::Value(m) => (m, false),
+        Figure::Magnitude(m) => (m, true),
+        Figure::ApproachSpeed => {
+            return t.map_or_else(|| "–".into(), |t| super::form::num(to_kn(t.approach_speed_m_s)));
+        }
     };
     match t.map(|t| t.metrics.get(metric)) {
         Some(Some(Ok(x))) => super::form::num(if abs { x.abs() } else { *x }),
@@ -34,12 +51,7 @@ fn find<'a>(v: &'a VesselResult, name: &str) -> Option<&'a TrialResult> {
 }
 
 /// A section of port and starboard runs of `base`, or `None` when the programme had none.
-fn sided(
-    v: &VesselResult,
-    base: &str,
-    title: String,
-    rows: &[(&'static str, &'static str, &'static str)],
-) -> Option<Section> {
+fn sided(v: &VesselResult, base: &str, title: String, rows: &[Row]) -> Option<Section> {
     let (p, s) = (find(v, &format!("{base}-port")), find(v, &format!("{base}-starboard")));
     p.or(s)?;
     Some(Section {
@@ -54,11 +66,7 @@ fn sided(
 }
 
 /// A section of single runs (columns = runs).
-fn single(
-    runs: &[(&'static str, Option<&TrialResult>)],
-    title: String,
-    rows: &[(&'static str, &'static str, &'static str)],
-) -> Option<Section> {
+fn single(runs: &[(&'static str, Option<&TrialResult>)], title: String, rows: &[Row]) -> Option<Section> {
     let present: Vec<&(&'static str, Option<&TrialResult>)> = runs.iter().filter(|(_, t)| t.is_some()).collect();
     if present.is_empty() {
         return None;
@@ -112,16 +120,16 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
         names::TURNING,
         format!("Turning circles at full sea speed, rudder {hard:.0}°"),
         &[
-            ("advance", "m", "advance_m"),
-            ("transfer", "m", "transfer_m"),
-            ("tactical diameter", "m", "tactical_diameter_m"),
-            ("time to 90°", "s", "time_to_90_s"),
-            ("time to 180°", "s", "time_to_180_s"),
-            ("time to 270°", "s", "time_to_270_s"),
-            ("time to 360°", "s", "time_to_360_s"),
-            ("speed at 90°", "kn", "speed_at_90_kn"),
-            ("speed at 180°", "kn", "speed_at_180_kn"),
-            ("speed at 360°", "kn", "speed_at_360_kn"),
+            ("advance", "m", Value("advance_m")),
+            ("transfer", "m", Value("transfer_m")),
+            ("tactical diameter", "m", Value("tactical_diameter_m")),
+            ("time to 90°", "s", Value("time_to_90_s")),
+            ("time to 180°", "s", Value("time_to_180_s")),
+            ("time to 270°", "s", Value("time_to_270_s")),
+            ("time to 360°", "s", Value("time_to_360_s")),
+            ("speed at 90°", "kn", Value("speed_at_90_kn")),
+            ("speed at 180°", "kn", Value("speed_at_180_kn")),
+            ("speed at 360°", "kn", Value("speed_at_360_kn")),
         ],
     ));
     out.extend(sided(
@@ -129,10 +137,10 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
         names::ACCELERATING_TURN,
         format!("Accelerating turn from rest: full ahead and rudder {hard:.0}° together, to 90°"),
         &[
-            ("time to 90°", "s", "end_time_s"),
-            ("advance", "m", "advance_m"),
-            ("transfer", "m", "abs:lateral_offset_m"),
-            ("speed at 90°", "kn", "speed_at_end_kn"),
+            ("time to 90°", "s", Value("end_time_s")),
+            ("advance", "m", Value("advance_m")),
+            ("transfer", "m", Magnitude("lateral_offset_m")),
+            ("speed at 90°", "kn", Value("speed_at_end_kn")),
         ],
     ));
     if let Some(mut s) = sided(
@@ -142,10 +150,10 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
             "Williamson turn (man overboard): {hard:.0}°, opposite {hard:.0}° at 60°, midships 20° short of the reciprocal course"
         ),
         &[
-            ("on the reciprocal course after", "s", "end_time_s"),
-            ("lateral offset from the original track", "m", "lateral_offset_m"),
-            ("advance then", "m", "advance_m"),
-            ("speed then", "kn", "speed_at_end_kn"),
+            ("on the reciprocal course after", "s", Value("end_time_s")),
+            ("lateral offset from the original track", "m", Value("lateral_offset_m")),
+            ("advance then", "m", Value("advance_m")),
+            ("speed then", "kn", Value("speed_at_end_kn")),
         ],
     ) {
         s.notes
@@ -153,12 +161,12 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
         out.push(s);
     }
     let stop_rows = [
-        ("approach speed", "kn", ""),
-        ("head reach", "m", "head_reach_m"),
-        ("track reach", "m", "track_reach_m"),
-        ("lateral deviation", "m", "lateral_deviation_m"),
-        ("time to stop", "s", "time_to_stop_s"),
-        ("heading change", "deg", "heading_change_deg"),
+        ("approach speed", "kn", Figure::ApproachSpeed),
+        ("head reach", "m", Value("head_reach_m")),
+        ("track reach", "m", Value("track_reach_m")),
+        ("lateral deviation", "m", Value("lateral_deviation_m")),
+        ("time to stop", "s", Value("time_to_stop_s")),
+        ("heading change", "deg", Value("heading_change_deg")),
     ];
     let runs = [
         ("full sea speed", find(v, names::CRASH_STOP)),
@@ -170,11 +178,6 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
         "Stopping: full astern ordered, rudder amidships".into(),
         &stop_rows,
     ) {
-        let speeds: Vec<String> = runs
-            .iter()
-            .filter_map(|(_, t)| t.map(|t| super::form::num(to_kn(t.approach_speed_m_s))))
-            .collect();
-        s.rows[0].2 = speeds;
         s.notes.push("heading change: + the head went to starboard".into());
         out.push(s);
     }
@@ -182,21 +185,21 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
         &[("full sea speed", find(v, names::COASTING))],
         "Coasting: engine stopped at full sea speed".into(),
         &[
-            ("time to half speed", "s", "time_to_half_speed_s"),
-            ("reach to half speed", "L", "reach_to_half_speed_L"),
-            ("time to a fifth of the speed", "s", "time_to_fifth_speed_s"),
-            ("reach to a fifth of the speed", "L", "reach_to_fifth_speed_L"),
+            ("time to half speed", "s", Value("time_to_half_speed_s")),
+            ("reach to half speed", "L", Value("reach_to_half_speed_L")),
+            ("time to a fifth of the speed", "s", Value("time_to_fifth_speed_s")),
+            ("reach to a fifth of the speed", "L", Value("reach_to_fifth_speed_L")),
         ],
     ));
     out.extend(single(
         &[("full ahead", find(v, names::ACCELERATION))],
         "Acceleration from rest".into(),
         &[
-            ("steady speed", "kn", "steady_speed_kn"),
-            ("time to half speed", "s", "time_to_half_speed_s"),
-            ("reach to half speed", "L", "reach_to_half_speed_L"),
-            ("time to 90 % speed", "s", "time_to_90pc_speed_s"),
-            ("reach to 90 % speed", "L", "reach_to_90pc_speed_L"),
+            ("steady speed", "kn", Value("steady_speed_kn")),
+            ("time to half speed", "s", Value("time_to_half_speed_s")),
+            ("reach to half speed", "L", Value("reach_to_half_speed_L")),
+            ("time to 90 % speed", "s", Value("time_to_90pc_speed_s")),
+            ("reach to 90 % speed", "L", Value("reach_to_90pc_speed_L")),
         ],
     ));
     (ves.name.clone(), header, out)
