@@ -172,38 +172,37 @@ pub fn run_trial(
             (spiral::STEP_LIMIT_L_OVER_U * l_over_u, m, track)
         }
         Manoeuvre::CrashStop { rudder_rad } => {
-            let (astern, response) = telegraph(model, Telegraph::FullAstern)?;
+            let tg = Telegraphs::of(model)?;
+            let astern = tg.rps(Telegraph::FullAstern)?;
             let low = model.low_speed(approach_speed_m_s, rps);
             let program = crash_stop::plan(astern, spec.side.sign() * rudder_rad);
             let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
-            set.engine = response;
+            set.engine = tg.response;
             let mut stop = crash_stop::stop_rule(astern, approach_speed_m_s);
             let track = sim::run(&low, &start, &program, &set, &mut stop)?;
             let m = crash_stop::measure(&track, l, set.time_limit_s);
             (set.time_limit_s, m, track)
         }
         Manoeuvre::Stopping { order, .. } => {
-            let (n_order, response) = telegraph(model, order)?;
+            let tg = Telegraphs::of(model)?;
+            let n_order = tg.rps(order)?;
             let low = model.low_speed(approach_speed_m_s, rps);
             let program = crash_stop::plan(n_order, 0.0);
             let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
-            set.engine = response;
+            set.engine = tg.response;
             let mut stop = crash_stop::stop_rule(n_order, approach_speed_m_s);
             let track = sim::run(&low, &start, &program, &set, &mut stop)?;
             let m = crash_stop::measure(&track, l, set.time_limit_s);
             (set.time_limit_s, m, track)
         }
         Manoeuvre::Acceleration { order } => {
-            let (n_order, response) = telegraph(model, order)?;
+            let tg = Telegraphs::of(model)?;
+            let n_order = tg.rps(order)?;
             let low = model.low_speed(approach_speed_m_s, rps);
             let program = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Engine { rps: n_order });
             let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
-            set.engine = response;
-            let rest = Start {
-                state: crate::physics::State::default(),
-                rudder_rad: 0.0,
-                propeller_rps: 0.0,
-            };
+            set.engine = tg.response;
+            let rest = Start::rest();
             let mut settle = trial::settle::Settle::new(l, l_over_u);
             let min_t = 2.0 * l_over_u;
             let mut stop = |t: &Track| {
@@ -217,13 +216,12 @@ pub fn run_trial(
             (set.time_limit_s, m, track)
         }
         Manoeuvre::Spin { ahead, astern } => {
-            let (n_ahead, response) = telegraph(model, ahead)?;
-            let (n_astern, _) = telegraph(model, astern)?;
+            let tg = Telegraphs::of(model)?;
+            let (n_ahead, n_astern) = (tg.rps(ahead)?, tg.rps(astern)?);
             // From rest: the four-quadrant curve scaled at the test speed's approach, and the
             // step and time limit from the test speed's L/U.
             let u_test = v.test_speed_m_s;
-            let n_full = model.self_propulsion_rps(u_test).unwrap_or(rps);
-            let low = model.low_speed(u_test, n_full);
+            let low = model.low_speed(u_test, tg.n_full);
             let program = spin::plan(n_ahead, n_astern, spec.side);
             let l_over_u_test = l / u_test;
             let set = Settings {
@@ -232,13 +230,9 @@ pub fn run_trial(
                     .time_limit_s
                     .unwrap_or(spin::DEFAULT_TIME_LIMIT_L_OVER_U * l_over_u_test),
                 approach_speed_m_s: u_test,
-                engine: response,
+                engine: tg.response,
             };
-            let rest = Start {
-                state: crate::physics::State::default(),
-                rudder_rad: 0.0,
-                propeller_rps: 0.0,
-            };
+            let rest = Start::rest();
             let mut stop = spin::stop_rule(spec.side);
             let track = sim::run(&low, &rest, &program, &set, &mut stop)?;
             let m = spin::measure(&track, spec.side, l, set.time_limit_s);
@@ -256,11 +250,7 @@ pub fn run_trial(
             set.time_limit_s = script.duration_s;
             set.engine = response;
             let mut stop = trial::script::stop_rule(script.end_heading_change_rad);
-            let rest = Start {
-                state: crate::physics::State::default(),
-                rudder_rad: 0.0,
-                propeller_rps: 0.0,
-            };
+            let rest = Start::rest();
             let from = if script.from_rest { &rest } else { &start };
             let track = sim::run(run_model, from, &program, &set, &mut stop)?;
             let m = trial::script::measure(&track, script, &owner, l);
@@ -305,28 +295,28 @@ fn script_program(
     use trial::script::EngineOrder;
     let mut program = Program::new();
     let mut owner = Vec::new();
-    let mut response = EngineResponse::default();
+    // The telegraph only when an order needs it (a rudder-only script needs no engine).
+    let tg = script
+        .orders
+        .iter()
+        .any(|o| o.engine.is_some())
+        .then(|| Telegraphs::of(model))
+        .transpose()?;
+    let response = tg.as_ref().map_or_else(EngineResponse::default, |t| t.response);
     for (k, o) in script.orders.iter().enumerate() {
         if let Some(d) = o.rudder_rad {
             program = program.then(o.trigger, Action::Rudder { angle_rad: d });
             owner.push(k);
         }
-        let action = match o.engine {
-            None => continue,
-            Some(EngineOrder::All(order)) => {
-                let (n, r) = telegraph(model, order)?;
-                response = r;
-                Action::Engine { rps: n }
-            }
-            Some(EngineOrder::Apart { starboard, port }) => {
-                let (ns, r) = telegraph(model, starboard)?;
-                let (np, _) = telegraph(model, port)?;
-                response = r;
-                Action::Engines {
-                    starboard_rps: ns,
-                    port_rps: np,
-                }
-            }
+        let (Some(engine), Some(tg)) = (o.engine, &tg) else {
+            continue;
+        };
+        let action = match engine {
+            EngineOrder::All(order) => Action::Engine { rps: tg.rps(order)? },
+            EngineOrder::Apart { starboard, port } => Action::Engines {
+                starboard_rps: tg.rps(starboard)?,
+                port_rps: tg.rps(port)?,
+            },
         };
         program = program.then(o.trigger, action);
         owner.push(k);
@@ -334,37 +324,55 @@ fn script_program(
     Ok((program, owner, response))
 }
 
-/// The revolutions of a telegraph order and the engine's response, with full
-/// ahead resolved at the vessel's test speed (the engine's full ahead does not
-/// change with the approach speed of a run).
-fn telegraph(model: &ShipModel, order: Telegraph) -> Result<(f64, EngineResponse), Error> {
-    let v = model.vessel();
-    let engine = v.engine.as_ref().ok_or_else(|| {
-        Error::input(
-            v.file.clone(),
-            "engine",
-            "a stopping trial needs an [engine] section, found none",
-        )
-    })?;
-    let n_full = model.self_propulsion_rps(v.test_speed_m_s).ok_or_else(|| {
-        Error::input(
-            v.file.clone(),
-            "propeller[0]",
-            "no self-propulsion point at the test speed for full ahead",
-        )
-    })?;
-    let n = engine.rps(order, n_full).ok_or_else(|| {
-        Error::input(
-            v.file.clone(),
-            "engine",
-            format!("the engine has no `{}` order (no astern capability?)", order.name()),
-        )
-    })?;
-    let response = EngineResponse {
-        ramp_rps_per_s: engine.ramp_rps_per_s(n_full),
-        lag_s: engine.time_constant_s,
-    };
-    Ok((n, response))
+/// A vessel's telegraph resolved once per run: full ahead at the vessel's test speed (the
+/// engine's full ahead does not change with the approach speed of a run) and the engine's
+/// response to an order.
+struct Telegraphs<'a> {
+    engine: &'a crate::vessel::Engine,
+    file: &'a str,
+    /// Full-ahead revolutions [1/s].
+    n_full: f64,
+    response: EngineResponse,
+}
+
+impl<'a> Telegraphs<'a> {
+    fn of(model: &'a ShipModel) -> Result<Telegraphs<'a>, Error> {
+        let v = model.vessel();
+        let engine = v.engine.as_ref().ok_or_else(|| {
+            Error::input(
+                v.file.clone(),
+                "engine",
+                "a stopping trial needs an [engine] section, found none",
+            )
+        })?;
+        let n_full = model.self_propulsion_rps(v.test_speed_m_s).ok_or_else(|| {
+            Error::input(
+                v.file.clone(),
+                "propeller[0]",
+                "no self-propulsion point at the test speed for full ahead",
+            )
+        })?;
+        Ok(Telegraphs {
+            engine,
+            file: &v.file,
+            n_full,
+            response: EngineResponse {
+                ramp_rps_per_s: engine.ramp_rps_per_s(n_full),
+                lag_s: engine.time_constant_s,
+            },
+        })
+    }
+
+    /// The revolutions [1/s] of an order.
+    fn rps(&self, order: Telegraph) -> Result<f64, Error> {
+        self.engine.rps(order, self.n_full).ok_or_else(|| {
+            Error::input(
+                self.file.to_string(),
+                "engine",
+                format!("the engine has no `{}` order (no astern capability?)", order.name()),
+            )
+        })
+    }
 }
 
 /// Run every trial of a trial file and judge the criteria.

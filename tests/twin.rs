@@ -78,11 +78,7 @@ fn equal_thrust_ratio() {
 fn from_rest(v: &Vessel, action: Action, seconds: f64) -> (f64, State) {
     let (model, _) = low(v);
     let program = Program::new().then(Trigger::AtTime { t_s: 0.0 }, action);
-    let rest = Start {
-        state: State::default(),
-        rudder_rad: 0.0,
-        propeller_rps: 0.0,
-    };
+    let rest = Start::rest();
     let track = common::run_for(
         &model,
         &rest,

@@ -91,6 +91,15 @@ pub struct Start {
 }
 
 impl Start {
+    /// At rest at the origin on heading 0, rudder amidships, engines stopped.
+    pub fn rest() -> Start {
+        Start {
+            state: State::default(),
+            rudder_rad: 0.0,
+            propeller_rps: 0.0,
+        }
+    }
+
     /// Straight steady approach at `speed_m_s` on heading 0 at the origin, rudder amidships.
     pub fn approach(speed_m_s: f64, propeller_rps: f64) -> Start {
         Start {
