@@ -280,8 +280,31 @@ pub enum Command {
     },
 }
 
+/// Print text on standard output and return `status`, or exit status 2 when
+/// standard output cannot be written (a closed pipe is not an error).
+fn print_status(text: &str, status: u8) -> u8 {
+    match crate::terminal::print(text) {
+        Ok(()) => status,
+        Err(e) => {
+            print_error(&e);
+            EXIT_ERROR
+        }
+    }
+}
+
+/// As [`print_status`] for bytes printed as they are.
+fn raw_status(bytes: &[u8]) -> u8 {
+    match crate::terminal::print_raw(bytes) {
+        Ok(()) => EXIT_PASS,
+        Err(e) => {
+            print_error(&e);
+            EXIT_ERROR
+        }
+    }
+}
+
 fn print_error(e: &Error) {
-    eprintln!("{}", render_error(e));
+    crate::errln!("{}", render_error(e));
 }
 
 fn render_error(e: &Error) -> String {
@@ -370,15 +393,14 @@ where
         } => {
             for (flag, v) in [("--wind-m-s", wind_m_s), ("--current-m-s", current_m_s)] {
                 if !(v.is_finite() && (0.0..=100.0).contains(&v)) {
-                    eprintln!("error: {flag}: expected a speed ≥ 0 and ≤ 100 m/s, found {v}");
+                    crate::errln!("error: {flag}: expected a speed ≥ 0 and ≤ 100 m/s, found {v}");
                     return EXIT_ERROR;
                 }
             }
             match crate::loads::load(&vessel) {
                 Ok(f) => {
                     let r = crate::loads::anchor(&f, wind_m_s, current_m_s);
-                    print!("{}", crate::loads::report(&f, wind_m_s, current_m_s, &r));
-                    EXIT_PASS
+                    print_status(&crate::loads::report(&f, wind_m_s, current_m_s, &r), EXIT_PASS)
                 }
                 Err(e) => {
                     print_error(&e);
@@ -389,10 +411,9 @@ where
         Command::Estimate { vessel } => match crate::vessel::estimate_toml(&vessel) {
             Ok((text, warnings)) => {
                 for w in warnings {
-                    eprintln!("warning: {w}");
+                    crate::errln!("warning: {w}");
                 }
-                print!("{text}");
-                EXIT_PASS
+                print_status(&text, EXIT_PASS)
             }
             Err(e) => {
                 print_error(&e);
@@ -406,32 +427,26 @@ where
                 SchemaKind::Fleet => schemars::schema_for!(crate::fleet::FleetFile),
             };
             match serde_json::to_string_pretty(&schema) {
-                Ok(text) => {
-                    println!("{text}");
-                    EXIT_PASS
-                }
+                Ok(text) => print_status(&format!("{text}\n"), EXIT_PASS),
                 Err(e) => {
-                    eprintln!("error: {e}");
+                    crate::errln!("error: {e}");
                     EXIT_ERROR
                 }
             }
         }
         Command::Completions { shell } => {
             use clap::CommandFactory;
-            clap_complete::generate(shell, &mut Cli::command(), "seatrial", &mut std::io::stdout());
-            EXIT_PASS
+            let mut script = Vec::new();
+            clap_complete::generate(shell, &mut Cli::command(), "seatrial", &mut script);
+            raw_status(&script)
         }
         Command::Man => {
             use clap::CommandFactory;
             let mut out = Vec::new();
             match clap_mangen::Man::new(Cli::command()).render(&mut out) {
-                Ok(()) => {
-                    use std::io::Write;
-                    let _ = std::io::stdout().write_all(&out);
-                    EXIT_PASS
-                }
+                Ok(()) => raw_status(&out),
                 Err(e) => {
-                    eprintln!("error: {e}");
+                    crate::errln!("error: {e}");
                     EXIT_ERROR
                 }
             }
@@ -439,10 +454,19 @@ where
     }
 }
 
+/// Whether `--step-l-over-u` is in its range (an error printed when not).
+fn step_ok(step: f64) -> bool {
+    let min = crate::sim::MIN_STEP_L_OVER_U;
+    let ok = step.is_finite() && (min..=1.0).contains(&step);
+    if !ok {
+        crate::errln!("error: --step-l-over-u: expected a value ≥ {min} and ≤ 1, found {step}");
+    }
+    ok
+}
+
 fn options(output: &OutputArgs, keep_tracks: bool) -> Option<Options> {
     let step = output.step_l_over_u;
-    if !(step.is_finite() && step > 0.0 && step <= 1.0) {
-        eprintln!("error: --step-l-over-u: expected a value > 0 and ≤ 1, found {step}");
+    if !step_ok(step) {
         return None;
     }
     let standards = match output.standard {
@@ -457,9 +481,33 @@ fn options(output: &OutputArgs, keep_tracks: bool) -> Option<Options> {
     })
 }
 
+/// The folder of a file's outputs under `--out`: its stem, made portable.
 fn stem(p: &Path) -> String {
-    p.file_stem()
-        .map_or_else(|| "run".into(), |s| s.to_string_lossy().into_owned())
+    report::names::file_component(&p.file_stem().map_or_else(|| "run".into(), |s| s.to_string_lossy()))
+}
+
+/// Most worker threads per core: more only adds switching (results do not depend on it).
+pub const MAX_JOBS_PER_CORE: usize = 4;
+
+/// The number of worker threads: `--jobs` (at least 1, at most
+/// [`MAX_JOBS_PER_CORE`] per core, capped with a warning) or every core.
+fn worker_threads(jobs: Option<usize>) -> Option<usize> {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    match jobs {
+        None => Some(cores),
+        Some(0) => {
+            crate::errln!("error: --jobs: expected at least 1 worker thread, found 0");
+            None
+        }
+        Some(n) if n > MAX_JOBS_PER_CORE * cores => {
+            let cap = MAX_JOBS_PER_CORE * cores;
+            crate::errln!(
+                "warning: --jobs {n} capped at {cap} ({MAX_JOBS_PER_CORE} per core on {cores} core(s)); results do not depend on it"
+            );
+            Some(cap)
+        }
+        Some(n) => Some(n),
+    }
 }
 
 fn plot(trials: &Path, out: &Path) -> u8 {
@@ -472,15 +520,13 @@ fn plot(trials: &Path, out: &Path) -> u8 {
     };
     let r = evaluate::run_file(&tf, 0, &Options::default());
     if let Some(e) = &r.error {
-        eprintln!("error: {e}");
+        crate::errln!("error: {e}");
         return EXIT_ERROR;
     }
     match report::svg::write_plots(&r, out, &stem(trials)) {
         Ok(files) => {
-            for f in files {
-                println!("{}", out.join(f).display());
-            }
-            EXIT_PASS
+            let list: String = files.iter().map(|f| format!("{}\n", out.join(f).display())).collect();
+            print_status(&list, EXIT_PASS)
         }
         Err(e) => {
             print_error(&e);
@@ -498,7 +544,7 @@ fn run(trials: &Path, tracks: bool, plots: bool, output: &OutputArgs, opts: &Opt
         }
     };
     for w in &tf.vessel.warnings {
-        eprintln!("warning: {}: {w}", tf.vessel.file);
+        crate::errln!("warning: {}: {w}", tf.vessel.file);
     }
     let mut result = evaluate::run_file(&tf, 0, opts);
     if plots && let Err(e) = report::svg::write_plots(&result, &output.out, &stem(trials)) {
@@ -540,11 +586,24 @@ fn check(
     }
     if members.is_empty() {
         let names: Vec<String> = inputs.iter().map(|p| p.display().to_string()).collect();
-        eprintln!("error: no vessel files found in {}", names.join(", "));
+        crate::errln!("error: no vessel files found in {}", names.join(", "));
         return EXIT_ERROR;
     }
     let range = shard.map_or(0..members.len(), |s| s.range(members.len()));
-    let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
+    if let Some(s) = shard
+        && range.is_empty()
+    {
+        crate::errln!(
+            "warning: --shard {}/{} gets no vessel: there are {} vessel file(s) for {} shards",
+            s.k,
+            s.n,
+            members.len(),
+            s.n
+        );
+    }
+    let Some(jobs) = worker_threads(jobs) else {
+        return EXIT_ERROR;
+    };
     let bar = if !output.quiet && std::io::stderr().is_terminal() {
         let b = ProgressBar::new(range.len() as u64);
         if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} vessels  {per_sec}  ETA {eta}") {
@@ -558,6 +617,7 @@ fn check(
         out: output.out.clone(),
         csv: tracks,
         plots,
+        folders: fleet::folders(&members),
     });
     // Chunks of the input order: each is checked and rendered in parallel, then
     // streamed out and dropped, so memory does not grow with the fleet.
@@ -637,7 +697,7 @@ fn merge(
         match std::fs::read_to_string(p) {
             Ok(t) => texts.push((crate::input::display_path(p), t)),
             Err(e) => {
-                eprintln!("error: {}: cannot read file ({e})", p.display());
+                crate::errln!("error: {}: cannot read file ({e})", p.display());
                 return EXIT_ERROR;
             }
         }
@@ -677,8 +737,7 @@ fn poster(
     step: f64,
     quiet: bool,
 ) -> u8 {
-    if !(step.is_finite() && step > 0.0 && step <= 1.0) {
-        eprintln!("error: --step-l-over-u: expected a value > 0 and ≤ 1, found {step}");
+    if !step_ok(step) {
         return EXIT_ERROR;
     }
     let opts = Options {
@@ -698,14 +757,14 @@ fn poster(
             }
         };
         for w in &v.warnings {
-            eprintln!("warning: {}: {w}", v.file);
+            crate::errln!("warning: {}: {w}", v.file);
         }
         let mut r = evaluate::poster_vessel(&v, index, &opts);
         if let Some(out) = plots {
             match report::svg::write_plots(&r, out, &stem(path)) {
                 Ok(files) => {
                     for f in files {
-                        eprintln!("wrote {}", out.join(f).display());
+                        crate::errln!("wrote {}", out.join(f).display());
                     }
                 }
                 Err(e) => {
@@ -718,7 +777,7 @@ fn poster(
             }
         }
         if let Some(e) = &r.error {
-            eprintln!("error: {}: {e}", r.file);
+            crate::errln!("error: {}: {e}", r.file);
         }
         results.push(r);
     }
@@ -745,9 +804,9 @@ fn poster(
         }
         if !quiet {
             match format {
-                Format::Text => print!("{}", pages(report::poster::text, "\n")),
-                Format::Markdown => print!("{}", pages(report::poster::markdown, "\n---\n\n")),
-                Format::Json => print!("{}", String::from_utf8_lossy(&document().map_err(io)?)),
+                Format::Text => crate::terminal::print(&pages(report::poster::text, "\n"))?,
+                Format::Markdown => crate::terminal::print(&pages(report::poster::markdown, "\n---\n\n"))?,
+                Format::Json => crate::terminal::print_raw(&document().map_err(io)?)?,
             }
         }
         Ok(())
@@ -789,14 +848,14 @@ fn validate(path: &Path) -> u8 {
     if is_trial {
         match trial::load(path) {
             Ok(tf) => {
-                println!(
-                    "ok: {} — {} trial(s) on {} ({})",
+                let line = format!(
+                    "ok: {} — {} trial(s) on {} ({})\n",
                     tf.file,
                     tf.trials.len(),
                     tf.vessel.name,
                     tf.vessel.file
                 );
-                EXIT_PASS
+                print_status(&line, EXIT_PASS)
             }
             Err(e) => {
                 print_error(&e);
@@ -807,17 +866,17 @@ fn validate(path: &Path) -> u8 {
         match Vessel::from_source(&src) {
             Ok(v) => {
                 for w in &v.warnings {
-                    eprintln!("warning: {w}");
+                    crate::errln!("warning: {w}");
                 }
-                println!(
-                    "ok: {} — vessel {} (L_pp {} m, C_b {:.3}, scale 1:{})",
+                let line = format!(
+                    "ok: {} — vessel {} (L_pp {} m, C_b {:.3}, scale 1:{})\n",
                     v.file,
                     v.name,
                     v.length_pp_m,
                     v.block_coefficient(),
                     v.scale_ratio
                 );
-                EXIT_PASS
+                print_status(&line, EXIT_PASS)
             }
             Err(e) => {
                 print_error(&e);

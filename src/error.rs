@@ -44,6 +44,9 @@ pub enum Error {
     /// The simulation diverged (NaN or runaway state); the vessel cannot be evaluated (exit 2).
     #[error("simulation diverged: {0}")]
     Diverged(String),
+    /// A run would take more steps than [`crate::sim::MAX_STEPS_PER_RUN`] (exit 2).
+    #[error("{0}")]
+    TooLong(String),
     /// An output file could not be written.
     #[error("cannot write {path}: {source}")]
     Output {

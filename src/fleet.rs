@@ -12,12 +12,44 @@ use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
 /// One vessel of a fleet.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct Member {
     /// Path on disk.
     pub path: PathBuf,
     /// Test-speed override \[kn\] from a fleet file.
     pub speed_kn: Option<f64>,
+    /// Where a fleet file lists it (`fleet.toml:7:8: member[2].file`), for messages.
+    pub listed_at: Option<String>,
+    /// Why it cannot be read, found while listing (a folder or FIFO named `*.toml`, a
+    /// dangling symbolic link): an input error for this member alone.
+    pub problem: Option<String>,
+}
+
+impl Member {
+    /// A member at `path`, checked for being a readable regular file.
+    pub fn at(path: PathBuf) -> Member {
+        let problem = not_a_file(&path);
+        Member {
+            path,
+            problem,
+            ..Member::default()
+        }
+    }
+}
+
+/// Why a path cannot be a vessel file, when it exists but is not a regular file
+/// (a missing file is left to the reader, which says so with the resolved path).
+fn not_a_file(path: &Path) -> Option<String> {
+    match std::fs::metadata(path) {
+        Ok(m) if m.is_file() => None,
+        Ok(m) if m.is_dir() => Some("is a folder, not a vessel file".into()),
+        Ok(_) => Some("is not a regular file (a FIFO, socket or device), so it is not read".into()),
+        Err(_) if std::fs::symlink_metadata(path).is_ok() => Some(format!(
+            "is a symbolic link to nothing (dangling: {})",
+            std::fs::read_link(path).map_or_else(|_| "?".into(), |t| t.display().to_string())
+        )),
+        Err(_) => None,
+    }
 }
 
 /// A fleet file: `[[member]]` entries.
@@ -51,6 +83,11 @@ pub fn read_fleet_file(path: &Path) -> Result<Vec<Member>, Error> {
     }
     let mut out = Vec::new();
     for (i, m) in raw.member.iter().enumerate() {
+        let field = format!("member[{i}].file");
+        if m.file.trim().is_empty() {
+            errors.push(src.error_at(&field, "expected the path of a vessel file, found an empty string"));
+            continue;
+        }
         if let Some(kn) = m.speed_kn
             && !(kn.is_finite() && kn > 0.0 && kn <= 60.0)
         {
@@ -59,9 +96,15 @@ pub fn read_fleet_file(path: &Path) -> Result<Vec<Member>, Error> {
                 format!("expected a value > 0 and ≤ 60 kn, found {kn}"),
             ));
         }
+        let at = src.error_at(&field, "");
+        let listed_at = match (at.line, at.column) {
+            (Some(l), Some(c)) => format!("{}:{l}:{c}: `{field}`", src.name),
+            _ => format!("{}: `{field}`", src.name),
+        };
         out.push(Member {
-            path: dir.join(&m.file),
             speed_kn: m.speed_kn,
+            listed_at: Some(listed_at),
+            ..Member::at(dir.join(&m.file))
         });
     }
     if errors.is_empty() {
@@ -72,7 +115,9 @@ pub fn read_fleet_file(path: &Path) -> Result<Vec<Member>, Error> {
 }
 
 /// Vessel files named on the command line: files as given, folders expanded to
-/// their `*.toml` files in name order.
+/// their `*.toml` entries in name order. An entry that is not a readable regular
+/// file (a folder named `x.toml`, a FIFO, a dangling link) is kept with its
+/// problem, so it is reported as that vessel's input error and the rest still run.
 pub fn expand(inputs: &[PathBuf]) -> Vec<Member> {
     let mut out = Vec::new();
     for p in inputs {
@@ -80,20 +125,31 @@ pub fn expand(inputs: &[PathBuf]) -> Vec<Member> {
             let mut files: Vec<PathBuf> = std::fs::read_dir(p)
                 .map(|rd| {
                     rd.filter_map(|e| e.ok().map(|e| e.path()))
-                        .filter(|f| f.is_file() && f.extension().is_some_and(|x| x == "toml"))
+                        .filter(|f| f.extension().is_some_and(|x| x == "toml"))
                         .collect()
                 })
                 .unwrap_or_default();
             files.sort();
-            out.extend(files.into_iter().map(|path| Member { path, speed_kn: None }));
+            out.extend(files.into_iter().map(Member::at));
         } else {
-            out.push(Member {
-                path: p.clone(),
-                speed_kn: None,
-            });
+            out.push(Member::at(p.clone()));
         }
     }
     out
+}
+
+/// The folder of each member's tracks and figures under `--out`: its file stem,
+/// made portable and unique over the whole input (so every shard agrees).
+pub fn folders(members: &[Member]) -> Vec<String> {
+    let stems: Vec<String> = members
+        .iter()
+        .map(|m| {
+            m.path
+                .file_stem()
+                .map_or_else(|| "vessel".into(), |s| s.to_string_lossy().into_owned())
+        })
+        .collect();
+    crate::report::names::unique_components(stems.iter().map(String::as_str))
 }
 
 /// A shard `K/N` of the input order (1 ≤ K ≤ N): a contiguous block.
@@ -128,8 +184,10 @@ impl std::str::FromStr for Shard {
 
 impl Shard {
     /// The half-open range of indices of this shard among `len` inputs.
+    /// Computed in 128 bits, so no count of shards or vessels overflows.
     pub fn range(&self, len: usize) -> std::ops::Range<usize> {
-        ((self.k - 1) * len / self.n)..(self.k * len / self.n)
+        let at = |k: usize| (k as u128 * len as u128 / self.n as u128) as usize;
+        at(self.k - 1)..at(self.k)
     }
 }
 
@@ -142,6 +200,8 @@ pub struct TrackOutput {
     pub csv: bool,
     /// Write SVG figures.
     pub plots: bool,
+    /// Each member's folder under `out`, by input index (see [`folders`]).
+    pub folders: Vec<String>,
 }
 
 /// Check every member (the slice `members[range]`, indices kept global) on a
@@ -183,22 +243,37 @@ pub fn check_all_with<T: Send>(
 
 fn check_member(index: usize, m: &Member, opts: &Options, tracks: Option<&TrackOutput>) -> VesselResult {
     let shown = display_path(&m.path);
+    let listed = m
+        .listed_at
+        .as_ref()
+        .map_or_else(String::new, |at| format!(" (listed at {at})"));
+    if let Some(problem) = &m.problem {
+        let e = Error::input(shown.clone(), "", format!("{problem}{listed}"));
+        return evaluate::failed(&shown, index, &e);
+    }
     let mut v = match Vessel::load(&m.path) {
         Ok(v) => v,
+        Err(Error::Input(mut list)) => {
+            for e in &mut list {
+                e.message.push_str(&listed);
+            }
+            return evaluate::failed(&shown, index, &Error::Input(list));
+        }
         Err(e) => return evaluate::failed(&shown, index, &e),
     };
     for w in &v.warnings {
-        eprintln!("warning: {shown}: {w}");
+        crate::errln!("warning: {shown}: {w}");
     }
     if let Some(kn) = m.speed_kn {
         v.test_speed_m_s = kn * KNOT_M_S;
     }
     let mut r = evaluate::check_vessel(&v, index, opts);
     if let Some(t) = tracks {
-        let folder = m
-            .path
-            .file_stem()
-            .map_or_else(|| format!("vessel-{index}"), |s| s.to_string_lossy().into_owned());
+        let folder = t
+            .folders
+            .get(index)
+            .cloned()
+            .unwrap_or_else(|| format!("vessel-{index}"));
         let written = (|| {
             if t.plots {
                 crate::report::svg::write_plots(&r, &t.out, &folder)?;
@@ -230,13 +305,14 @@ fn check_member(index: usize, m: &Member, opts: &Options, tracks: Option<&TrackO
 pub fn write_tracks(result: &mut VesselResult, out: &Path, folder: &str) -> Result<(), Error> {
     for t in &mut result.trials {
         if let Some(track) = t.track.take() {
-            let rel = format!("{folder}/{}.csv", t.spec.name);
-            let path = out.join(&rel);
+            let file = format!("{}.csv", t.spec.name);
+            let path = crate::report::names::join_under(out, &[folder, &file])?;
+            let rel = format!("{folder}/{file}");
             let bytes = crate::report::csv::track_csv(&track).map_err(|e| Error::Output {
                 path: path.display().to_string(),
                 source: std::io::Error::other(e),
             })?;
-            crate::report::write_atomic(&path, &bytes)?;
+            crate::report::atomic::write(&path, &bytes, crate::report::atomic::Durability::Renamed)?;
             t.track_csv = Some(rel);
         }
     }
@@ -298,7 +374,7 @@ mod tests {
     #[test]
     fn shards_partition_the_input() {
         for len in [0, 1, 7, 20, 1000] {
-            for n in [1, 2, 3, 8] {
+            for n in [1, 2, 3, 8, 100] {
                 let mut covered = Vec::new();
                 for k in 1..=n {
                     covered.extend(Shard { k, n }.range(len));
@@ -306,6 +382,11 @@ mod tests {
                 assert_eq!(covered, (0..len).collect::<Vec<_>>());
             }
         }
+        let huge = Shard {
+            k: usize::MAX,
+            n: usize::MAX,
+        };
+        assert_eq!(huge.range(20), 19..20, "the last vessel is not dropped");
         assert!("0/3".parse::<Shard>().is_err());
         assert!("4/3".parse::<Shard>().is_err());
         assert!("x".parse::<Shard>().is_err());

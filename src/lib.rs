@@ -18,6 +18,7 @@ pub mod loads;
 pub mod physics;
 pub mod report;
 pub mod sim;
+pub mod terminal;
 pub mod trial;
 pub mod units;
 pub mod vessel;

@@ -1,10 +1,12 @@
 //! Output: one exporter per format, and atomic file writing.
 
+pub mod atomic;
 pub mod csv;
 pub mod form;
 pub mod json;
 pub mod junit;
 pub mod markdown;
+pub mod names;
 pub mod poster;
 pub mod sink;
 pub mod summary;
@@ -12,26 +14,13 @@ pub mod svg;
 pub mod text;
 
 use crate::error::Error;
-use std::io::Write;
 use std::path::Path;
 
-/// Write a file atomically: a temporary file in the same folder, then a rename,
-/// so a reader never sees a half-written file and a failure leaves the old one.
+/// Write a report file atomically and durably (see [`atomic`]): a temporary
+/// file in the same folder, synced, then renamed, so a reader never sees a
+/// half-written file and a failure leaves the old one.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
-    let err = |source| Error::Output {
-        path: path.display().to_string(),
-        source,
-    };
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    std::fs::create_dir_all(dir).map_err(err)?;
-    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(err)?;
-    tmp.write_all(bytes).map_err(err)?;
-    tmp.as_file().sync_all().map_err(err)?;
-    tmp.persist(path).map_err(|e| err(e.error))?;
-    Ok(())
+    atomic::write(path, bytes, atomic::Durability::Synced)
 }
 
 /// Split a metric name into a readable label and its unit (`advance_L` → ("advance", "L")).
@@ -81,15 +70,5 @@ mod tests {
             ("steady yaw rate".into(), "deg/s")
         );
         assert_eq!(label_and_unit("speed_ratio"), ("speed ratio".into(), "-"));
-    }
-
-    #[test]
-    fn atomic_write_replaces() {
-        let d = tempfile::tempdir().unwrap();
-        let p = d.path().join("a/b.txt");
-        write_atomic(&p, b"one").unwrap();
-        write_atomic(&p, b"two").unwrap();
-        assert_eq!(std::fs::read(&p).unwrap(), b"two");
-        assert_eq!(std::fs::read_dir(p.parent().unwrap()).unwrap().count(), 1);
     }
 }

@@ -3,10 +3,12 @@
 //! as it arrives, and then dropped, so a fleet's memory does not grow with its
 //! results. Files are written atomically when the set is complete.
 
+use super::atomic::{AtomicFile, Durability, check_target};
 use super::json::{DocumentWriter, vessel_value};
 use super::{junit, markdown, summary, text};
 use crate::error::Error;
 use crate::evaluate::VesselResult;
+use crate::terminal;
 use quick_junit::TestSuite;
 use std::io::{BufWriter, Write};
 use std::path::Path;
@@ -37,7 +39,7 @@ pub struct Targets<'a> {
     pub stdout: Stdout,
 }
 
-type FileDoc = DocumentWriter<BufWriter<tempfile::NamedTempFile>>;
+type FileDoc = DocumentWriter<BufWriter<AtomicFile>>;
 
 /// A result with its reports rendered (on a worker thread, see [`Prepared::new`]).
 pub struct Prepared {
@@ -66,7 +68,7 @@ impl Prepared {
 pub struct Sink<'a> {
     targets: Targets<'a>,
     json_file: Option<FileDoc>,
-    json_stdout: Option<DocumentWriter<BufWriter<std::io::Stdout>>>,
+    json_stdout: Option<DocumentWriter<BufWriter<terminal::Stdout>>>,
     suites: Vec<TestSuite>,
     rows: Vec<summary::Row>,
     forms: String,
@@ -86,21 +88,20 @@ fn out_err(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
 impl<'a> Sink<'a> {
     /// A sink writing to `targets`.
     pub fn new(targets: Targets<'a>) -> Result<Sink<'a>, Error> {
+        // Refuse a FIFO, device or folder before any work is done.
+        for p in [targets.json, targets.junit, targets.report].into_iter().flatten() {
+            check_target(p)?;
+        }
         let json_file = match targets.json {
             Some(p) => {
-                let dir = p
-                    .parent()
-                    .filter(|d| !d.as_os_str().is_empty())
-                    .unwrap_or(Path::new("."));
-                std::fs::create_dir_all(dir).map_err(out_err(p))?;
-                let tmp = tempfile::NamedTempFile::new_in(dir).map_err(out_err(p))?;
+                let tmp = AtomicFile::create(p)?;
                 Some(DocumentWriter::new(BufWriter::new(tmp)).map_err(out_err(p))?)
             }
             None => None,
         };
         let json_stdout = match targets.stdout {
             Stdout::Json => {
-                Some(DocumentWriter::new(BufWriter::new(std::io::stdout())).map_err(out_err(Path::new("<stdout>")))?)
+                Some(DocumentWriter::new(BufWriter::new(terminal::Stdout)).map_err(terminal::stdout_error)?)
             }
             _ => None,
         };
@@ -132,7 +133,7 @@ impl<'a> Sink<'a> {
     /// Add one vessel's result with its reports already rendered.
     pub fn push_prepared(&mut self, p: Prepared) -> Result<(), Error> {
         if let Some(e) = &p.result.error {
-            eprintln!("error: {e}");
+            crate::errln!("error: {e}");
         }
         if let Some(form) = &p.form {
             if self.count > 0 {
@@ -165,7 +166,7 @@ impl<'a> Sink<'a> {
                 .map_err(out_err(self.targets.json.unwrap_or(Path::new("json"))))?;
         }
         if let Some(w) = self.json_stdout.as_mut() {
-            w.push_rendered(text, pass).map_err(out_err(Path::new("<stdout>")))?;
+            w.push_rendered(text, pass).map_err(terminal::stdout_error)?;
         }
         if self.targets.junit.is_some() {
             self.suites.push(junit::suite(v));
@@ -194,8 +195,7 @@ impl<'a> Sink<'a> {
             let buf = doc.finish().map_err(out_err(p))?;
             let mut tmp = buf.into_inner().map_err(|e| out_err(p)(e.into_error()))?;
             tmp.flush().map_err(out_err(p))?;
-            tmp.as_file().sync_all().map_err(out_err(p))?;
-            tmp.persist(p).map_err(|e| out_err(p)(e.error))?;
+            tmp.commit(Durability::Synced)?;
         }
         if let Some(p) = self.targets.junit {
             super::write_atomic(p, junit::from_suites(std::mem::take(&mut self.suites)).as_bytes())?;
@@ -206,15 +206,15 @@ impl<'a> Sink<'a> {
         match self.targets.stdout {
             Stdout::Json => {
                 if let Some(w) = self.json_stdout {
-                    let mut out = w.finish().map_err(out_err(Path::new("<stdout>")))?;
-                    out.flush().map_err(out_err(Path::new("<stdout>")))?;
+                    let mut out = w.finish().map_err(terminal::stdout_error)?;
+                    out.flush().map_err(terminal::stdout_error)?;
                 }
             }
             Stdout::Text => match (&self.first, self.count) {
-                (Some(r), 1) => print!("{}", text::vessel(r)),
-                _ => print!("{}", summary::text(&self.rows)),
+                (Some(r), 1) => terminal::print(&text::vessel(r))?,
+                _ => terminal::print(&summary::text(&self.rows))?,
             },
-            Stdout::Markdown => print!("{}", self.markdown()),
+            Stdout::Markdown => terminal::print(&self.markdown())?,
             Stdout::Quiet => {}
         }
         Ok(if self.any_error {

@@ -333,8 +333,10 @@ pub fn write_plots(
             path: name.to_string(),
             source: std::io::Error::other(m),
         })?;
-        let rel = format!("{folder}/{name}.svg");
-        super::write_atomic(&out.join(&rel), svg.as_bytes())?;
+        let file = format!("{name}.svg");
+        let path = super::names::join_under(out, &[folder, &file])?;
+        super::atomic::write(&path, svg.as_bytes(), super::atomic::Durability::Renamed)?;
+        let rel = format!("{folder}/{file}");
         written.push(rel);
         Ok(())
     };

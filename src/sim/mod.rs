@@ -23,6 +23,15 @@ use track::{End, Fired, Sample, Track};
 /// diameter by far less than 0.001 L.
 pub const DEFAULT_STEP_L_OVER_U: f64 = 0.2;
 
+/// Smallest accepted time step as a fraction of L/U (`--step-l-over-u`): a
+/// hundredth of the converged default's size is far past any accuracy need.
+pub const MIN_STEP_L_OVER_U: f64 = 1e-3;
+
+/// Most integration steps one run may take (time limit ÷ step). About 100 MB
+/// of track at this size; a default trial at the smallest step takes less than
+/// a tenth of it. A run that would need more is refused before it starts.
+pub const MAX_STEPS_PER_RUN: f64 = 1e6;
+
 /// Settings of one run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
@@ -279,6 +288,13 @@ pub fn run<D: Dynamics + ?Sized>(
 ) -> Result<Track, Error> {
     let dt = settings.dt_s;
     let limit = settings.time_limit_s;
+    if !(dt > 0.0 && limit / dt <= MAX_STEPS_PER_RUN) {
+        return Err(Error::TooLong(format!(
+            "a time limit of {limit:.1} s at a step of {dt:.3e} s is {:.3e} steps, more than the {MAX_STEPS_PER_RUN:.0e} one run may take; \
+             lower `time_limit_s` or raise --step-l-over-u",
+            limit / dt
+        )));
+    }
     let u0 = settings.approach_speed_m_s;
     let max_speed = 3.0 * u0;
     let ahead_only = model.ahead_only();

@@ -492,6 +492,19 @@ fn reject(c: &mut Checker, k: &str, what: &str, fields: &[(&str, bool)]) {
     }
 }
 
+/// Refuse a trial name already taken (case aside: names become file names, and some file
+/// systems do not tell `Turn` from `turn`).
+fn unique_name(c: &mut Checker, trials: &[TrialSpec], field: &str, name: &str) {
+    if trials.iter().any(|x| x.name.eq_ignore_ascii_case(name)) {
+        c.error(
+            field,
+            format!(
+                "expected unique trial names (case aside: they name files), found `{name}` twice (give one a `name`)"
+            ),
+        );
+    }
+}
+
 /// An angle for a name: `35`, `12.5`.
 pub fn fmt_deg(d: f64) -> String {
     if (d - d.round()).abs() < 1e-9 {
@@ -614,6 +627,12 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
     let mut trials = Vec::new();
     for (i, t) in raw.trial.iter().enumerate() {
         let k = format!("trial[{i}]");
+        // A trial name becomes a file name under --out: refuse anything not portable.
+        if let Some(name) = &t.name
+            && let Err(why) = crate::report::names::check_trial_name(name)
+        {
+            c.error(&format!("{k}.name"), why);
+        }
         let zigzag_only = [("check_deg", t.check_deg.is_some()), ("executes", t.executes.is_some())];
         if let Some(tl) = t.time_limit_s {
             c.range(&format!("{k}.time_limit_s"), tl, Open(0.0), Closed(1e6), "s");
@@ -664,8 +683,10 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 ),
             );
             let m = Manoeuvre::Acceleration { order };
+            let name = t.name.clone().unwrap_or_else(|| m.base_name());
+            unique_name(&mut c, &trials, &format!("{k}.kind"), &name);
             trials.push(TrialSpec {
-                name: t.name.clone().unwrap_or_else(|| m.base_name()),
+                name,
                 manoeuvre: m,
                 side: Side::Starboard,
                 time_limit_s: t.time_limit_s,
@@ -694,8 +715,10 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 ),
             );
             if let Some(s) = script(&mut c, &k, t, &vessel) {
+                let name = t.name.clone().unwrap_or_else(|| "script".to_string());
+                unique_name(&mut c, &trials, &format!("{k}.kind"), &name);
                 trials.push(TrialSpec {
-                    name: t.name.clone().unwrap_or_else(|| "script".to_string()),
+                    name,
                     manoeuvre: Manoeuvre::Script,
                     side: Side::Starboard,
                     time_limit_s: Some(s.duration_s),
@@ -766,12 +789,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                     .name
                     .clone()
                     .map_or_else(|| m.base_name(), |n| format!("{n}-{}kn", fmt_deg(kn)));
-                if trials.iter().any(|x: &TrialSpec| x.name == name) {
-                    c.error(
-                        &format!("{k}.speeds_kn"),
-                        format!("expected unique trial names, found `{name}` twice"),
-                    );
-                }
+                unique_name(&mut c, &trials, &format!("{k}.speeds_kn"), &name);
                 trials.push(TrialSpec {
                     name,
                     manoeuvre: m,
@@ -968,12 +986,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 | Manoeuvre::Acceleration { .. } => base,
                 _ => format!("{base}-{}", side.as_str()),
             };
-            if trials.iter().any(|x: &TrialSpec| x.name == name) {
-                c.error(
-                    &format!("{k}.kind"),
-                    format!("expected unique trial names, found `{name}` twice (give one a `name`)"),
-                );
-            }
+            unique_name(&mut c, &trials, &format!("{k}.kind"), &name);
             trials.push(TrialSpec {
                 name,
                 manoeuvre,

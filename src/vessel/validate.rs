@@ -391,13 +391,29 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         c.range(&format!("{k}.epsilon"), g(ru.epsilon), Open(0.0), Open(5.0), "");
         c.range(&format!("{k}.kappa"), g(ru.kappa), Closed(0.0), Open(5.0), "");
         c.range(&format!("{k}.max_deg"), ru.max_deg, Open(0.0), Closed(90.0), "deg");
-        c.range(
+        // The slowest steering gear SOLAS admits is the auxiliary gear: 15° one side to 15° the
+        // other in 60 s (SOLAS II-1/29.4.2), 0.5 °/s at full scale, × √λ on a Froude-scaled model.
+        // Anything slower is not a steering gear (and makes every timed figure run away).
+        let froude = scale.sqrt();
+        let min_rate = SOLAS_AUXILIARY_RATE_DEG_S * froude;
+        if c.range(
             &format!("{k}.rate_deg_s"),
             ru.rate_deg_s,
-            Open(0.0),
+            Closed(min_rate),
             Closed(100.0),
-            "deg/s",
-        );
+            &format!(
+                "deg/s (at least SOLAS II-1/29.4.2's auxiliary gear, 15° to 15° in 60 s, ×√{scale} at this scale)"
+            ),
+        ) && ru.rate_deg_s < 0.99 * SOLAS_MAIN_RATE_DEG_S * froude
+        {
+            // 1 % below: rates are quoted to three figures (2.32 °/s for 65°/28 s = 2.3214 °/s).
+            warnings.push(format!(
+                "`{k}.rate_deg_s` = {} °/s is slower than SOLAS II-1/29.3.2 asks of a main steering gear \
+                 (35° one side to 30° the other in 28 s, {:.2} °/s at this scale)",
+                ru.rate_deg_s,
+                SOLAS_MAIN_RATE_DEG_S * froude
+            ));
+        }
     }
     c.range(
         "vessel.track_reach_limit_L",
@@ -821,6 +837,14 @@ fn rps_spec(c: &mut Checker, field: &str, spec: &RpsSpec, astern: bool) -> Optio
         }
     }
 }
+
+/// SOLAS II-1/29.4.2: an auxiliary steering gear puts the rudder from 15° on one side to 15°
+/// on the other in at most 60 s.
+pub const SOLAS_AUXILIARY_RATE_DEG_S: f64 = 30.0 / 60.0;
+
+/// SOLAS II-1/29.3.2: a main steering gear puts the rudder from 35° on one side to 30° on the
+/// other in at most 28 s.
+pub const SOLAS_MAIN_RATE_DEG_S: f64 = 65.0 / 28.0;
 
 fn engine(e: &super::schema::EngineSection, c: &mut Checker) -> Option<Engine> {
     let full_ahead = match &e.full_ahead_rps {

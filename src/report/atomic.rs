@@ -1,0 +1,331 @@
+//! Atomic output files.
+//!
+//! Every file seatrial writes is first written to a temporary file beside its
+//! target, named `.<target>.<pid>.<random>.seatrial-tmp`, and then renamed over
+//! the target, so a reader sees the old file or the new one, never half of one.
+//!
+//! - An existing target that is not a regular file (a folder, a FIFO, a device
+//!   such as `/dev/full`; symbolic links are followed) is refused, never replaced.
+//! - A new file gets the process umask (0644 under the usual 022); a replaced
+//!   file keeps its mode.
+//! - A temporary file is removed on every error path, and by the SIGINT/SIGTERM
+//!   handler ([`install_signal_cleanup`]). A SIGKILL cannot be caught: the next
+//!   write to the same target removes the temporaries left by processes that
+//!   are no longer running.
+//! - Reports (`--json`, `--junit`, `--report`) are synced to disk before the
+//!   rename ([`Durability::Synced`]); tracks and figures are not
+//!   ([`Durability::Renamed`]): a crash of the process cannot leave half a file,
+//!   a power loss right after a run may leave a track empty or missing.
+
+use crate::error::Error;
+use std::collections::HashSet;
+use std::fs::File;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+const TMP_SUFFIX: &str = ".seatrial-tmp";
+
+/// Temporary files alive now, for the signal handler to remove.
+static LIVE: Mutex<Option<HashSet<PathBuf>>> = Mutex::new(None);
+
+fn register(p: &Path) {
+    if let Ok(mut g) = LIVE.lock() {
+        g.get_or_insert_with(HashSet::new).insert(p.to_path_buf());
+    }
+}
+
+fn unregister(p: &Path) {
+    if let Ok(mut g) = LIVE.lock()
+        && let Some(set) = g.as_mut()
+    {
+        set.remove(p);
+    }
+}
+
+/// Remove every live temporary file (called from the signal handler).
+pub fn remove_live_temporaries() {
+    let paths: Vec<PathBuf> = match LIVE.lock() {
+        Ok(mut g) => g.take().map(|s| s.into_iter().collect()).unwrap_or_default(),
+        Err(_) => Vec::new(),
+    };
+    for p in paths {
+        let _ = std::fs::remove_file(p);
+    }
+}
+
+/// On SIGINT or SIGTERM (and SIGHUP), remove the temporary files being written
+/// and exit with status 130. Call once, early in `main`.
+pub fn install_signal_cleanup() {
+    let _ = ctrlc::set_handler(|| {
+        remove_live_temporaries();
+        std::process::exit(130);
+    });
+}
+
+/// How far a written file is pushed towards the disk before its rename.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Durability {
+    /// `fsync` the file, then rename (reports).
+    Synced,
+    /// Rename only (tracks and figures: many small files, re-made by re-running).
+    Renamed,
+}
+
+/// A file being written atomically; [`AtomicFile::commit`] puts it in place,
+/// dropping it without a commit removes it.
+pub struct AtomicFile {
+    tmp: Option<tempfile::NamedTempFile>,
+    target: PathBuf,
+    keep_mode: Option<std::fs::Permissions>,
+}
+
+fn err(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
+    move |source| Error::Output {
+        path: crate::terminal::sanitize(&path.display().to_string()).into_owned(),
+        source,
+    }
+}
+
+/// The leading part of a temporary file's name for `target` (the target's name cut to a
+/// length that leaves room under the 255-byte limit).
+fn tmp_prefix(target: &Path) -> String {
+    format!(".{}.{}.", tmp_stem(target), std::process::id())
+}
+
+/// The target's file name, cut to at most 120 bytes.
+fn tmp_stem(target: &Path) -> String {
+    let mut name = target
+        .file_name()
+        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    let mut cut = name.len().min(120);
+    while !name.is_char_boundary(cut) {
+        cut -= 1;
+    }
+    name.truncate(cut);
+    name
+}
+
+/// Refuse a target that exists and is not a regular file.
+pub fn check_target(target: &Path) -> Result<Option<std::fs::Metadata>, Error> {
+    match std::fs::metadata(target) {
+        Ok(m) if m.is_file() => Ok(Some(m)),
+        Ok(m) => {
+            let what = if m.is_dir() { "a folder" } else { special_kind(&m) };
+            Err(err(target)(std::io::Error::other(format!(
+                "it exists and is {what}, not a regular file; refusing to replace it (name a file)"
+            ))))
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(None),
+        Err(e) => Err(err(target)(e)),
+    }
+}
+
+#[cfg(unix)]
+fn special_kind(m: &std::fs::Metadata) -> &'static str {
+    use std::os::unix::fs::FileTypeExt;
+    let t = m.file_type();
+    if t.is_fifo() {
+        "a FIFO"
+    } else if t.is_char_device() {
+        "a character device"
+    } else if t.is_block_device() {
+        "a block device"
+    } else if t.is_socket() {
+        "a socket"
+    } else {
+        "not a regular file"
+    }
+}
+
+#[cfg(not(unix))]
+fn special_kind(_: &std::fs::Metadata) -> &'static str {
+    "a special file"
+}
+
+/// Remove temporaries of `target` left by seatrial processes that no longer run.
+fn remove_stale(dir: &Path, target: &Path) {
+    let name = tmp_stem(target);
+    let mine = tmp_prefix(target);
+    let Ok(rd) = std::fs::read_dir(dir) else { return };
+    for e in rd.flatten() {
+        let f = e.file_name().to_string_lossy().into_owned();
+        let Some(rest) = f.strip_suffix(TMP_SUFFIX).and_then(|r| r.strip_prefix('.')) else {
+            continue;
+        };
+        // `<name cut>.<pid>.<random>`
+        let mut parts = rest.rsplitn(3, '.');
+        let (_random, pid, stem) = (parts.next(), parts.next(), parts.next());
+        let (Some(pid), Some(stem)) = (pid.and_then(|p| p.parse::<u32>().ok()), stem) else {
+            continue;
+        };
+        if stem != name || f.starts_with(&mine) || process_alive(pid) {
+            continue;
+        }
+        let _ = std::fs::remove_file(e.path());
+    }
+}
+
+#[cfg(target_os = "linux")]
+fn process_alive(pid: u32) -> bool {
+    Path::new(&format!("/proc/{pid}")).exists()
+}
+
+#[cfg(not(target_os = "linux"))]
+fn process_alive(_pid: u32) -> bool {
+    // Without a cheap portable check, leave other processes' temporaries alone.
+    true
+}
+
+impl AtomicFile {
+    /// Start writing `target` (its folder is created when missing).
+    pub fn create(target: &Path) -> Result<AtomicFile, Error> {
+        let existing = check_target(target)?;
+        let dir = match target.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d,
+            _ => Path::new("."),
+        };
+        std::fs::create_dir_all(dir).map_err(err(target))?;
+        remove_stale(dir, target);
+        let prefix = tmp_prefix(target);
+        let mut b = tempfile::Builder::new();
+        b.prefix(&prefix).suffix(TMP_SUFFIX).rand_bytes(6);
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            b.permissions(std::fs::Permissions::from_mode(0o666));
+        }
+        let tmp = b.tempfile_in(dir).map_err(err(target))?;
+        register(tmp.path());
+        Ok(AtomicFile {
+            tmp: Some(tmp),
+            target: target.to_path_buf(),
+            keep_mode: existing.map(|m| m.permissions()),
+        })
+    }
+
+    /// The file to write to.
+    pub fn file(&mut self) -> &mut File {
+        self.tmp.as_mut().expect("not committed").as_file_mut()
+    }
+
+    /// The target path.
+    pub fn target(&self) -> &Path {
+        &self.target
+    }
+
+    /// Put the file in place.
+    pub fn commit(mut self, durability: Durability) -> Result<(), Error> {
+        let tmp = self.tmp.take().expect("not committed");
+        let e = err(&self.target);
+        let tmp_path = tmp.path().to_path_buf();
+        let result = (|| {
+            if let Some(mode) = &self.keep_mode {
+                tmp.as_file().set_permissions(mode.clone()).map_err(&e)?;
+            }
+            if durability == Durability::Synced {
+                tmp.as_file().sync_all().map_err(&e)?;
+            }
+            // The target may have become a FIFO or a folder since we looked.
+            check_target(&self.target)?;
+            tmp.persist(&self.target).map_err(|p| e(p.error))?;
+            Ok(())
+        })();
+        unregister(&tmp_path);
+        result
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.file().write(buf)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.file().flush()
+    }
+}
+
+impl Drop for AtomicFile {
+    fn drop(&mut self) {
+        if let Some(tmp) = self.tmp.take() {
+            unregister(tmp.path());
+            // NamedTempFile removes itself on drop.
+        }
+    }
+}
+
+/// Write a whole file atomically.
+pub fn write(path: &Path, bytes: &[u8], durability: Durability) -> Result<(), Error> {
+    let mut f = AtomicFile::create(path)?;
+    f.file().write_all(bytes).map_err(err(path))?;
+    f.commit(durability)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn replaces_and_leaves_nothing_behind() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("a/b.txt");
+        write(&p, b"one", Durability::Synced).unwrap();
+        write(&p, b"two", Durability::Renamed).unwrap();
+        assert_eq!(std::fs::read(&p).unwrap(), b"two");
+        assert_eq!(std::fs::read_dir(p.parent().unwrap()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn dropped_without_commit_removes_the_temporary() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("x.json");
+        {
+            let mut f = AtomicFile::create(&p).unwrap();
+            f.file().write_all(b"partial").unwrap();
+        }
+        assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 0);
+    }
+
+    #[test]
+    fn a_folder_is_refused() {
+        let d = tempfile::tempdir().unwrap();
+        let e = write(d.path(), b"x", Durability::Renamed).unwrap_err().to_string();
+        assert!(e.contains("is a folder"), "{e}");
+    }
+
+    #[test]
+    fn stale_temporaries_of_dead_processes_are_removed() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("r.json");
+        // A pid that cannot be running (above the Linux maximum of 2^22).
+        let stale = d.path().join(format!(".r.json.{}.abcdef{TMP_SUFFIX}", 99_999_999u32));
+        let other = d
+            .path()
+            .join(format!(".other.json.{}.abcdef{TMP_SUFFIX}", 99_999_999u32));
+        std::fs::write(&stale, b"old").unwrap();
+        std::fs::write(&other, b"old").unwrap();
+        write(&p, b"new", Durability::Renamed).unwrap();
+        if cfg!(target_os = "linux") {
+            assert!(!stale.exists());
+        }
+        assert!(other.exists(), "another target's temporary is left alone");
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn modes_follow_the_umask_or_the_existing_file() {
+        use std::os::unix::fs::PermissionsExt;
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("m.txt");
+        write(&p, b"1", Durability::Renamed).unwrap();
+        let mode = std::fs::metadata(&p).unwrap().permissions().mode() & 0o777;
+        // What the umask gives an ordinary new file.
+        let plain = d.path().join("plain.txt");
+        std::fs::write(&plain, b"1").unwrap();
+        let umask_mode = std::fs::metadata(&plain).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode, umask_mode, "a new file gets the umask's mode");
+        std::fs::set_permissions(&p, std::fs::Permissions::from_mode(0o640)).unwrap();
+        write(&p, b"2", Durability::Renamed).unwrap();
+        assert_eq!(std::fs::metadata(&p).unwrap().permissions().mode() & 0o777, 0o640);
+    }
+}

@@ -1,0 +1,206 @@
+//! File names made from input: trial names and vessel file stems become file
+//! and folder names under `--out` only through this module.
+//!
+//! Two rules, one for each kind of name:
+//! - a **trial name** is chosen by the user in a trial file and becomes a file
+//!   name as it is, so the loader refuses any name that is not portable
+//!   ([`check_trial_name`]): ASCII letters, digits, `-`, `_`, `.` and `+`, at
+//!   most [`MAX_NAME_BYTES`] bytes, not starting with `.` or `-`, not ending
+//!   with `.`, and not a name Windows reserves (`CON`, `NUL`, `COM1` …);
+//! - a **vessel file stem** (the folder of a fleet member's tracks and figures)
+//!   is whatever the file is called on disk, so it is mapped onto the same
+//!   portable set ([`file_component`]) and made unique within a run
+//!   ([`unique_components`]), deterministically from the input order.
+//!
+//! [`join_under`] is the last guard: it joins only plain components to the
+//! output root, so nothing can be created outside it.
+
+use std::collections::HashSet;
+use std::path::{Component, Path, PathBuf};
+
+/// Longest name accepted or produced, in bytes: leaves room under the usual
+/// 255-byte file-name limit for a side suffix, an extension and the temporary
+/// file's prefix and suffix.
+pub const MAX_NAME_BYTES: usize = 100;
+
+/// Names Windows reserves for devices, whatever the extension (compared case-insensitively).
+const RESERVED: [&str; 22] = [
+    "CON", "PRN", "AUX", "NUL", "COM1", "COM2", "COM3", "COM4", "COM5", "COM6", "COM7", "COM8", "COM9", "LPT1", "LPT2",
+    "LPT3", "LPT4", "LPT5", "LPT6", "LPT7", "LPT8", "LPT9",
+];
+
+fn portable(c: char) -> bool {
+    c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.' | '+')
+}
+
+fn reserved(name: &str) -> bool {
+    let stem = name.split('.').next().unwrap_or(name);
+    RESERVED.iter().any(|r| r.eq_ignore_ascii_case(stem))
+}
+
+/// Whether a trial name can be used as a file name as it is; the error says
+/// what is wrong and what is accepted.
+pub fn check_trial_name(name: &str) -> Result<(), String> {
+    const ACCEPTED: &str =
+        "a trial name of ASCII letters, digits, `-`, `_`, `.` and `+` (it names the CSV and SVG files)";
+    if name.is_empty() {
+        return Err(format!("expected {ACCEPTED}, found an empty name"));
+    }
+    if let Some(c) = name.chars().find(|&c| !portable(c)) {
+        return Err(format!(
+            "expected {ACCEPTED}, found {:?} in `{}`",
+            c,
+            crate::terminal::sanitize(name)
+        ));
+    }
+    if name.len() > MAX_NAME_BYTES {
+        return Err(format!(
+            "expected a trial name of at most {MAX_NAME_BYTES} bytes, found {} bytes",
+            name.len()
+        ));
+    }
+    if name.starts_with('.') || name.starts_with('-') {
+        return Err(format!(
+            "expected a trial name that starts with a letter, digit, `_` or `+`, found `{name}`"
+        ));
+    }
+    if name.ends_with('.') {
+        return Err(format!(
+            "expected a trial name that does not end with `.`, found `{name}`"
+        ));
+    }
+    if reserved(name) {
+        return Err(format!(
+            "expected a trial name that is not a device name reserved on Windows (CON, PRN, AUX, NUL, COM1–9, LPT1–9), found `{name}`"
+        ));
+    }
+    Ok(())
+}
+
+/// A file or folder name made from any text: every character outside the
+/// portable set becomes `_`, leading `.` and `-` are dropped, the result is cut
+/// to [`MAX_NAME_BYTES`], and an empty or reserved result gets a prefix.
+/// The same text always gives the same name.
+pub fn file_component(raw: &str) -> String {
+    let mapped: String = raw.chars().map(|c| if portable(c) { c } else { '_' }).collect();
+    let trimmed = mapped.trim_start_matches(['.', '-']).trim_end_matches('.');
+    let mut out: String = trimmed.chars().take(MAX_NAME_BYTES).collect();
+    if out.is_empty() {
+        out = "vessel".into();
+    } else if reserved(&out) {
+        out = format!("vessel-{out}");
+        out.truncate(MAX_NAME_BYTES);
+        while out.ends_with('.') {
+            out.pop();
+        }
+    }
+    out
+}
+
+/// Folder names for a list of raw names, unique whatever the file system's
+/// case rules: [`file_component`] of each, and a `-2`, `-3` … suffix for the
+/// second and later uses of a name (in list order, so shards agree).
+pub fn unique_components<'a>(raws: impl IntoIterator<Item = &'a str>) -> Vec<String> {
+    let mut seen: HashSet<String> = HashSet::new();
+    let mut out = Vec::new();
+    for raw in raws {
+        let base = file_component(raw);
+        let mut name = base.clone();
+        let mut k = 2;
+        while !seen.insert(name.to_ascii_lowercase()) {
+            let suffix = format!("-{k}");
+            let mut b = base.clone();
+            b.truncate(MAX_NAME_BYTES - suffix.len());
+            name = format!("{b}{suffix}");
+            k += 1;
+        }
+        out.push(name);
+    }
+    out
+}
+
+/// `root/parts…`, refusing any part that is not one plain name (no separator,
+/// no `..`, no root, no drive prefix, not empty), so the path stays under `root`.
+pub fn join_under(root: &Path, parts: &[&str]) -> Result<PathBuf, crate::Error> {
+    let mut p = root.to_path_buf();
+    for part in parts {
+        let mut comps = Path::new(part).components();
+        let plain = matches!(comps.next(), Some(Component::Normal(_))) && comps.next().is_none();
+        if !plain || part.contains(['/', '\\', '\0']) {
+            return Err(crate::Error::Output {
+                path: root.display().to_string(),
+                source: std::io::Error::other(format!(
+                    "refusing to write `{}`: not a plain file name under the output folder",
+                    crate::terminal::sanitize(part)
+                )),
+            });
+        }
+        p.push(part);
+    }
+    Ok(p)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn accepted_and_refused_trial_names() {
+        for ok in ["turning-35-starboard", "zz_10.5", "a+b", "Williamson", "_x", "9"] {
+            assert!(check_trial_name(ok).is_ok(), "{ok}");
+        }
+        let long = "a".repeat(MAX_NAME_BYTES + 1);
+        for bad in [
+            "",
+            "../escape",
+            "a/b",
+            "a\\b",
+            "/abs",
+            ".hidden",
+            "-flag",
+            "end.",
+            "CON",
+            "con.txt",
+            "Lpt9",
+            "nul",
+            "a b",
+            "é",
+            "a\0b",
+            "\x1b[31m",
+            &long,
+        ] {
+            assert!(check_trial_name(bad).is_err(), "{bad:?}");
+        }
+        assert!(check_trial_name(&"a".repeat(MAX_NAME_BYTES)).is_ok());
+    }
+
+    #[test]
+    fn components_are_portable_and_deterministic() {
+        assert_eq!(file_component("01-vlcc"), "01-vlcc");
+        assert_eq!(file_component("../x"), "_x");
+        assert_eq!(file_component(".."), "vessel");
+        assert_eq!(file_component("CON"), "vessel-CON");
+        assert_eq!(file_component("a b\x1b"), "a_b_");
+        assert_eq!(file_component(&"é".repeat(300)).len(), MAX_NAME_BYTES);
+        for raw in ["..", "CON", "a b", "x.", "-"] {
+            assert!(check_trial_name(&file_component(raw)).is_ok(), "{raw:?}");
+        }
+    }
+
+    #[test]
+    fn collisions_get_suffixes_in_order() {
+        assert_eq!(
+            unique_components(["a", "A", "a b", "a_b", "a", "a-2"]),
+            ["a", "A-2", "a_b", "a_b-2", "a-3", "a-2-2"]
+        );
+    }
+
+    #[test]
+    fn join_under_refuses_anything_but_plain_names() {
+        let root = Path::new("out");
+        assert_eq!(join_under(root, &["v", "t.csv"]).unwrap(), Path::new("out/v/t.csv"));
+        for bad in ["..", ".", "", "/etc", "a/b", "a\\b", "a\0"] {
+            assert!(join_under(root, &[bad]).is_err(), "{bad:?}");
+        }
+    }
+}
