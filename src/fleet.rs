@@ -301,22 +301,26 @@ fn check_member(index: usize, m: &Member, opts: &Options, tracks: Option<&TrackO
 }
 
 /// Write each kept track as `<out>/<folder>/<trial>.csv`, record its path, and
-/// drop it from memory.
+/// drop it from memory. The tracks are formatted and written in parallel (on the
+/// current rayon pool); the first error in trial order is returned.
 pub fn write_tracks(result: &mut VesselResult, out: &Path, folder: &str) -> Result<(), Error> {
-    for t in &mut result.trials {
-        if let Some(track) = t.track.take() {
+    let written: Vec<Result<(), Error>> = result
+        .trials
+        .par_iter_mut()
+        .map(|t| {
+            let Some(track) = t.track.take() else { return Ok(()) };
             let file = format!("{}.csv", t.spec.name);
             let path = crate::report::names::join_under(out, &[folder, &file])?;
-            let rel = format!("{folder}/{file}");
             let bytes = crate::report::csv::track_csv(&track).map_err(|e| Error::Output {
                 path: path.display().to_string(),
                 source: std::io::Error::other(e),
             })?;
             crate::report::atomic::write(&path, &bytes, crate::report::atomic::Durability::Renamed)?;
-            t.track_csv = Some(rel);
-        }
-    }
-    Ok(())
+            t.track_csv = Some(format!("{folder}/{file}"));
+            Ok(())
+        })
+        .collect();
+    written.into_iter().collect()
 }
 
 /// Merge JSON reports (shards) into one document, restoring the input order

@@ -184,6 +184,28 @@ fn junit_round_trips() {
         assert_eq!(s.test_cases.len(), v["criteria"].as_array().unwrap().len());
     }
     assert_eq!(report.to_string().unwrap(), read(&x));
+    // Streamed to disk vessel by vessel, the same bytes as the in-memory writer.
+    assert_eq!(read(&x), seatrial::report::junit::report(&json));
+}
+
+/// An empty shard still writes a valid (empty) JUnit report, like the in-memory writer.
+#[test]
+fn junit_of_no_vessel() {
+    let d = tempfile::tempdir().unwrap();
+    let x = d.path().join("r.xml");
+    seatrial()
+        .args([
+            "check",
+            "trials/vessels/kvlcc2.toml",
+            "--quiet",
+            "--shard",
+            "1/2",
+            "--junit",
+        ])
+        .arg(&x)
+        .assert()
+        .code(0);
+    assert_eq!(read(&x), seatrial::report::junit::from_suites(std::iter::empty()));
 }
 
 #[test]

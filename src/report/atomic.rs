@@ -9,9 +9,9 @@
 //! - A new file gets the process umask (0644 under the usual 022); a replaced
 //!   file keeps its mode.
 //! - A temporary file is removed on every error path, and by the SIGINT/SIGTERM
-//!   handler ([`install_signal_cleanup`]). A SIGKILL cannot be caught: the next
-//!   write to the same target removes the temporaries left by processes that
-//!   are no longer running.
+//!   handler ([`install_signal_cleanup`]). A SIGKILL cannot be caught: the first
+//!   write into the same folder by a later run removes the temporaries left
+//!   there by seatrial processes that are no longer running.
 //! - Reports (`--json`, `--junit`, `--report`) are synced to disk before the
 //!   rename ([`Durability::Synced`]); tracks and figures are not
 //!   ([`Durability::Renamed`]): a crash of the process cannot leave half a file,
@@ -143,10 +143,17 @@ fn special_kind(_: &std::fs::Metadata) -> &'static str {
     "a special file"
 }
 
-/// Remove temporaries of `target` left by seatrial processes that no longer run.
-fn remove_stale(dir: &Path, target: &Path) {
-    let name = tmp_stem(target);
-    let mine = tmp_prefix(target);
+/// Folders already cleaned of stale temporaries by this process.
+static CLEANED: Mutex<Option<HashSet<PathBuf>>> = Mutex::new(None);
+
+/// Remove, once per folder and process, the temporaries left there by seatrial
+/// processes that no longer run (a SIGKILL, a power cut).
+fn remove_stale(dir: &Path) {
+    if let Ok(mut g) = CLEANED.lock()
+        && !g.get_or_insert_with(HashSet::new).insert(dir.to_path_buf())
+    {
+        return;
+    }
     let Ok(rd) = std::fs::read_dir(dir) else { return };
     for e in rd.flatten() {
         let f = e.file_name().to_string_lossy().into_owned();
@@ -155,11 +162,11 @@ fn remove_stale(dir: &Path, target: &Path) {
         };
         // `<name cut>.<pid>.<random>`
         let mut parts = rest.rsplitn(3, '.');
-        let (_random, pid, stem) = (parts.next(), parts.next(), parts.next());
-        let (Some(pid), Some(stem)) = (pid.and_then(|p| p.parse::<u32>().ok()), stem) else {
+        let (_random, pid) = (parts.next(), parts.next());
+        let Some(pid) = pid.and_then(|p| p.parse::<u32>().ok()) else {
             continue;
         };
-        if stem != name || f.starts_with(&mine) || process_alive(pid) {
+        if pid == std::process::id() || process_alive(pid) {
             continue;
         }
         let _ = std::fs::remove_file(e.path());
@@ -186,7 +193,7 @@ impl AtomicFile {
             _ => Path::new("."),
         };
         std::fs::create_dir_all(dir).map_err(err(target))?;
-        remove_stale(dir, target);
+        remove_stale(dir);
         let prefix = tmp_prefix(target);
         let mut b = tempfile::Builder::new();
         b.prefix(&prefix).suffix(TMP_SUFFIX).rand_bytes(6);
@@ -293,6 +300,7 @@ mod tests {
         assert!(e.contains("is a folder"), "{e}");
     }
 
+    #[cfg(unix)]
     #[test]
     fn stale_temporaries_of_dead_processes_are_removed() {
         let d = tempfile::tempdir().unwrap();
@@ -308,7 +316,18 @@ mod tests {
         if cfg!(target_os = "linux") {
             assert!(!stale.exists());
         }
-        assert!(other.exists(), "another target's temporary is left alone");
+        if cfg!(target_os = "linux") {
+            assert!(!other.exists(), "every dead process's temporary in the folder goes");
+        }
+        // A live process's temporary (our own pid's parent, which runs) is left alone.
+        let live = d.path().join(format!(
+            ".x.json.{}.abcdef{TMP_SUFFIX}",
+            std::os::unix::process::parent_id()
+        ));
+        std::fs::write(&live, b"busy").unwrap();
+        CLEANED.lock().unwrap().take();
+        write(&p, b"again", Durability::Renamed).unwrap();
+        assert!(live.exists());
     }
 
     #[cfg(unix)]

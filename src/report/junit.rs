@@ -24,6 +24,79 @@ pub fn from_suites(suites: impl IntoIterator<Item = TestSuite>) -> String {
     report.to_string().unwrap_or_default()
 }
 
+/// JUnit XML written vessel by vessel: each testsuite is rendered as it comes and
+/// spooled to an anonymous temporary file (removed by the system even if the
+/// process is killed), so memory stays flat whatever the fleet's size; the
+/// `<testsuites>` totals are written in front when the set is complete. The
+/// bytes are those of [`from_suites`] on the same suites (a test).
+pub struct Stream {
+    spool: std::io::BufWriter<std::fs::File>,
+    count: usize,
+    tests: usize,
+    skipped: usize,
+    failures: usize,
+    errors: usize,
+}
+
+impl Stream {
+    /// An empty stream.
+    pub fn new() -> std::io::Result<Stream> {
+        Ok(Stream {
+            spool: std::io::BufWriter::new(tempfile::tempfile()?),
+            count: 0,
+            tests: 0,
+            skipped: 0,
+            failures: 0,
+            errors: 0,
+        })
+    }
+
+    /// Add one testsuite.
+    pub fn push(&mut self, suite: TestSuite) -> std::io::Result<()> {
+        use std::io::Write;
+        self.tests += suite.tests;
+        self.skipped += suite.skipped;
+        self.failures += suite.failures;
+        self.errors += suite.errors;
+        self.count += 1;
+        let mut one = Report::new("seatrial");
+        one.add_test_suite(suite);
+        let text = one.to_string().map_err(std::io::Error::other)?;
+        // The suite's lines: everything between the `<testsuites …>` line and `</testsuites>`.
+        let body = text
+            .split_once(">\n")
+            .and_then(|(_, rest)| rest.split_once(">\n"))
+            .map(|(_, rest)| rest)
+            .and_then(|rest| rest.strip_suffix("</testsuites>\n"))
+            .ok_or_else(|| std::io::Error::other("unexpected JUnit layout"))?;
+        self.spool.write_all(body.as_bytes())
+    }
+
+    /// Write the whole document to `out`.
+    pub fn finish(self, out: &mut impl std::io::Write) -> std::io::Result<()> {
+        use std::io::{Read, Seek};
+        if self.count == 0 {
+            return out.write_all(from_suites(std::iter::empty()).as_bytes());
+        }
+        write!(
+            out,
+            "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"seatrial\" tests=\"{}\" skipped=\"{}\" failures=\"{}\" errors=\"{}\">\n",
+            self.tests, self.skipped, self.failures, self.errors
+        )?;
+        let mut spool = self.spool.into_inner().map_err(|e| e.into_error())?;
+        spool.rewind()?;
+        let mut buf = vec![0u8; 1 << 16];
+        loop {
+            let n = spool.read(&mut buf)?;
+            if n == 0 {
+                break;
+            }
+            out.write_all(&buf[..n])?;
+        }
+        out.write_all(b"</testsuites>\n")
+    }
+}
+
 /// One vessel's testsuite, from its entry in the JSON document.
 pub fn suite(v: &Value) -> TestSuite {
     {

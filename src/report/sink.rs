@@ -9,7 +9,6 @@ use super::{junit, markdown, summary, text};
 use crate::error::Error;
 use crate::evaluate::VesselResult;
 use crate::terminal;
-use quick_junit::TestSuite;
 use std::io::{BufWriter, Write};
 use std::path::Path;
 
@@ -69,9 +68,11 @@ pub struct Sink<'a> {
     targets: Targets<'a>,
     json_file: Option<FileDoc>,
     json_stdout: Option<DocumentWriter<BufWriter<terminal::Stdout>>>,
-    suites: Vec<TestSuite>,
+    junit: Option<junit::Stream>,
     rows: Vec<summary::Row>,
-    forms: String,
+    /// The Markdown forms so far, spooled to an anonymous temporary file (flat memory).
+    forms: Option<std::io::BufWriter<std::fs::File>>,
+    forms_written: bool,
     first: Option<VesselResult>,
     count: usize,
     any_error: bool,
@@ -109,9 +110,13 @@ impl<'a> Sink<'a> {
             targets,
             json_file,
             json_stdout,
-            suites: Vec::new(),
+            junit: match targets.junit {
+                Some(p) => Some(junit::Stream::new().map_err(out_err(p))?),
+                None => None,
+            },
             rows: Vec::new(),
-            forms: String::new(),
+            forms: None,
+            forms_written: false,
             first: None,
             count: 0,
             any_error: false,
@@ -136,10 +141,19 @@ impl<'a> Sink<'a> {
             crate::errln!("error: {e}");
         }
         if let Some(form) = &p.form {
-            if self.count > 0 {
-                self.forms.push_str(markdown::SEPARATOR);
+            let spool_err = |e| Error::Output {
+                path: "temporary Markdown spool".into(),
+                source: e,
+            };
+            if self.forms.is_none() {
+                self.forms = Some(std::io::BufWriter::new(tempfile::tempfile().map_err(spool_err)?));
             }
-            self.forms.push_str(form);
+            let w = self.forms.as_mut().expect("just made");
+            if self.count > 0 {
+                w.write_all(markdown::SEPARATOR.as_bytes()).map_err(spool_err)?;
+            }
+            w.write_all(form.as_bytes()).map_err(spool_err)?;
+            self.forms_written = true;
         }
         self.push_entry(&p.value, Some(&p.pretty))?;
         self.first = (self.count == 1).then_some(p.result);
@@ -168,8 +182,8 @@ impl<'a> Sink<'a> {
         if let Some(w) = self.json_stdout.as_mut() {
             w.push_rendered(text, pass).map_err(terminal::stdout_error)?;
         }
-        if self.targets.junit.is_some() {
-            self.suites.push(junit::suite(v));
+        if let (Some(j), Some(p)) = (self.junit.as_mut(), self.targets.junit) {
+            j.push(junit::suite(v)).map_err(out_err(p))?;
         }
         self.rows.push(summary::row(v));
         self.count += 1;
@@ -178,14 +192,46 @@ impl<'a> Sink<'a> {
         Ok(())
     }
 
-    fn markdown(&self) -> String {
-        if self.count == 1 && !self.forms.is_empty() {
-            format!("{}{}", self.forms, markdown::LEGEND)
-        } else if self.forms.is_empty() {
-            summary::markdown(&self.rows)
+    /// Write the Markdown report: the one vessel's form, the fleet summary, or both.
+    fn write_markdown(&mut self, out: &mut impl Write) -> std::io::Result<()> {
+        use std::io::{Read, Seek};
+        let forms = if self.forms_written {
+            let mut f = match self.forms.take() {
+                Some(w) => w.into_inner().map_err(|e| e.into_error())?,
+                None => return Err(std::io::Error::other("the Markdown spool was already read")),
+            };
+            f.rewind()?;
+            Some(f)
         } else {
-            format!("{}\n{}{}", summary::markdown(&self.rows), self.forms, markdown::LEGEND)
+            None
+        };
+        let copy = |mut f: &std::fs::File, out: &mut dyn Write| -> std::io::Result<()> {
+            f.rewind()?;
+            let mut buf = vec![0u8; 1 << 16];
+            loop {
+                let n = f.read(&mut buf)?;
+                if n == 0 {
+                    return Ok(());
+                }
+                out.write_all(&buf[..n])?;
+            }
+        };
+        match forms {
+            Some(f) if self.count == 1 => {
+                copy(&f, out)?;
+                out.write_all(markdown::LEGEND.as_bytes())?;
+                self.forms = Some(std::io::BufWriter::new(f));
+            }
+            None => out.write_all(summary::markdown(&self.rows).as_bytes())?,
+            Some(f) => {
+                out.write_all(summary::markdown(&self.rows).as_bytes())?;
+                out.write_all(b"\n")?;
+                copy(&f, out)?;
+                out.write_all(markdown::LEGEND.as_bytes())?;
+                self.forms = Some(std::io::BufWriter::new(f));
+            }
         }
+        Ok(())
     }
 
     /// Write the files, print the standard output, and return the exit status
@@ -197,11 +243,23 @@ impl<'a> Sink<'a> {
             tmp.flush().map_err(out_err(p))?;
             tmp.commit(Durability::Synced)?;
         }
-        if let Some(p) = self.targets.junit {
-            super::write_atomic(p, junit::from_suites(std::mem::take(&mut self.suites)).as_bytes())?;
+        if let (Some(j), Some(p)) = (self.junit.take(), self.targets.junit) {
+            let mut f = AtomicFile::create(p)?;
+            {
+                let mut w = BufWriter::new(&mut f);
+                j.finish(&mut w).map_err(out_err(p))?;
+                w.flush().map_err(out_err(p))?;
+            }
+            f.commit(Durability::Synced)?;
         }
         if let Some(p) = self.targets.report {
-            super::write_atomic(p, self.markdown().as_bytes())?;
+            let mut f = AtomicFile::create(p)?;
+            {
+                let mut w = BufWriter::new(&mut f);
+                self.write_markdown(&mut w).map_err(out_err(p))?;
+                w.flush().map_err(out_err(p))?;
+            }
+            f.commit(Durability::Synced)?;
         }
         match self.targets.stdout {
             Stdout::Json => {
@@ -214,7 +272,11 @@ impl<'a> Sink<'a> {
                 (Some(r), 1) => terminal::print(&text::vessel(r))?,
                 _ => terminal::print(&summary::text(&self.rows))?,
             },
-            Stdout::Markdown => terminal::print(&self.markdown())?,
+            Stdout::Markdown => {
+                let mut text = Vec::new();
+                self.write_markdown(&mut text).map_err(terminal::stdout_error)?;
+                terminal::print(&String::from_utf8_lossy(&text))?;
+            }
             Stdout::Quiet => {}
         }
         Ok(if self.any_error {
