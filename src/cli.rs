@@ -79,6 +79,30 @@ pub enum SchemaKind {
     Fleet,
 }
 
+/// The integration scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum IntegratorArg {
+    /// Dormand–Prince 5(4) with error control for the MMG runs (the default).
+    Dp54,
+    /// Classical RK4 at a fixed step throughout (the scheme of every run before).
+    Rk4,
+}
+
+/// How the equations of motion are integrated.
+#[derive(Debug, Clone, clap::Args)]
+pub struct NumericsArgs {
+    /// Integration scheme of the MMG runs (turning, zig-zag): error-controlled Dormand–Prince
+    /// 5(4), or fixed-step RK4. The low-speed runs (crash stop, stopping, spin) use RK4.
+    #[arg(long, value_enum, default_value_t = IntegratorArg::Dp54)]
+    pub integrator: IntegratorArg,
+    /// RK4's time step as a fraction of L/U.
+    #[arg(long, default_value_t = crate::sim::DEFAULT_STEP_L_OVER_U, value_name = "FRACTION")]
+    pub step_l_over_u: f64,
+    /// Dormand–Prince's local error tolerance per step, in L, U, U/L and radians (default 1e-4).
+    #[arg(long, value_name = "TOL")]
+    pub tolerance: Option<f64>,
+}
+
 /// Options shared by the commands that simulate.
 #[derive(Debug, Clone, clap::Args)]
 pub struct OutputArgs {
@@ -100,9 +124,9 @@ pub struct OutputArgs {
     /// Which standard(s) to judge.
     #[arg(long, value_enum, default_value_t = StandardArg::Both)]
     pub standard: StandardArg,
-    /// Integration time step as a fraction of L/U.
-    #[arg(long, default_value_t = crate::sim::DEFAULT_STEP_L_OVER_U, value_name = "FRACTION")]
-    pub step_l_over_u: f64,
+    /// Integration settings.
+    #[command(flatten)]
+    pub numerics: NumericsArgs,
     /// Print nothing on standard output (the exit status and files remain).
     #[arg(long, short)]
     pub quiet: bool,
@@ -194,9 +218,9 @@ pub enum Command {
         /// Root folder of the figures.
         #[arg(long, default_value = "seatrial-out")]
         out: PathBuf,
-        /// Integration time step as a fraction of L/U.
-        #[arg(long, default_value_t = crate::sim::DEFAULT_STEP_L_OVER_U, value_name = "FRACTION")]
-        step_l_over_u: f64,
+        /// Integration settings.
+        #[command(flatten)]
+        numerics: NumericsArgs,
         /// Print nothing on standard output.
         #[arg(long, short)]
         quiet: bool,
@@ -374,7 +398,7 @@ where
             report,
             plots,
             out,
-            step_l_over_u,
+            numerics,
             quiet,
         } => poster(
             &vessels,
@@ -382,7 +406,7 @@ where
             json.as_deref(),
             report.as_deref(),
             plots.then_some(out.as_path()),
-            step_l_over_u,
+            &numerics,
             quiet,
         ),
         Command::Loads {
@@ -454,21 +478,35 @@ where
     }
 }
 
-/// Whether `--step-l-over-u` is in its range (an error printed when not).
-fn step_ok(step: f64) -> bool {
+/// The step and tolerance of the chosen integrator, checked (an error printed when out of range).
+fn numerics(n: &NumericsArgs) -> Option<(f64, Option<f64>)> {
+    let tolerance = match n.integrator {
+        IntegratorArg::Rk4 => {
+            if n.tolerance.is_some() {
+                crate::errln!("error: --tolerance: applies to --integrator dp54 only (RK4 has a fixed step)");
+                return None;
+            }
+            None
+        }
+        IntegratorArg::Dp54 => Some(n.tolerance.unwrap_or(crate::sim::DEFAULT_TOLERANCE)),
+    };
+    let step = n.step_l_over_u;
     let min = crate::sim::MIN_STEP_L_OVER_U;
-    let ok = step.is_finite() && (min..=1.0).contains(&step);
-    if !ok {
+    if !(step.is_finite() && (min..=1.0).contains(&step)) {
         crate::errln!("error: --step-l-over-u: expected a value ≥ {min} and ≤ 1, found {step}");
+        return None;
     }
-    ok
+    if let Some(tol) = tolerance
+        && !(tol.is_finite() && (1e-12..=1e-2).contains(&tol))
+    {
+        crate::errln!("error: --tolerance: expected a value ≥ 1e-12 and ≤ 0.01, found {tol}");
+        return None;
+    }
+    Some((step, tolerance))
 }
 
 fn options(output: &OutputArgs, keep_tracks: bool) -> Option<Options> {
-    let step = output.step_l_over_u;
-    if !step_ok(step) {
-        return None;
-    }
+    let (step, tolerance) = numerics(&output.numerics)?;
     let standards = match output.standard {
         StandardArg::Msc137 => Selection::Msc137,
         StandardArg::A751 => Selection::A751,
@@ -476,6 +514,7 @@ fn options(output: &OutputArgs, keep_tracks: bool) -> Option<Options> {
     };
     Some(Options {
         step_l_over_u: step,
+        tolerance,
         standards,
         keep_tracks,
     })
@@ -734,14 +773,15 @@ fn poster(
     json: Option<&Path>,
     md: Option<&Path>,
     plots: Option<&Path>,
-    step: f64,
+    numerics_args: &NumericsArgs,
     quiet: bool,
 ) -> u8 {
-    if !step_ok(step) {
+    let Some((step, tolerance)) = numerics(numerics_args) else {
         return EXIT_ERROR;
-    }
+    };
     let opts = Options {
         step_l_over_u: step,
+        tolerance,
         standards: Selection::Both,
         keep_tracks: plots.is_some(),
     };

@@ -18,8 +18,11 @@ use crate::vessel::Vessel;
 /// Options of an evaluation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Options {
-    /// Time step as a fraction of L/U.
+    /// RK4's time step as a fraction of L/U (every run of the low-speed regime, and the
+    /// MMG runs when `tolerance` is `None`).
     pub step_l_over_u: f64,
+    /// Dormand–Prince's local error tolerance for the MMG runs, or `None` for RK4 throughout.
+    pub tolerance: Option<f64>,
     /// Which standards to judge.
     pub standards: Selection,
     /// Keep each trial's track (for CSV output and plots).
@@ -30,8 +33,32 @@ impl Default for Options {
     fn default() -> Self {
         Options {
             step_l_over_u: sim::DEFAULT_STEP_L_OVER_U,
+            tolerance: Some(sim::DEFAULT_TOLERANCE),
             standards: Selection::Both,
             keep_tracks: true,
+        }
+    }
+}
+
+impl Options {
+    /// RK4 at fixed steps throughout (the scheme of the figures before Dormand–Prince
+    /// became the default for the MMG runs), every standard judged, tracks kept.
+    pub fn rk4() -> Options {
+        Options {
+            tolerance: None,
+            ..Options::default()
+        }
+    }
+
+    /// The integration scheme of a run on a ship of length `length_m` at `speed_m_s`.
+    pub fn scheme(&self, length_m: f64, speed_m_s: f64) -> sim::Scheme {
+        match self.tolerance {
+            None => sim::Scheme::Rk4,
+            Some(tolerance) => sim::Scheme::DormandPrince {
+                tolerance,
+                scales: sim::dopri::Scales { speed_m_s, length_m },
+                max_step_s: sim::MAX_STEP_L_OVER_U * length_m / speed_m_s,
+            },
         }
     }
 }
@@ -143,6 +170,7 @@ pub fn run_trial(
         time_limit_s: spec.time_limit_s.unwrap_or(default_l_over_u * l_over_u),
         approach_speed_m_s,
         engine: Default::default(),
+        scheme: opts.scheme(l, approach_speed_m_s),
     };
     let mut spiral_points = None;
     let (time_limit, metrics, track) = match spec.manoeuvre {
@@ -231,6 +259,7 @@ pub fn run_trial(
                     .unwrap_or(spin::DEFAULT_TIME_LIMIT_L_OVER_U * l_over_u_test),
                 approach_speed_m_s: u_test,
                 engine: tg.response,
+                scheme: opts.scheme(l, u_test),
             };
             let rest = Start::rest();
             let mut stop = spin::stop_rule(spec.side);

@@ -76,6 +76,7 @@ fn straight_stop(program: &Program) -> Metrics {
         time_limit_s: 5000.0,
         approach_speed_m_s: V0,
         engine: Default::default(),
+        scheme: Default::default(),
     };
     let track = sim::run(
         &model,
@@ -292,6 +293,7 @@ fn gathers_sternway_through_zero_speed() {
             ramp_rps_per_s: engine.ramp_rps_per_s(n0),
             lag_s: 0.0,
         },
+        scheme: Default::default(),
     };
     let p = crash_stop::plan(-n0, 0.0);
     let track = sim::run(

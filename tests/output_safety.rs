@@ -434,7 +434,7 @@ fn a_rudder_slower_than_any_steering_gear_and_a_run_too_long_are_refused() {
     )
     .unwrap();
     let o = bin()
-        .args(["run", "--no-tracks", "--step-l-over-u", "0.001"])
+        .args(["run", "--no-tracks", "--integrator", "rk4", "--step-l-over-u", "0.001"])
         .arg(&t)
         .output()
         .unwrap();

@@ -34,15 +34,17 @@ fn spec(side: Side, rudder_deg: f64) -> TrialSpec {
     }
 }
 
-/// Turn a vessel at a speed [m/s] with the default options, or a given step.
+/// Turn a vessel at a speed [m/s] with the default options, or RK4 at a given step.
 fn turn(v: &Vessel, speed: f64, side: Side, step: Option<f64>) -> Metrics {
     let model = ShipModel::new(v);
     let mut opts = Options {
         keep_tracks: false,
         ..Options::default()
     };
+    // A given step means fixed-step RK4 at it (the default is Dormand–Prince).
     if let Some(s) = step {
         opts.step_l_over_u = s;
+        opts.tolerance = None;
     }
     run_trial(&model, &spec(side, 35.0), speed, None, &opts)
         .expect("turning runs")
@@ -73,7 +75,7 @@ fn self_propulsion_point_of_the_model() {
     assert!(f.x.abs() < 1e-9, "X = {} N", f.x);
 }
 
-/// The paper model's published figures, ±0.01 L and ±0.1 s (issue #2).
+/// The paper model's published figures (given to 0.001 L and 0.1 s), ±0.003 L and ±0.1 s.
 #[test]
 fn regression_against_the_paper_model() {
     let v = model_vessel();
@@ -94,9 +96,9 @@ fn regression_against_the_paper_model() {
             "{side:?}: advance {:.4} L (paper {adv}), transfer {:.4} L ({tr}), TD {:.4} L ({td}), t90 {:.2} s ({t90}), t180 {:.2} s ({t180})",
             got[0], got[1], got[2], got[3], got[4]
         );
-        assert!((got[0] - adv).abs() <= 0.01, "{side:?} advance {}", got[0]);
-        assert!((got[1] - tr).abs() <= 0.01, "{side:?} transfer {}", got[1]);
-        assert!((got[2] - td).abs() <= 0.01, "{side:?} TD {}", got[2]);
+        assert!((got[0] - adv).abs() <= 0.003, "{side:?} advance {}", got[0]);
+        assert!((got[1] - tr).abs() <= 0.003, "{side:?} transfer {}", got[1]);
+        assert!((got[2] - td).abs() <= 0.003, "{side:?} TD {}", got[2]);
         assert!((got[3] - t90).abs() <= 0.1, "{side:?} t90 {}", got[3]);
         assert!((got[4] - t180).abs() <= 0.1, "{side:?} t180 {}", got[4]);
     }
@@ -183,7 +185,8 @@ fn full_scale_file_is_close_to_the_model_file() {
     }
 }
 
-/// Halving the default step changes advance and tactical diameter by < 0.001 L.
+/// RK4 (the fallback scheme, and the low-speed regime's): halving its default step changes
+/// advance and tactical diameter by < 0.001 L.
 #[test]
 fn time_step_convergence() {
     let v = model_vessel();
@@ -281,6 +284,7 @@ fn steady_turn_is_the_limit_of_the_simulation() {
         time_limit_s: 150.0 * l_over_u,
         approach_speed_m_s: MODEL_SPEED,
         engine: Default::default(),
+        scheme: Default::default(),
     };
     let init = sim::Start::approach(MODEL_SPEED, n);
     let program = seatrial::trial::turning::plan(35f64.to_radians(), Side::Starboard);

@@ -20,8 +20,10 @@ fn zigzag(v: &Vessel, delta: f64, psi_c: f64, side: Side, step: Option<f64>) -> 
         keep_tracks: false,
         ..Options::default()
     };
+    // A given step means fixed-step RK4 at it (the default is Dormand–Prince).
     if let Some(s) = step {
         opts.step_l_over_u = s;
+        opts.tolerance = None;
     }
     let spec = TrialSpec {
         name: "zz".into(),
@@ -41,7 +43,7 @@ fn get(m: &Metrics, k: &str) -> f64 {
     m.value(k).unwrap_or_else(|| panic!("{k}: {:?}", m.get(k)))
 }
 
-/// Paper model (Yasukawa & Yoshimura 2015 set, model scale, 15.8 °/s), ±0.1°.
+/// Paper model (Yasukawa & Yoshimura 2015 set, model scale, 15.8 °/s; given to 0.01°), ±0.03°.
 #[test]
 fn overshoots_match_the_paper_model() {
     let v = model_vessel();
@@ -55,13 +57,14 @@ fn overshoots_match_the_paper_model() {
         let m = zigzag(&v, d, d, side, None);
         let (a, b) = (get(&m, "first_overshoot_deg"), get(&m, "second_overshoot_deg"));
         println!("{d}/{d} {side:?}-first: {a:.3}° / {b:.3}° (paper {first}° / {second}°)");
-        assert!((a - first).abs() <= 0.1, "{d}/{d} {side:?} first {a}");
-        assert!((b - second).abs() <= 0.1, "{d}/{d} {side:?} second {b}");
+        assert!((a - first).abs() <= 0.03, "{d}/{d} {side:?} first {a}");
+        assert!((b - second).abs() <= 0.03, "{d}/{d} {side:?} second {b}");
     }
 }
 
 /// Initial turning distance (path to Δψ = 10° with 10° rudder): paper model
-/// 1.78 L starboard, 1.71 L port, ±0.01 L.
+/// 1.78 L starboard, 1.71 L port (given to 0.01 L), ±0.005 L: the half-unit of the
+/// published figure's last digit is the bound the comparison allows.
 #[test]
 fn initial_turning_distance_matches_the_paper_model() {
     let v = model_vessel();
@@ -69,7 +72,7 @@ fn initial_turning_distance_matches_the_paper_model() {
         let m = zigzag(&v, 10.0, 10.0, side, None);
         let d = get(&m, "initial_turning_distance_L");
         println!("{side:?}: initial turning distance {d:.4} L (paper {expect} L)");
-        assert!((d - expect).abs() <= 0.01, "{side:?} {d}");
+        assert!((d - expect).abs() <= 0.005, "{side:?} {d}");
         // The 10/10 zig-zag's second execute is at Δψ = 10°: the same instant.
         assert!(get(&m, "initial_turning_time_s") > 0.0);
     }
@@ -109,7 +112,7 @@ fn overshoots_against_marin_free_running_measurements() {
     }
 }
 
-/// Halving the default step changes the overshoots by < 0.01°.
+/// RK4: halving its default step changes the overshoots by < 0.01°.
 #[test]
 fn overshoots_converge_in_the_time_step() {
     let v = model_vessel();

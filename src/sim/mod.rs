@@ -8,6 +8,7 @@
 //! to that instant, so an order fires at its heading, not at the next sample.
 
 pub mod actuator;
+pub mod dopri;
 pub mod program;
 pub mod roots;
 pub mod track;
@@ -22,6 +23,16 @@ use track::{End, Fired, Sample, Track};
 /// `tests/validation.rs`: halving it changes the KVLCC2 advance and tactical
 /// diameter by far less than 0.001 L.
 pub const DEFAULT_STEP_L_OVER_U: f64 = 0.2;
+
+/// Default local error tolerance of the Dormand–Prince scheme (in L, U, U/L and
+/// radians; see [`dopri`]). Chosen by the convergence study in `tests/convergence.rs`:
+/// halving it moves no reported IMO figure by more than 0.001 L or 0.01°.
+pub const DEFAULT_TOLERANCE: f64 = 1e-4;
+
+/// Longest Dormand–Prince step as a fraction of L/U: keeps the cubic Hermite
+/// interpolation between samples (used to measure the figures) well inside
+/// 0.001 L on a turning circle.
+pub const MAX_STEP_L_OVER_U: f64 = 0.5;
 
 /// Smallest accepted time step as a fraction of L/U (`--step-l-over-u`): a
 /// hundredth of the converged default's size is far past any accuracy need.
@@ -43,6 +54,29 @@ pub struct Settings {
     pub approach_speed_m_s: f64,
     /// How the engine answers a telegraph order.
     pub engine: EngineResponse,
+    /// How the equations are integrated (`dt_s` is the step of RK4, the longest step of
+    /// Dormand–Prince).
+    pub scheme: Scheme,
+}
+
+/// How the equations of motion are integrated.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Scheme {
+    /// Classical fixed-step RK4 at `dt_s`.
+    #[default]
+    Rk4,
+    /// Dormand–Prince 5(4) with error control: each step as long as its local error
+    /// allows (in the scales of [`dopri::Scales`]), at most `max_step_s`. Used only on
+    /// smooth force models ([`Dynamics::smooth`]); on the others the run falls back to
+    /// RK4 at `dt_s`.
+    DormandPrince {
+        /// Largest accepted local error per step, in the scales.
+        tolerance: f64,
+        /// L and U of the error norm.
+        scales: dopri::Scales,
+        /// Longest step \[s\].
+        max_step_s: f64,
+    },
 }
 
 /// The engine's answer to a telegraph order: a linear ramp of the revolutions
@@ -73,6 +107,11 @@ pub trait Dynamics {
     /// Whether the model is valid ahead only (the run stops with an error when
     /// the surge speed falls below 5 % of the approach).
     fn ahead_only(&self) -> bool;
+    /// Whether the forces are smooth enough in the state for error-controlled steps
+    /// (no sign switches that an embedded error estimate would read as error).
+    fn smooth(&self) -> bool {
+        false
+    }
 }
 
 impl Dynamics for ShipModel {
@@ -84,6 +123,13 @@ impl Dynamics for ShipModel {
         self.vessel().rudder.rate_rad_s
     }
     fn ahead_only(&self) -> bool {
+        self.regime() == crate::physics::Regime::Mmg
+    }
+    /// The MMG polynomial model is smooth away from β = 0, where its wake and flow-
+    /// straightening coefficients switch; the low-speed model switches with the signs of
+    /// u, v and n throughout a stop, and there error control costs more than it saves
+    /// (measured: see the README's *Accuracy*), so it runs on fixed RK4 steps.
+    fn smooth(&self) -> bool {
         self.regime() == crate::physics::Regime::Mmg
     }
 }
@@ -286,7 +332,15 @@ pub fn run<D: Dynamics + ?Sized>(
     settings: &Settings,
     stop: &mut dyn StopRule,
 ) -> Result<Track, Error> {
-    let dt = settings.dt_s;
+    let scheme = match settings.scheme {
+        Scheme::DormandPrince { .. } if !model.smooth() => Scheme::Rk4,
+        other => other,
+    };
+    // The step (RK4) or the longest step (Dormand–Prince).
+    let dt = match scheme {
+        Scheme::Rk4 => settings.dt_s,
+        Scheme::DormandPrince { max_step_s, .. } => max_step_s,
+    };
     let limit = settings.time_limit_s;
     if !(dt > 0.0 && limit / dt <= MAX_STEPS_PER_RUN) {
         return Err(Error::TooLong(format!(
@@ -303,6 +357,8 @@ pub fn run<D: Dynamics + ?Sized>(
         settings.engine.ramp_rps_per_s,
         settings.engine.lag_s,
     );
+    // The step the error controller proposes next (Dormand–Prince only).
+    let mut h_ctrl = dt;
     let mut ex = Executor {
         program,
         next: 0,
@@ -331,8 +387,12 @@ pub fn run<D: Dynamics + ?Sized>(
     track.samples.push(ex.sample(t, state, deriv));
 
     while t < limit - ex.eps_t {
-        // The step: at most dt, cut where the rudder reaches its order and at a timed order.
+        // The step: at most dt (and what the error controller allows), cut where the rudder
+        // reaches its order and at a timed order.
         let mut h = dt.min(limit - t);
+        if scheme != Scheme::Rk4 {
+            h = h.min(h_ctrl);
+        }
         for to_order in [
             ex.act.rudder.time_to_order(),
             ex.act.engine.time_to_order(),
@@ -362,7 +422,37 @@ pub fn run<D: Dynamics + ?Sized>(
             h = (t_s - t).max(0.0);
         }
         let act = ex.act;
-        let mut new = rk4(model, &state, &deriv, &act, h);
+        // One step of length h: the new state, and (Dormand–Prince) its derivative at the
+        // controls of the step's end, with those controls.
+        let advance = |h: f64| -> (State, Option<(State, Controls)>) {
+            match scheme {
+                Scheme::Rk4 => (rk4(model, &state, &deriv, &act, h), None),
+                Scheme::DormandPrince { scales, .. } => {
+                    let st = dopri::step(model, &state, &deriv, &act, h, &scales);
+                    (st.state, Some((st.deriv, st.controls)))
+                }
+            }
+        };
+        let (mut new, mut end_deriv) = match scheme {
+            Scheme::Rk4 => advance(h),
+            Scheme::DormandPrince { tolerance, scales, .. } => {
+                let planned = h;
+                loop {
+                    let st = dopri::step(model, &state, &deriv, &act, h, &scales);
+                    let ratio = st.error / tolerance;
+                    let f = dopri::factor(ratio);
+                    // Accept, or retry shorter; a step already at the time tolerance is taken.
+                    if ratio <= 1.0 || h <= 1e3 * ex.eps_t {
+                        // A step cut short (by a kink or an order) says nothing against the
+                        // controller's longer proposal.
+                        h_ctrl = if h < planned { h_ctrl.max(h * f) } else { h * f };
+                        break (st.state, Some((st.deriv, st.controls)));
+                    }
+                    h *= f.min(0.9);
+                    h_ctrl = h;
+                }
+            }
+        };
         let mut state_event = false;
         if let Some(trigger) = ex.pending()
             && trigger.holds(&new, psi0)
@@ -371,26 +461,38 @@ pub fn run<D: Dynamics + ?Sized>(
             // Locate the crossing on the Hermite interpolant of the watched quantity (heading
             // change or surge speed) and redo the step to it.
             let end = act.after(h);
-            let d_end = model.derivative(&new, &end);
+            let d_end = match end_deriv {
+                Some((d, c)) if c == end => d,
+                _ => model.derivative(&new, &end),
+            };
             let seg = roots::Hermite::new(q0, trigger.rate(&deriv), q1, trigger.rate(&d_end), h);
             if let Some(tau) = seg.crossing(level) {
                 h = tau;
-                new = rk4(model, &state, &deriv, &act, h);
-                // One Newton correction on the RK4 solution itself, so the order fires
-                // at the trigger level to round-off rather than to the interpolation error.
-                if let Some((q, ..)) = trigger.watch(&new, psi0) {
+                (new, end_deriv) = advance(h);
+                // Newton corrections on the step's solution itself, so the order fires at
+                // the trigger level to round-off rather than to the interpolation error
+                // (one suffices on RK4's short steps; a longer Dormand–Prince step may take two).
+                for _ in 0..3 {
+                    let Some((q, ..)) = trigger.watch(&new, psi0) else {
+                        break;
+                    };
                     let miss = q - level;
+                    if miss.abs() <= 1e-13 * level.abs().max(1e-3) {
+                        break;
+                    }
                     let rate = match trigger {
                         Trigger::HeadingChange { .. } => new.r,
-                        _ => trigger.rate(&model.derivative(&new, &act.after(h))),
+                        _ => trigger.rate(&match end_deriv {
+                            Some((d, c)) if c == act.after(h) => d,
+                            _ => model.derivative(&new, &act.after(h)),
+                        }),
                     };
-                    if miss != 0.0 && rate != 0.0 {
-                        let h2 = h - miss / rate;
-                        if h2 > 0.0 && h2 <= dt {
-                            h = h2;
-                            new = rk4(model, &state, &deriv, &act, h);
-                        }
+                    let h2 = h - miss / rate;
+                    if rate == 0.0 || !(h2 > 0.0 && h2 <= dt) {
+                        break;
                     }
+                    h = h2;
+                    (new, end_deriv) = advance(h);
                 }
             }
             state_event = true;
@@ -407,8 +509,20 @@ pub fn run<D: Dynamics + ?Sized>(
         state = new;
         check_state(&state, t, u0, max_speed, ahead_only)?;
         ex.fire_due(t, &state, state_event, track.samples.len(), &mut track.fired);
-        deriv = model.derivative(&state, &ex.controls());
+        let controls = ex.controls();
+        deriv = match end_deriv {
+            // First same as last: the step's last stage is the derivative here, unless an
+            // order has just changed the controls.
+            Some((d, c)) if c == controls => d,
+            _ => model.derivative(&state, &controls),
+        };
         track.samples.push(ex.sample(t, state, deriv));
+        if track.samples.len() as f64 > MAX_STEPS_PER_RUN {
+            return Err(Error::TooLong(format!(
+                "more than {MAX_STEPS_PER_RUN:.0e} steps by t = {t:.1} s of a time limit of {limit:.1} s; \
+                 lower `time_limit_s`, or loosen --tolerance or raise --step-l-over-u"
+            )));
+        }
         if stop.done(&track) {
             track.end = End::Complete;
             break;

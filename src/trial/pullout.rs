@@ -38,6 +38,8 @@ pub fn run(
         time_limit_s: PHASE_LIMIT_L_OVER_U * l_over_u,
         approach_speed_m_s: u0,
         engine: Default::default(),
+        // The course-stability trials settle each phase on fixed RK4 steps.
+        scheme: Default::default(),
     };
     let phase = |from: &Start, delta: f64| -> Result<Track, Error> {
         let program = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Rudder { angle_rad: delta });

@@ -84,6 +84,8 @@ pub fn run(
             time_limit_s: STEP_LIMIT_L_OVER_U * l_over_u,
             approach_speed_m_s: u0,
             engine: Default::default(),
+            // The course-stability trials settle each phase on fixed RK4 steps.
+            scheme: Default::default(),
         };
         let mut settle = Settle::with_tolerance(l, l_over_u, SETTLED_ACCELERATION_FINE);
         let min_t = 2.0 * l_over_u;

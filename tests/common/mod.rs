@@ -44,6 +44,7 @@ pub fn settings(dt_s: f64, time_limit_s: f64, approach_speed_m_s: f64) -> seatri
         time_limit_s,
         approach_speed_m_s,
         engine: Default::default(),
+        scheme: Default::default(),
     }
 }
 

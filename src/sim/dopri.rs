@@ -1,0 +1,173 @@
+//! The Dormand–Prince 5(4) embedded Runge–Kutta pair (Dormand & Prince 1980,
+//! "A family of embedded Runge–Kutta formulae", J. Comp. Appl. Math. 6(1); the
+//! coefficients as tabulated by Hairer, Nørsett & Wanner, *Solving Ordinary
+//! Differential Equations I*, 2nd ed., Table 5.2), with local extrapolation
+//! (the step is advanced with the 5th-order solution) and FSAL: the last stage
+//! is the derivative at the new state, which the next step starts from.
+//!
+//! The error of a step is the difference of the 5th- and 4th-order solutions,
+//! measured in the ship's own scales: positions in L, velocities in U, the yaw
+//! rate in U/L and the heading in radians, so one tolerance means the same at
+//! model and at full scale.
+
+use super::{Actuators, Dynamics};
+use crate::physics::{Controls, State};
+
+const C2: f64 = 1.0 / 5.0;
+const C3: f64 = 3.0 / 10.0;
+const C4: f64 = 4.0 / 5.0;
+const C5: f64 = 8.0 / 9.0;
+
+const A21: f64 = 1.0 / 5.0;
+const A31: f64 = 3.0 / 40.0;
+const A32: f64 = 9.0 / 40.0;
+const A41: f64 = 44.0 / 45.0;
+const A42: f64 = -56.0 / 15.0;
+const A43: f64 = 32.0 / 9.0;
+const A51: f64 = 19372.0 / 6561.0;
+const A52: f64 = -25360.0 / 2187.0;
+const A53: f64 = 64448.0 / 6561.0;
+const A54: f64 = -212.0 / 729.0;
+const A61: f64 = 9017.0 / 3168.0;
+const A62: f64 = -355.0 / 33.0;
+const A63: f64 = 46732.0 / 5247.0;
+const A64: f64 = 49.0 / 176.0;
+const A65: f64 = -5103.0 / 18656.0;
+// 5th-order weights (also the last stage's row: FSAL).
+const B1: f64 = 35.0 / 384.0;
+const B3: f64 = 500.0 / 1113.0;
+const B4: f64 = 125.0 / 192.0;
+const B5: f64 = -2187.0 / 6784.0;
+const B6: f64 = 11.0 / 84.0;
+// 5th minus 4th-order weights.
+const E1: f64 = 71.0 / 57600.0;
+const E3: f64 = -71.0 / 16695.0;
+const E4: f64 = 71.0 / 1920.0;
+const E5: f64 = -17253.0 / 339200.0;
+const E6: f64 = 22.0 / 525.0;
+const E7: f64 = -1.0 / 40.0;
+
+/// The scales of the error norm: one unit of error in each state component.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Scales {
+    /// Speed \[m/s\] (u, v).
+    pub speed_m_s: f64,
+    /// Length \[m\] (x, y).
+    pub length_m: f64,
+}
+
+/// `s + h Σ a_i k_i`.
+#[inline]
+fn combo(s: &State, h: f64, terms: &[(f64, &State)]) -> State {
+    let mut o = *s;
+    for &(a, k) in terms {
+        let w = h * a;
+        o.u += w * k.u;
+        o.v += w * k.v;
+        o.r += w * k.r;
+        o.x += w * k.x;
+        o.y += w * k.y;
+        o.psi += w * k.psi;
+    }
+    o
+}
+
+/// One attempted step.
+pub(super) struct Step {
+    /// The 5th-order solution at the end of the step.
+    pub state: State,
+    /// The derivative there, at the controls of the step's end.
+    pub deriv: State,
+    /// The controls at the step's end (those of `deriv`).
+    pub controls: Controls,
+    /// The error estimate in the [`Scales`] (accept when ≤ the tolerance).
+    pub error: f64,
+}
+
+/// One Dormand–Prince step of length `h` from `s` (derivative `k1`).
+#[inline]
+pub(super) fn step<D: Dynamics + ?Sized>(
+    model: &D,
+    s: &State,
+    k1: &State,
+    act: &Actuators,
+    h: f64,
+    sc: &Scales,
+) -> Step {
+    let k2 = model.derivative(&combo(s, h, &[(A21, k1)]), &act.after(C2 * h));
+    let k3 = model.derivative(&combo(s, h, &[(A31, k1), (A32, &k2)]), &act.after(C3 * h));
+    let k4 = model.derivative(&combo(s, h, &[(A41, k1), (A42, &k2), (A43, &k3)]), &act.after(C4 * h));
+    let k5 = model.derivative(
+        &combo(s, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
+        &act.after(C5 * h),
+    );
+    let k6 = model.derivative(
+        &combo(s, h, &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]),
+        &act.after(h),
+    );
+    let state = combo(s, h, &[(B1, k1), (B3, &k3), (B4, &k4), (B5, &k5), (B6, &k6)]);
+    let controls = act.after(h);
+    let k7 = model.derivative(&state, &controls);
+    let e = combo(
+        &State::default(),
+        h,
+        &[(E1, k1), (E3, &k3), (E4, &k4), (E5, &k5), (E6, &k6), (E7, &k7)],
+    );
+    let (us, ls) = (sc.speed_m_s, sc.length_m);
+    let rs = us / ls;
+    let error = (e.u.abs() / us)
+        .max(e.v.abs() / us)
+        .max(e.r.abs() / rs)
+        .max(e.x.abs() / ls)
+        .max(e.y.abs() / ls)
+        .max(e.psi.abs());
+    Step {
+        state,
+        deriv: k7,
+        controls,
+        error,
+    }
+}
+
+/// The next step size factor from an error ratio `error / tolerance` (the usual
+/// controller: safety 0.9, exponent 1/5, growth at most ×4 and shrink at most ÷5).
+#[inline]
+pub(super) fn factor(ratio: f64) -> f64 {
+    if ratio <= 0.0 || !ratio.is_finite() {
+        return if ratio.is_finite() { 4.0 } else { 0.2 };
+    }
+    (0.9 * ratio.powf(-0.2)).clamp(0.2, 4.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // The pair's order conditions, checked on the coefficients themselves.
+    #[test]
+    fn weights_sum_to_one_and_the_error_weights_to_zero() {
+        assert!((B1 + B3 + B4 + B5 + B6 - 1.0).abs() < 1e-15);
+        assert!((E1 + E3 + E4 + E5 + E6 + E7).abs() < 1e-15);
+        // Each row of A sums to its node.
+        assert!((A21 - C2).abs() < 1e-15);
+        assert!((A31 + A32 - C3).abs() < 1e-15);
+        assert!((A41 + A42 + A43 - C4).abs() < 1e-15);
+        assert!((A51 + A52 + A53 + A54 - C5).abs() < 1e-14);
+        assert!((A61 + A62 + A63 + A64 + A65 - 1.0).abs() < 1e-14);
+        // Σ b_i c_i^k = 1/(k+1) for k = 1 … 4 (fifth order on quadrature).
+        let c = [0.0, C2, C3, C4, C5, 1.0];
+        let b = [B1, 0.0, B3, B4, B5, B6];
+        for k in 1..=4 {
+            let s: f64 = b.iter().zip(c).map(|(b, c)| b * c.powi(k)).sum();
+            assert!((s - 1.0 / (k as f64 + 1.0)).abs() < 1e-14, "k = {k}");
+        }
+    }
+
+    #[test]
+    fn controller_bounds() {
+        assert_eq!(factor(0.0), 4.0);
+        assert_eq!(factor(f64::NAN), 0.2);
+        assert!(factor(1.0) < 1.0 && factor(1.0) > 0.8);
+        assert_eq!(factor(1e9), 0.2);
+    }
+}
