@@ -298,7 +298,12 @@ pub fn run_trial(
         time_limit_s: time_limit,
         dt_s: dt,
         metrics,
-        track: opts.keep_tracks.then_some(track),
+        track: opts.keep_tracks.then(|| {
+            // Rows and figure points at least every RK4 step, whatever the scheme's steps.
+            let mut track = track;
+            track.densify(dt * (1.0 + 1e-9));
+            track
+        }),
         track_csv: None,
         spiral: spiral_points,
         force_model: match spec.manoeuvre {

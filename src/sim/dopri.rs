@@ -129,14 +129,22 @@ pub(super) fn step<D: Dynamics + ?Sized>(
     }
 }
 
-/// The next step size factor from an error ratio `error / tolerance` (the usual
-/// controller: safety 0.9, exponent 1/5, growth at most ×4 and shrink at most ÷5).
+/// The next step size factor from the error ratio `error / tolerance` of this step and
+/// of the last accepted one: the PI controller of Gustafsson (1991) as DOPRI5 uses it
+/// (Hairer & Wanner, *Solving ODEs II*, IV.2: α = 1/5 − 0.75 β, β = 0.04, safety 0.9),
+/// which keeps the step from oscillating where it is limited by stability rather than
+/// accuracy; growth at most ×4 and shrink at most ÷5.
 #[inline]
-pub(super) fn factor(ratio: f64) -> f64 {
-    if ratio <= 0.0 || !ratio.is_finite() {
-        return if ratio.is_finite() { 4.0 } else { 0.2 };
+pub(super) fn factor(ratio: f64, last_ratio: f64) -> f64 {
+    const BETA: f64 = 0.04;
+    const ALPHA: f64 = 0.2 - 0.75 * BETA;
+    if !ratio.is_finite() {
+        return 0.2;
     }
-    (0.9 * ratio.powf(-0.2)).clamp(0.2, 4.0)
+    if ratio <= 0.0 {
+        return 4.0;
+    }
+    (0.9 * ratio.powf(-ALPHA) * last_ratio.max(1e-4).powf(BETA)).clamp(0.2, 4.0)
 }
 
 #[cfg(test)]
@@ -165,9 +173,11 @@ mod tests {
 
     #[test]
     fn controller_bounds() {
-        assert_eq!(factor(0.0), 4.0);
-        assert_eq!(factor(f64::NAN), 0.2);
-        assert!(factor(1.0) < 1.0 && factor(1.0) > 0.8);
-        assert_eq!(factor(1e9), 0.2);
+        assert_eq!(factor(0.0, 1.0), 4.0);
+        assert_eq!(factor(f64::NAN, 1.0), 0.2);
+        assert!(factor(1.0, 1.0) < 1.0 && factor(1.0, 1.0) > 0.8);
+        assert_eq!(factor(1e9, 1.0), 0.2);
+        // A large error last time holds the growth back (the integral part).
+        assert!(factor(0.5, 1.0) > factor(0.5, 0.5));
     }
 }

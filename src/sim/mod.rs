@@ -32,7 +32,7 @@ pub const DEFAULT_TOLERANCE: f64 = 1e-4;
 /// Longest Dormand–Prince step as a fraction of L/U: keeps the cubic Hermite
 /// interpolation between samples (used to measure the figures) well inside
 /// 0.001 L on a turning circle.
-pub const MAX_STEP_L_OVER_U: f64 = 0.5;
+pub const MAX_STEP_L_OVER_U: f64 = 1.0;
 
 /// Smallest accepted time step as a fraction of L/U (`--step-l-over-u`): a
 /// hundredth of the converged default's size is far past any accuracy need.
@@ -357,8 +357,10 @@ pub fn run<D: Dynamics + ?Sized>(
         settings.engine.ramp_rps_per_s,
         settings.engine.lag_s,
     );
-    // The step the error controller proposes next (Dormand–Prince only).
+    // The step the error controller proposes next, and the error ratio of the last accepted
+    // step (Dormand–Prince only).
     let mut h_ctrl = dt;
+    let mut last_ratio = 1.0_f64;
     let mut ex = Executor {
         program,
         next: 0,
@@ -440,9 +442,10 @@ pub fn run<D: Dynamics + ?Sized>(
                 loop {
                     let st = dopri::step(model, &state, &deriv, &act, h, &scales);
                     let ratio = st.error / tolerance;
-                    let f = dopri::factor(ratio);
+                    let f = dopri::factor(ratio, last_ratio);
                     // Accept, or retry shorter; a step already at the time tolerance is taken.
                     if ratio <= 1.0 || h <= 1e3 * ex.eps_t {
+                        last_ratio = ratio;
                         // A step cut short (by a kink or an order) says nothing against the
                         // controller's longer proposal.
                         h_ctrl = if h < planned { h_ctrl.max(h * f) } else { h * f };

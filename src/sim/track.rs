@@ -190,6 +190,68 @@ impl Track {
         self.end = next.end;
     }
 
+    /// Insert samples so that no two are more than `max_dt_s` apart, each on the cubic
+    /// Hermite interpolant of its step (state and derivative), the rudder and revolutions
+    /// linear in time (exact: steps are cut where the actuators change rate), the order
+    /// that of the step. For tracks and figures after the figures are measured: a long
+    /// Dormand–Prince step draws as a curve, and a CSV row comes at least every `max_dt_s`.
+    /// Fired orders keep pointing at their own samples.
+    pub fn densify(&mut self, max_dt_s: f64) {
+        if max_dt_s.is_nan() || max_dt_s <= 0.0 || self.samples.len() < 2 {
+            return;
+        }
+        let n = self.samples.len();
+        let mut out = Vec::with_capacity(n);
+        let mut index = Vec::with_capacity(n);
+        for i in 0..n - 1 {
+            let (a, b) = (self.samples[i], self.samples[i + 1]);
+            index.push(out.len());
+            out.push(a);
+            let h = b.t - a.t;
+            let pieces = (h / max_dt_s * (1.0 - 1e-9)).ceil();
+            if pieces < 2.0 || !pieces.is_finite() {
+                continue;
+            }
+            let segs = [
+                Component::U,
+                Component::V,
+                Component::R,
+                Component::X,
+                Component::Y,
+                Component::Psi,
+            ]
+            .map(|c| self.segment(i, c));
+            for k in 1..pieces as usize {
+                let tau = h * k as f64 / pieces;
+                let w = tau / h;
+                let lerp = |x: f64, y: f64| x + w * (y - x);
+                let st = |f: &dyn Fn(&Hermite) -> f64| State {
+                    u: f(&segs[0]),
+                    v: f(&segs[1]),
+                    r: f(&segs[2]),
+                    x: f(&segs[3]),
+                    y: f(&segs[4]),
+                    psi: f(&segs[5]),
+                };
+                out.push(Sample {
+                    t: a.t + tau,
+                    state: st(&|s: &Hermite| s.value(tau)),
+                    deriv: st(&|s: &Hermite| s.slope(tau)),
+                    rudder_rad: lerp(a.rudder_rad, b.rudder_rad),
+                    rudder_order_rad: a.rudder_order_rad,
+                    propeller_rps: lerp(a.propeller_rps, b.propeller_rps),
+                    propeller_rps_port: lerp(a.propeller_rps_port, b.propeller_rps_port),
+                });
+            }
+        }
+        index.push(out.len());
+        out.push(self.samples[n - 1]);
+        for f in &mut self.fired {
+            f.sample = index[f.sample.min(n - 1)];
+        }
+        self.samples = out;
+    }
+
     /// The last sample.
     pub fn last(&self) -> &Sample {
         self.samples.last().expect("a track has at least its initial sample")
