@@ -494,8 +494,8 @@ fn reject(c: &mut Checker, k: &str, what: &str, fields: &[(&str, bool)]) {
 
 /// Refuse a trial name already taken (case aside: names become file names, and some file
 /// systems do not tell `Turn` from `turn`).
-fn unique_name(c: &mut Checker, trials: &[TrialSpec], field: &str, name: &str) {
-    if trials.iter().any(|x| x.name.eq_ignore_ascii_case(name)) {
+fn unique_name(c: &mut Checker, seen: &mut std::collections::HashSet<String>, field: &str, name: &str) {
+    if !seen.insert(name.to_ascii_lowercase()) {
         c.error(
             field,
             format!(
@@ -625,6 +625,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
     }
     let max_deg = vessel.rudder.max_rad.to_degrees();
     let mut trials = Vec::new();
+    let mut names_seen = std::collections::HashSet::new();
     for (i, t) in raw.trial.iter().enumerate() {
         let k = format!("trial[{i}]");
         // A trial name becomes a file name under --out: refuse anything not portable.
@@ -684,7 +685,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             );
             let m = Manoeuvre::Acceleration { order };
             let name = t.name.clone().unwrap_or_else(|| m.base_name());
-            unique_name(&mut c, &trials, &format!("{k}.kind"), &name);
+            unique_name(&mut c, &mut names_seen, &format!("{k}.kind"), &name);
             trials.push(TrialSpec {
                 name,
                 manoeuvre: m,
@@ -716,7 +717,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             );
             if let Some(s) = script(&mut c, &k, t, &vessel) {
                 let name = t.name.clone().unwrap_or_else(|| "script".to_string());
-                unique_name(&mut c, &trials, &format!("{k}.kind"), &name);
+                unique_name(&mut c, &mut names_seen, &format!("{k}.kind"), &name);
                 trials.push(TrialSpec {
                     name,
                     manoeuvre: Manoeuvre::Script,
@@ -789,7 +790,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                     .name
                     .clone()
                     .map_or_else(|| m.base_name(), |n| format!("{n}-{}kn", fmt_deg(kn)));
-                unique_name(&mut c, &trials, &format!("{k}.speeds_kn"), &name);
+                unique_name(&mut c, &mut names_seen, &format!("{k}.speeds_kn"), &name);
                 trials.push(TrialSpec {
                     name,
                     manoeuvre: m,
@@ -986,7 +987,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
                 | Manoeuvre::Acceleration { .. } => base,
                 _ => format!("{base}-{}", side.as_str()),
             };
-            unique_name(&mut c, &trials, &format!("{k}.kind"), &name);
+            unique_name(&mut c, &mut names_seen, &format!("{k}.kind"), &name);
             trials.push(TrialSpec {
                 name,
                 manoeuvre,

@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# A/B of the whole process, as a user runs it: this checkout against another revision
+# (default: the previous commit), on this machine, in one run.
+#
+#   bash benches/ab.sh [REV]
+#
+# Prints, for each build: 2000 KVLCC2 35° turning circles in one trial file (--no-tracks),
+# 202 tracks written by one `run`, `check` of 10 000 synthetic vessels on 2 threads with
+# the JSON written, and the same with --junit (time and peak resident memory).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+rev="${1:-HEAD~1}"
+work="$(mktemp -d)"
+trap 'git worktree remove --force "$work/old" >/dev/null 2>&1 || true; rm -rf "$work"' EXIT
+git worktree add --detach -q "$work/old" "$rev"
+echo "building $rev and this checkout (release)…" >&2
+(cd "$work/old" && CARGO_TARGET_DIR="$work/old-target" cargo build --release -q)
+cargo build --release -q
+cargo run --release -q --example synthetic_fleet -- "$work/fleet" 10000 2>/dev/null
+cp trials/vessels/kvlcc2.toml "$work/v.toml"
+{
+  echo 'vessel = "v.toml"'
+  for i in $(seq 1 1000); do printf '[[trial]]\nkind = "turning"\nrudder_deg = 35\nname = "c%04d"\n' "$i"; done
+} > "$work/circles.toml"
+{
+  echo 'vessel = "v.toml"'
+  for i in $(seq 1 101); do printf '[[trial]]\nkind = "turning"\nrudder_deg = %s\nname = "t%03d"\n' $((10 + i % 25)) "$i"; done
+} > "$work/tracks.toml"
+measure() { # label, command…: best of 3 wall times, and the peak RSS of the last run
+  local label="$1"; shift
+  local best=""
+  for _ in 1 2 3; do
+    local t
+    t=$( ( /usr/bin/time -f "%e %M" "$@" >/dev/null 2>"$work/err" ); tail -1 "$work/err")
+    local s=${t% *}
+    if [ -z "$best" ] || awk "BEGIN{exit !($s < $best)}"; then best=$s; fi
+    mem=${t#* }
+  done
+  printf '  %-48s %8.3f s %8d kB\n' "$label" "$best" "$mem"
+}
+for which in "$rev:$work/old-target/release/seatrial" "this checkout:target/release/seatrial"; do
+  name=${which%%:*}; b=$(realpath "${which#*:}")
+  echo "$name"
+  (cd "$work" && measure "2000 turning circles (per circle: ÷ 2000)" "$b" run circles.toml --no-tracks -q) || true
+  (cd "$work" && rm -rf out && measure "202 tracks written by one run" "$b" run tracks.toml --out out -q) || true
+  measure "check 10 000 vessels, --jobs 2, JSON" "$b" check "$work/fleet" --jobs 2 -q --json "$work/r.json" || true
+  measure "the same with --junit" "$b" check "$work/fleet" --jobs 2 -q --json "$work/r.json" --junit "$work/r.xml" || true
+done
