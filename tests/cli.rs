@@ -244,12 +244,12 @@ fn bad_vessel(from: &str, to: &str, expect: &[&str]) {
 
 #[test]
 fn toml_syntax_error() {
-    bad_vessel("beam_m = 58.0", "beam_m = 58.0 ]", &["vessel.toml:19:15"]);
+    bad_vessel("beam_m = 58.0", "beam_m = 58.0 ]", &["vessel.toml:23:15"]);
 }
 
 #[test]
 fn missing_required_key() {
-    bad_vessel("beam_m = 58.0", "", &["vessel.toml:17:1", "missing field `beam_m`"]);
+    bad_vessel("beam_m = 58.0", "", &["vessel.toml:21:1", "missing field `beam_m`"]);
 }
 
 #[test]
@@ -257,7 +257,7 @@ fn wrong_type() {
     bad_vessel(
         "beam_m = 58.0",
         "beam_m = \"wide\"",
-        &["vessel.toml:19:10", "`particulars.beam_m`", "expected f64", "\"wide\""],
+        &["vessel.toml:23:10", "`particulars.beam_m`", "expected f64", "\"wide\""],
     );
 }
 
@@ -267,7 +267,7 @@ fn unknown_key_with_suggestion() {
         "length_pp_m = 320.0",
         "lenght_pp_m = 320.0",
         &[
-            "vessel.toml:18:1",
+            "vessel.toml:22:1",
             "unknown field `lenght_pp_m`",
             "did you mean `length_pp_m`?",
         ],
@@ -351,7 +351,7 @@ fn block_coefficient_out_of_range() {
         bad_vessel(
             "displacement_m3 = 312600.0",
             &format!("block_coefficient = {cb}"),
-            &["`particulars.block_coefficient`", "≤ 1", "vessel.toml:21:"],
+            &["`particulars.block_coefficient`", "≤ 1", "vessel.toml:25:"],
         );
     }
     bad_vessel(
@@ -558,11 +558,18 @@ fn check_tracks_only_on_request() {
 
 #[test]
 fn check_markdown_report_snapshot() {
+    // The Froude-scaled file pins the figures of the model coefficients at ship size.
+    let out = stdout_of(
+        seatrial().args(["check", "trials/vessels/kvlcc2-froude.toml", "--format", "markdown"]),
+        0,
+    );
+    insta::assert_snapshot!("kvlcc2_check_markdown", String::from_utf8(out).unwrap());
+    // The ship: resistance and wake extrapolated, and the form says so.
     let out = stdout_of(
         seatrial().args(["check", "trials/vessels/kvlcc2.toml", "--format", "markdown"]),
         0,
     );
-    insta::assert_snapshot!("kvlcc2_check_markdown", String::from_utf8(out).unwrap());
+    insta::assert_snapshot!("kvlcc2_ship_check_markdown", String::from_utf8(out).unwrap());
 }
 
 #[test]
@@ -903,10 +910,15 @@ fn poster_of_the_manoeuvring_information() {
         assert!(text.contains(s), "`{s}` not in:\n{text}");
     }
     let md = stdout_of(
-        seatrial().args(["poster", "trials/vessels/kvlcc2.toml", "--format", "markdown"]),
+        seatrial().args(["poster", "trials/vessels/kvlcc2-froude.toml", "--format", "markdown"]),
         0,
     );
     insta::assert_snapshot!("kvlcc2_poster_markdown", String::from_utf8(md).unwrap());
+    let md = stdout_of(
+        seatrial().args(["poster", "trials/vessels/kvlcc2.toml", "--format", "markdown"]),
+        0,
+    );
+    insta::assert_snapshot!("kvlcc2_ship_poster_markdown", String::from_utf8(md).unwrap());
     let j = json_of(&stdout_of(
         seatrial().args(["poster", "trials/vessels/twin-screw-ferry.toml", "--format", "json"]),
         0,

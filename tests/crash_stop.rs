@@ -14,7 +14,7 @@ use seatrial::vessel::Vessel;
 use std::path::Path;
 
 fn kvlcc2() -> Vessel {
-    Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).unwrap()
+    Vessel::load(Path::new("trials/vessels/kvlcc2-froude.toml")).unwrap()
 }
 
 /// The crash stop (rudder amidships) of a vessel from its test speed, track kept.

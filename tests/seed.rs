@@ -76,7 +76,7 @@ fn seed_turning_circle_against_the_kt_curve() {
     let turn = Manoeuvre::Turning {
         rudder_rad: 35f64.to_radians(),
     };
-    let a = run(&load("kvlcc2"), turn);
+    let a = run(&load("kvlcc2-froude"), turn);
     let b = run(&load("kvlcc2-seed"), turn);
     for k in ["advance_L", "transfer_L", "tactical_diameter_L", "steady_speed_kn"] {
         println!("{k}: curve {:.3}, seed {:.3}", get(&a, k), get(&b, k));
@@ -97,7 +97,7 @@ fn seed_turning_circle_against_the_kt_curve() {
 /// ship reaches further, and stays inside the 5–20 L of published large-tanker trials.
 #[test]
 fn seed_crash_stop_against_the_four_quadrant_curve() {
-    let a = run(&load("kvlcc2"), Manoeuvre::CrashStop { rudder_rad: 0.0 });
+    let a = run(&load("kvlcc2-froude"), Manoeuvre::CrashStop { rudder_rad: 0.0 });
     let b = run(&load("kvlcc2-seed"), Manoeuvre::CrashStop { rudder_rad: 0.0 });
     for k in [
         "track_reach_L",

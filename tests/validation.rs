@@ -19,7 +19,7 @@ fn model_vessel() -> Vessel {
 }
 
 fn full_vessel() -> Vessel {
-    Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).expect("bundled full-scale vessel")
+    Vessel::load(Path::new("trials/vessels/kvlcc2-froude.toml")).expect("bundled Froude-scaled full-scale vessel")
 }
 
 fn spec(side: Side, rudder_deg: f64) -> TrialSpec {

@@ -376,6 +376,12 @@ impl ShipModel {
         let v_nd = s.v * inv_u;
         let r_nd = s.r * self.l * inv_u;
         let (xh, yh, nh) = hull::forces_nd(&v.hull, v_nd, r_nd);
+        // An extrapolated ship's resistance follows its Reynolds number: R'_0(U) in place of
+        // the value at the test speed that `hull.r0` holds.
+        let xh = match &v.extrapolation {
+            Some(e) => xh + v.hull.r0 - e.r0_at(speed),
+            None => xh,
+        };
         let q = speed * speed;
         let mut f = Forces {
             x: self.half_rho_l_d * q * xh,

@@ -69,6 +69,8 @@ pub struct Form {
     pub ship_data: Vec<(&'static str, String)>,
     /// Rudders and propellers.
     pub arrangement: String,
+    /// What the coefficients are: model scale, Froude-scaled, or extrapolated (and how).
+    pub basis: String,
     /// Criteria rows.
     pub criteria: Vec<CriterionRow>,
     /// Notes on criteria (reasons for not_determined / not_run, citations).
@@ -107,6 +109,7 @@ pub fn build(v: &VesselResult) -> Form {
         subtitle: String::new(),
         ship_data: Vec::new(),
         arrangement: String::new(),
+        basis: String::new(),
         criteria: Vec::new(),
         criteria_notes: Vec::new(),
         figures: Vec::new(),
@@ -177,6 +180,7 @@ pub fn build(v: &VesselResult) -> Form {
         num(ves.propeller.diameter_m),
         n = ves.propeller_count(),
     );
+    form.basis = basis(ves);
     criteria_rows(&v.criteria, &mut form);
     if let Some(st) = &v.stability {
         let word = |s: &crate::physics::stability::LinearStability| if s.stable() { "stable" } else { "unstable" };
@@ -190,6 +194,48 @@ pub fn build(v: &VesselResult) -> Form {
     }
     form.figures = figure_tables(&v.trials);
     form
+}
+
+/// The prediction basis in words: the scale of the coefficients and what was done to them.
+pub fn basis(ves: &crate::vessel::Vessel) -> String {
+    match &ves.extrapolation {
+        Some(e) => {
+            let i = &e.inputs;
+            format!(
+                "Prediction basis: coefficients measured at model scale 1:{}, hull derivatives Froude-scaled; resistance and wake \
+                 extrapolated by the ITTC-1978 method (1 + k = {:.4}{}, ΔC_F = {:.3e}{}, C_A = {}, ITTC-1957 friction line): \
+                 R'_0 {} → {:.5} at the test speed (re-evaluated at every speed), w_P0 {}; open-water curve and rudder ε unchanged.",
+                i.measured_scale_ratio,
+                1.0 + i.form_factor_k,
+                if i.form_factor_estimated { ", Watanabe's estimate" } else { "" },
+                e.roughness_allowance,
+                if i.roughness_allowance.is_none() { ", k_S 150 µm" } else { "" },
+                if i.correlation_allowance == 0.0 {
+                    "0".to_string()
+                } else {
+                    format!("{:.3e}", i.correlation_allowance)
+                },
+                i.r0_measured,
+                e.r0_test,
+                if i.twin {
+                    format!("{} kept (twin screw: no ITTC-1978 form)", i.wake_measured)
+                } else {
+                    format!("{} → {:.4}", i.wake_measured, e.wake)
+                },
+            )
+        }
+        None if ves.scale_ratio != 1.0 => format!(
+            "Prediction basis: model scale 1:{}, the coefficients as given (figures in L and as Froude-scaled times at ship scale).",
+            ves.scale_ratio
+        ),
+        None if ves.estimated.iter().any(|(k, _)| k == "hull.resistance") => {
+            "Prediction basis: coefficients as given or estimated at this scale (the resistance at the ship's own Reynolds number)."
+                .to_string()
+        }
+        None => "Prediction basis: coefficients as given, Froude-scaled only — no Reynolds extrapolation of resistance or wake \
+                 (give `[hull] measured_at_scale_ratio` for a ship prediction from model-test coefficients)."
+            .to_string(),
+    }
 }
 
 fn criteria_rows(verdicts: &[Verdict], form: &mut Form) {

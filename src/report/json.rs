@@ -21,10 +21,28 @@ struct VesselJson<'a> {
     l_over_v_s: Option<f64>,
     error: Option<&'a InputError>,
     warnings: Vec<&'a str>,
+    extrapolation: Option<ExtrapolationJson>,
     trials: Vec<TrialJson<'a>>,
     criteria: &'a [Verdict],
     course_stability: Option<StabilityJson>,
     pass: bool,
+}
+
+/// The model-to-ship extrapolation of resistance and wake (ITTC 1978), when applied.
+#[derive(Serialize)]
+struct ExtrapolationJson {
+    method: &'static str,
+    measured_at_scale_ratio: f64,
+    form_factor_k: f64,
+    form_factor_estimated: bool,
+    roughness_allowance: f64,
+    correlation_allowance: f64,
+    residuary_resistance_coefficient: f64,
+    resistance_measured: f64,
+    resistance_at_test_speed: f64,
+    wake_fraction_measured: f64,
+    wake_fraction: f64,
+    wake_scaled: bool,
 }
 
 #[derive(Serialize)]
@@ -157,6 +175,20 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
         warnings: ves
             .map(|x| x.warnings.iter().map(String::as_str).collect())
             .unwrap_or_default(),
+        extrapolation: ves.and_then(|x| x.extrapolation.as_ref()).map(|e| ExtrapolationJson {
+            method: "ITTC-1978",
+            measured_at_scale_ratio: e.inputs.measured_scale_ratio,
+            form_factor_k: e.inputs.form_factor_k,
+            form_factor_estimated: e.inputs.form_factor_estimated,
+            roughness_allowance: e.roughness_allowance,
+            correlation_allowance: e.inputs.correlation_allowance,
+            residuary_resistance_coefficient: e.cr,
+            resistance_measured: e.inputs.r0_measured,
+            resistance_at_test_speed: e.r0_test,
+            wake_fraction_measured: e.inputs.wake_measured,
+            wake_fraction: e.wake,
+            wake_scaled: !e.inputs.twin,
+        }),
         trials: v
             .trials
             .iter()

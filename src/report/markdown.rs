@@ -45,6 +45,9 @@ fn render(f: &Form) -> String {
         let _ = writeln!(o, "|{}", "---|".repeat(heads.len()));
         let _ = writeln!(o, "| {} |\n", vals.join(" | "));
         let _ = writeln!(o, "{}\n", esc(&f.arrangement));
+        if !f.basis.is_empty() {
+            let _ = writeln!(o, "{}\n", esc(&f.basis));
+        }
     }
     if !f.criteria.is_empty() {
         let _ = writeln!(o, "## IMO criteria\n");

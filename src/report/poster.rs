@@ -102,6 +102,7 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
             2.0 * ves.rudder.max_rad / ves.rudder.rate_rad_s
         ),
         "Predicted by seatrial from the vessel file, not measured on trials.".into(),
+        super::form::basis(ves),
     ];
     let mut header = header;
     if ves.scale_ratio != 1.0 {

@@ -2,6 +2,7 @@
 //! physics is built from.
 
 pub mod estimate;
+pub mod scale;
 pub mod schema;
 mod validate;
 
@@ -276,6 +277,10 @@ pub struct Vessel {
     pub low_speed_only: bool,
     /// Above-water windage, when described.
     pub windage: Option<crate::physics::environment::Windage>,
+    /// The extrapolation of a measured model's resistance and wake to this scale, when the
+    /// coefficients were measured at another (`[hull] measured_at_scale_ratio`); `hull.r0`
+    /// and `propeller.wake_fraction` then hold the extrapolated values at the test speed.
+    pub extrapolation: Option<scale::Extrapolation>,
     /// Coefficients estimated from the main particulars: (field, method).
     pub estimated: Vec<(String, String)>,
     /// Warnings (e.g. particulars outside a regression's database).
@@ -300,7 +305,8 @@ impl Vessel {
     }
 
     /// An exact Froude-scaled copy: lengths × k, areas × k², volume × k³, speeds × √k,
-    /// rudder rate ÷ √k; nondimensional coefficients unchanged. The scale ratio is
+    /// rudder rate and revolutions ÷ √k, engine times × √k; nondimensional coefficients
+    /// unchanged. The scale ratio is
     /// divided by k, so the copy describes the same ship.
     pub fn froude_scaled(&self, k: f64) -> Vessel {
         let mut v = self.clone();
@@ -320,6 +326,30 @@ impl Vessel {
             t.propeller_y_m *= k;
             t.rudder_y_m *= k;
         }
+        if let Some(e) = &mut v.engine {
+            // Times × √k, revolutions ÷ √k.
+            e.reversal_time_s *= sk;
+            e.time_constant_s *= sk;
+            for r in [
+                Some(&mut e.full_ahead),
+                e.half_ahead.as_mut(),
+                e.slow_ahead.as_mut(),
+                e.slow_astern.as_mut(),
+                e.half_astern.as_mut(),
+                e.full_astern.as_mut(),
+            ]
+            .into_iter()
+            .flatten()
+            {
+                if let Rps::Value(n) = r {
+                    *n /= sk;
+                }
+            }
+        }
+        // Froude scaling keeps every nondimensional coefficient: an extrapolated resistance
+        // and wake stay frozen at their test-speed values (their Reynolds dependence was for
+        // the length they were extrapolated to).
+        v.extrapolation = None;
         v
     }
 

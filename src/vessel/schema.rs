@@ -173,6 +173,20 @@ pub struct HullSection {
     pub N_rrr: Option<f64>,
     /// Low-speed and astern hull parameters (defaults: the reference page's combination rule).
     pub low_speed: Option<LowSpeedSection>,
+    /// Scale λ_M of the model on which `resistance` and the propeller's `wake_fraction` were
+    /// measured. When it differs from `[vessel] scale_ratio`, both are extrapolated to the run
+    /// scale by the ITTC-1978 method (form factor, ITTC-1957 line, roughness allowance); absent,
+    /// they are taken as they are (Froude scaling only).
+    pub measured_at_scale_ratio: Option<f64>,
+    /// Form factor k of the extrapolation (0 … 0.6); default Watanabe's estimate from the main
+    /// particulars.
+    pub form_factor_k: Option<f64>,
+    /// Roughness allowance ΔC_F at the run scale; default ITTC-1978's at k_S = 150 µm.
+    pub roughness_allowance: Option<f64>,
+    /// Correlation allowance C_A (default 0).
+    pub correlation_allowance: Option<f64>,
+    /// Kinematic viscosity ν of the model basin [m²/s] (default fresh water at 15 °C, 1.1386·10⁻⁶).
+    pub measured_kinematic_viscosity_m2_s: Option<f64>,
 }
 
 /// `[hull.low_speed]`: the cross-flow hull model used for crash stops.

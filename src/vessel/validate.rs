@@ -529,9 +529,13 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             _ => None,
         }
     });
+    let extrapolation = extrapolate(f, c, displacement, f.propeller.len() > 1, &mut warnings);
+    // The resistance and wake the ship runs with: extrapolated when measured at another scale.
+    let r0_run = extrapolation.map_or(g(h.resistance), |e| e.r0_test);
+    let wake_run = extrapolation.map_or(g(f.propeller.first().and_then(|p| p.wake_fraction)), |e| e.wake);
     let ls = h.low_speed.as_ref();
     let mut defaults = Vec::new();
-    let x0f = -g(h.resistance);
+    let x0f = -r0_run;
     let x0a = match ls.and_then(|l| l.X0A) {
         Some(v) => {
             c.range("hull.low_speed.X0A", v, Open(-1.0), Open(0.0), "");
@@ -598,7 +602,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             m_x: g(h.added_mass_x),
             m_y: g(h.added_mass_y),
             j_z: g(h.added_inertia_z),
-            r0: g(h.resistance),
+            r0: r0_run,
             X_vv: g(h.X_vv),
             X_vr: g(h.X_vr),
             X_rr: g(h.X_rr),
@@ -620,7 +624,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             diameter_m: pr.diameter_m,
             x_l: g(pr.x_l),
             thrust_deduction: g(pr.thrust_deduction),
-            wake_fraction: g(pr.wake_fraction),
+            wake_fraction: wake_run,
             wake_c1: g(pr.wake_C1),
             wake_c2_plus: c2p,
             wake_c2_minus: c2m,
@@ -650,6 +654,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         },
         twin,
         engine,
+        extrapolation,
         low_speed: LowSpeedHull {
             X0F: x0f,
             X0A: x0a,
@@ -834,6 +839,143 @@ fn rps_spec(c: &mut Checker, field: &str, spec: &RpsSpec, astern: bool) -> Optio
                 return None;
             }
             Some(Rps::OfFullAhead(*k))
+        }
+    }
+}
+
+/// The extrapolation of a measured model's resistance and wake to the run scale, when
+/// `[hull] measured_at_scale_ratio` names another scale (see [`super::scale`]).
+fn extrapolate(
+    f: &VesselFile,
+    c: &mut Checker,
+    displacement: Option<f64>,
+    twin: bool,
+    warnings: &mut Vec<String>,
+) -> Option<super::scale::Extrapolation> {
+    let h = &f.hull;
+    let given = [
+        ("form_factor_k", h.form_factor_k.is_some()),
+        ("roughness_allowance", h.roughness_allowance.is_some()),
+        ("correlation_allowance", h.correlation_allowance.is_some()),
+        (
+            "measured_kinematic_viscosity_m2_s",
+            h.measured_kinematic_viscosity_m2_s.is_some(),
+        ),
+    ];
+    let Some(lm) = h.measured_at_scale_ratio else {
+        for (k, _) in given.iter().filter(|(_, g)| *g) {
+            c.error(
+                &format!("hull.{k}"),
+                "applies only with `measured_at_scale_ratio` (the scale the coefficients were measured at)",
+            );
+        }
+        return None;
+    };
+    if !c.range("hull.measured_at_scale_ratio", lm, Closed(1.0), Closed(1000.0), "") {
+        return None;
+    }
+    let run = f.vessel.scale_ratio;
+    if lm == run {
+        return None;
+    }
+    let p = &f.particulars;
+    let (Some(vol), Some(r0), Some(pr)) = (displacement, h.resistance, f.propeller.first()) else {
+        return None;
+    };
+    let (Some(w), Some(t)) = (pr.wake_fraction, pr.thrust_deduction) else {
+        return None;
+    };
+    let cb = p
+        .block_coefficient
+        .unwrap_or(vol / (p.length_pp_m * p.beam_m * p.draught_m));
+    // Unsound particulars are reported where they are; nothing to extrapolate from them.
+    let sound = [p.length_pp_m, p.beam_m, p.draught_m, vol, p.test_speed_kn]
+        .iter()
+        .all(|x| x.is_finite() && *x > 0.0)
+        && cb > 0.0
+        && cb <= 1.0;
+    if !sound {
+        return None;
+    }
+    let ep = super::estimate::Particulars {
+        l: p.length_pp_m,
+        b: p.beam_m,
+        d: p.draught_m,
+        cb,
+        volume: vol,
+    };
+    let nu_run = p.kinematic_viscosity_m2_s.unwrap_or(if p.water_density_kg_m3 > 1010.0 {
+        1.1883e-6
+    } else {
+        1.1386e-6
+    });
+    let nu_m = h.measured_kinematic_viscosity_m2_s.unwrap_or(1.1386e-6);
+    let u = p.test_speed_kn * KNOT_M_S;
+    let (_, wetted_ratio, k_watanabe, ..) = super::estimate::resistance(&ep, u, nu_run);
+    let k = h.form_factor_k.unwrap_or(k_watanabe);
+    let mut ok = match h.form_factor_k {
+        Some(k) => c.range("hull.form_factor_k", k, Closed(0.0), Closed(0.6), ""),
+        None if !(0.0..=0.6).contains(&k) => {
+            c.error(
+                "hull.form_factor_k",
+                format!(
+                    "Watanabe's estimate k = {k:.3} is outside 0 … 0.6 for these particulars; give `form_factor_k`"
+                ),
+            );
+            false
+        }
+        None => true,
+    };
+    if let Some(dcf) = h.roughness_allowance {
+        ok &= c.range("hull.roughness_allowance", dcf, Open(-0.002), Open(0.002), "");
+    }
+    let ca = h.correlation_allowance.unwrap_or(0.0);
+    ok &= c.range("hull.correlation_allowance", ca, Open(-0.002), Open(0.002), "");
+    for (field, v) in [
+        ("hull.measured_kinematic_viscosity_m2_s", nu_m),
+        ("particulars.kinematic_viscosity_m2_s", nu_run),
+    ] {
+        ok &= c.range(field, v, Open(1e-7), Open(1e-4), "m²/s");
+    }
+    if !ok {
+        return None;
+    }
+    let inputs = super::scale::Inputs {
+        measured_scale_ratio: lm,
+        run_scale_ratio: run,
+        length_m: p.length_pp_m,
+        test_speed_m_s: u,
+        wetted_ratio,
+        r0_measured: r0,
+        wake_measured: w,
+        thrust_deduction: t,
+        form_factor_k: k,
+        form_factor_estimated: h.form_factor_k.is_none(),
+        roughness_allowance: h.roughness_allowance,
+        correlation_allowance: ca,
+        nu_run_m2_s: nu_run,
+        nu_measured_m2_s: nu_m,
+        twin,
+    };
+    match super::scale::Extrapolation::new(inputs) {
+        Ok(e) => {
+            if e.cr < 0.0 {
+                warnings.push(format!(
+                    "hull: the measured R'_0 = {r0} is less than (1 + k) times the model's friction line \
+                     (C_R = {:.3e} < 0): is the form factor k = {k:.3} too large, or R'_0 not at model scale?",
+                    e.cr
+                ));
+            }
+            if twin {
+                warnings.push(
+                    "hull: twin screw: the ITTC-1978 wake scaling is for a single screw; the model wake is kept".into(),
+                );
+            }
+            Some(e)
+        }
+        Err((field, msg)) => {
+            c.error(&format!("hull.{field}"), msg);
+            None
         }
     }
 }
