@@ -53,7 +53,9 @@ fn byte_identical_for_any_thread_count() {
     let cwd = std::env::current_dir().unwrap();
     for text in [&outs[0].0, &outs[0].1] {
         assert!(!text.contains(cwd.to_str().unwrap()), "absolute path in output");
-        assert!(!text.contains("timestamp") && !text.contains("time=") && !text.contains("hostname"));
+        // Testcases carry time="0.000" (CI servers expect the attribute), never a measured time.
+        let timeless = text.replace("time=\"0.000\"", "");
+        assert!(!text.contains("timestamp") && !timeless.contains("time=") && !text.contains("hostname"));
     }
 }
 

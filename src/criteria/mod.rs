@@ -246,27 +246,60 @@ pub fn evaluate(
                 Manoeuvre::Zigzag {
                     rudder_rad, check_rad, ..
                 } => {
-                    if near(rudder_rad, 10.0) {
-                        out.push(judge(
-                            standard,
-                            "5.3.2",
-                            trial,
-                            "initial_turning_distance_L",
-                            metrics,
-                            limits::INITIAL_TURNING_L,
-                            "L",
-                        ));
+                    // The criteria belong to the zig-zag by its check angle; a rudder that cannot
+                    // reach that angle runs the zig-zag at its hard-over angle, and the criteria
+                    // stay on the form as not run, with the reason (they never vanish).
+                    let limited = |needed: f64| {
+                        (!near(rudder_rad, needed)).then(|| {
+                            format!(
+                                "the {needed:.0}°/{needed:.0}° zig-zag needs {needed:.0}° of rudder; this rudder reaches {:.1}° \
+                                 (run at {:.1}°/{:.0}°, figures reported, criterion not judged)",
+                                max_rudder_deg,
+                                rudder_rad.to_degrees(),
+                                check_rad.to_degrees()
+                            )
+                        })
+                    };
+                    let mut push = |v: Verdict, why: &Option<String>| match why {
+                        Some(reason) => out.push(Verdict {
+                            value: None,
+                            margin: None,
+                            status: Status::NotRun,
+                            reason: Some(reason.clone()),
+                            ..v
+                        }),
+                        None => out.push(v),
+                    };
+                    // The initial turning distance is the 10° rudder's to 10° of heading: any
+                    // zig-zag at 10° rudder measures it.
+                    if near(rudder_rad, 10.0) || near(check_rad, 10.0) {
+                        push(
+                            judge(
+                                standard,
+                                "5.3.2",
+                                trial,
+                                "initial_turning_distance_L",
+                                metrics,
+                                limits::INITIAL_TURNING_L,
+                                "L",
+                            ),
+                            &limited(10.0),
+                        );
                     }
-                    if near(rudder_rad, 10.0) && near(check_rad, 10.0) {
-                        out.push(judge(
-                            standard,
-                            "5.3.3.1",
-                            trial,
-                            "first_overshoot_deg",
-                            metrics,
-                            limits::first_overshoot_10(lv),
-                            "deg",
-                        ));
+                    if near(check_rad, 10.0) {
+                        let why = limited(10.0);
+                        push(
+                            judge(
+                                standard,
+                                "5.3.3.1",
+                                trial,
+                                "first_overshoot_deg",
+                                metrics,
+                                limits::first_overshoot_10(lv),
+                                "deg",
+                            ),
+                            &why,
+                        );
                         let second = match standard {
                             Standard::Msc137 => limits::second_overshoot_10_msc137(lv),
                             Standard::A751 => limits::second_overshoot_10_a751(lv),
@@ -283,18 +316,21 @@ pub fn evaluate(
                         if standard == Standard::A751 && v.reason.is_none() {
                             v.reason = Some("A.751(18) limit as cited: first-overshoot limit + 15°".into());
                         }
-                        out.push(v);
+                        push(v, &why);
                     }
-                    if near(rudder_rad, 20.0) && near(check_rad, 20.0) {
-                        out.push(judge(
-                            standard,
-                            "5.3.3.3",
-                            trial,
-                            "first_overshoot_deg",
-                            metrics,
-                            limits::FIRST_OVERSHOOT_20_DEG,
-                            "deg",
-                        ));
+                    if near(check_rad, 20.0) {
+                        push(
+                            judge(
+                                standard,
+                                "5.3.3.3",
+                                trial,
+                                "first_overshoot_deg",
+                                metrics,
+                                limits::FIRST_OVERSHOOT_20_DEG,
+                                "deg",
+                            ),
+                            &limited(20.0),
+                        );
                     }
                 }
             }

@@ -81,8 +81,23 @@ pub struct Form {
     pub stability: Vec<String>,
     /// Error that stopped the vessel, if any.
     pub error: Option<String>,
-    /// `PASS`, `FAIL` or `NOT EVALUATED`.
+    /// `PASS`, `FAIL`, `NOT EVALUATED`, or `NO CRITERION JUDGED`.
     pub result: &'static str,
+    /// Which standard decides, in words (`MSC.137(76) decides; A.751(18) reported beside it`).
+    pub decides: String,
+}
+
+/// The deciding standard of a set of verdicts, in words, or `None` when no criterion was judged.
+pub fn decides(verdicts: &[Verdict]) -> Option<String> {
+    if verdicts.iter().all(|v| v.status == Status::NotRun) {
+        return None;
+    }
+    let has = |s: Standard| verdicts.iter().any(|v| v.standard == s);
+    Some(match (has(Standard::Msc137), has(Standard::A751)) {
+        (true, true) => "MSC.137(76) decides; A.751(18) is reported beside it".into(),
+        (true, false) => "MSC.137(76) decides".into(),
+        _ => "A.751(18) decides, the only standard selected".into(),
+    })
 }
 
 fn cell(v: Option<&Verdict>) -> String {
@@ -97,8 +112,11 @@ fn cell(v: Option<&Verdict>) -> String {
 
 /// Build the form of one vessel's results.
 pub fn build(v: &VesselResult) -> Form {
+    let decided = decides(&v.criteria);
     let result = if v.error.is_some() {
         "NOT EVALUATED"
+    } else if decided.is_none() {
+        "NO CRITERION JUDGED"
     } else if v.pass() {
         "PASS"
     } else {
@@ -116,6 +134,7 @@ pub fn build(v: &VesselResult) -> Form {
         stability: Vec::new(),
         error: v.error.as_ref().map(|e| e.to_string()),
         result,
+        decides: decided.unwrap_or_else(|| "none of these trials is an IMO criterion, or none could be run".into()),
     };
     let Some(ves) = &v.vessel else {
         return form;

@@ -74,7 +74,7 @@ impl Stream {
 
     /// Write the whole document to `out`.
     pub fn finish(self, out: &mut impl std::io::Write) -> std::io::Result<()> {
-        use std::io::{Read, Seek};
+        use std::io::Seek;
         if self.count == 0 {
             return out.write_all(from_suites(std::iter::empty()).as_bytes());
         }
@@ -85,16 +85,24 @@ impl Stream {
         )?;
         let mut spool = self.spool.into_inner().map_err(|e| e.into_error())?;
         spool.rewind()?;
-        let mut buf = vec![0u8; 1 << 16];
-        loop {
-            let n = spool.read(&mut buf)?;
-            if n == 0 {
-                break;
-            }
-            out.write_all(&buf[..n])?;
-        }
+        std::io::copy(&mut spool, out)?;
         out.write_all(b"</testsuites>\n")
     }
+}
+
+/// A testcase classname without dots: Jenkins-style readers split a classname at its last
+/// dot into package and class (`MSC.137(76)` showed as package `MSC`, class `137(76)`), so
+/// the standard is written `MSC_137_76` / `A_751_18`, one class per standard at the root.
+pub fn classname(standard: &str) -> String {
+    let mut out = String::new();
+    for c in standard.chars() {
+        match c {
+            '.' | '(' => out.push('_'),
+            ')' => {}
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 /// One vessel's testsuite, from its entry in the JSON document.
@@ -118,7 +126,8 @@ pub fn suite(v: &Value) -> TestSuite {
             });
             status.set_type("input");
             let mut case = TestCase::new("evaluate vessel", status);
-            case.set_classname(file);
+            case.set_classname("seatrial_input");
+            case.set_time(std::time::Duration::ZERO);
             suite.add_test_case(case);
         }
         for c in v["criteria"].as_array().into_iter().flatten() {
@@ -158,9 +167,20 @@ pub fn suite(v: &Value) -> TestSuite {
                 }
             };
             let mut case = TestCase::new(case_name, status);
-            case.set_classname(c["standard"].as_str().unwrap_or(""));
+            case.set_classname(classname(c["standard"].as_str().unwrap_or("")));
+            // No wall-clock time: the report is byte-identical whatever the machine.
+            case.set_time(std::time::Duration::ZERO);
             suite.add_test_case(case);
         }
         suite
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn classnames_have_no_dots() {
+        assert_eq!(super::classname("MSC.137(76)"), "MSC_137_76");
+        assert_eq!(super::classname("A.751(18)"), "A_751_18");
     }
 }

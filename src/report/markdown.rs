@@ -87,11 +87,7 @@ fn render(f: &Form) -> String {
     if let Some(e) = &f.error {
         let _ = writeln!(o, "**Error:** {}\n", esc(e));
     }
-    let _ = writeln!(
-        o,
-        "**Result: {}** (MSC.137(76) decides; A.751(18) is reported beside it).\n",
-        f.result
-    );
+    let _ = writeln!(o, "**Result: {}** ({}).\n", f.result, esc(&f.decides));
     if !f.figures.is_empty() {
         let _ = writeln!(o, "## Trial figures\n");
     }

@@ -194,7 +194,7 @@ impl<'a> Sink<'a> {
 
     /// Write the Markdown report: the one vessel's form, the fleet summary, or both.
     fn write_markdown(&mut self, out: &mut impl Write) -> std::io::Result<()> {
-        use std::io::{Read, Seek};
+        use std::io::Seek;
         let forms = if self.forms_written {
             let mut f = match self.forms.take() {
                 Some(w) => w.into_inner().map_err(|e| e.into_error())?,
@@ -207,14 +207,7 @@ impl<'a> Sink<'a> {
         };
         let copy = |mut f: &std::fs::File, out: &mut dyn Write| -> std::io::Result<()> {
             f.rewind()?;
-            let mut buf = vec![0u8; 1 << 16];
-            loop {
-                let n = f.read(&mut buf)?;
-                if n == 0 {
-                    return Ok(());
-                }
-                out.write_all(&buf[..n])?;
-            }
+            std::io::copy(&mut f, out).map(|_| ())
         };
         match forms {
             Some(f) if self.count == 1 => {

@@ -67,10 +67,6 @@ fn render(f: &Form) -> String {
     if let Some(e) = &f.error {
         let _ = writeln!(o, "\nerror: {e}");
     }
-    let _ = writeln!(
-        o,
-        "\nresult: {} (MSC.137(76) decides; A.751(18) reported beside it)",
-        f.result
-    );
+    let _ = writeln!(o, "\nresult: {} ({})", f.result, f.decides);
     o
 }
