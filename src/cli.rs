@@ -660,8 +660,12 @@ fn check(
     });
     // Chunks of the input order: each is checked and rendered in parallel, then
     // streamed out and dropped, so memory does not grow with the fleet.
+    let identity = fleet::run_identity(&members, opts, shard);
     let outcome = (|| {
-        let mut sink = Sink::new(targets(output))?;
+        let mut sink = Sink::new(Targets {
+            run: Some(&identity),
+            ..targets(output)
+        })?;
         let forms = sink.wants_forms();
         let chunk = 64 * jobs.max(1);
         for start in range.clone().step_by(chunk) {
@@ -694,6 +698,7 @@ fn targets(output: &OutputArgs) -> Targets<'_> {
         junit: output.junit.as_deref(),
         report: output.report.as_deref(),
         stdout: stdout_target(output.format, output.quiet),
+        run: None,
     }
 }
 
@@ -741,7 +746,7 @@ fn merge(
             }
         }
     }
-    let doc = match fleet::merge(&texts) {
+    let (vessels, identity) = match fleet::merge(&texts) {
         Ok(d) => d,
         Err(e) => {
             print_error(&e);
@@ -753,10 +758,11 @@ fn merge(
         junit,
         report: md,
         stdout: stdout_target(format, quiet),
+        run: Some(&identity),
     };
     let outcome = (|| {
         let mut sink = Sink::new(targets)?;
-        for v in doc["vessels"].as_array().into_iter().flatten() {
+        for v in &vessels {
             sink.push_value(v)?;
         }
         sink.finish()

@@ -323,11 +323,58 @@ pub fn write_tracks(result: &mut VesselResult, out: &Path, folder: &str) -> Resu
     written.into_iter().collect()
 }
 
-/// Merge JSON reports (shards) into one document, restoring the input order
-/// from each vessel's `index` whatever order the parts come in. The result is
-/// byte-identical to the unsharded run's JSON.
-pub fn merge(parts: &[(String, String)]) -> Result<serde_json::Value, Error> {
-    let mut vessels: Vec<serde_json::Value> = Vec::new();
+/// The identity of a check over `members` with `opts`: the fleet size, and a SHA-256 over
+/// every member (its name as shown, its speed override, its file's bytes or why it cannot be
+/// read) and the options that change results, so every shard of one run agrees and a part of
+/// another fleet, or of the same fleet with other options, does not.
+pub fn run_identity(members: &[Member], opts: &Options, shard: Option<Shard>) -> crate::report::json::RunIdentity {
+    use sha2::Digest;
+    let mut d = sha2::Sha256::new();
+    d.update(b"seatrial check v1\n");
+    d.update(
+        format!(
+            "step_l_over_u {:?}\ntolerance {:?}\nstandards {:?}\n",
+            opts.step_l_over_u, opts.tolerance, opts.standards
+        )
+        .as_bytes(),
+    );
+    for m in members {
+        d.update(format!("member {:?} speed {:?}\n", display_path(&m.path), m.speed_kn).as_bytes());
+        // Never open what listing found not to be a regular file (a FIFO would block).
+        match m
+            .problem
+            .as_ref()
+            .map_or_else(|| std::fs::read(&m.path).map_err(|e| e.to_string()), |p| Err(p.clone()))
+        {
+            Ok(bytes) => {
+                d.update(format!("{} bytes\n", bytes.len()).as_bytes());
+                d.update(&bytes);
+            }
+            Err(why) => d.update(format!("unreadable: {why}\n").as_bytes()),
+        }
+    }
+    crate::report::json::RunIdentity {
+        fleet_size: members.len(),
+        inputs_digest: crate::report::json::hex_digest(d),
+        shard: shard.map_or((1, 1), |s| (s.k, s.n)),
+    }
+}
+
+/// Merge the JSON reports of the shards of one `check` into one document: the vessels in
+/// input order (from each vessel's `index`, whatever order the parts come in) and the run
+/// record of the whole fleet, so the result is byte-identical to the unsharded run's JSON.
+///
+/// Refused, naming the part and what is wrong: a part that is not a seatrial `check` report
+/// or has no `run` record; parts of different fleets or of the same fleet with different
+/// options (their `inputs_digest` or `fleet_size` differ); a missing, repeated or
+/// overlapping shard; a part whose vessels are not exactly its shard's; and a part whose
+/// vessels were edited after it was written (`vessels_digest`).
+pub fn merge(parts: &[(String, String)]) -> Result<(Vec<serde_json::Value>, crate::report::json::RunIdentity), Error> {
+    use crate::report::json::{RunIdentity, entries_digest};
+    let bad = |name: &str, field: &str, msg: String| Error::input(name.to_string(), field.to_string(), msg);
+    let mut all: Vec<serde_json::Value> = Vec::new();
+    let mut first: Option<(String, RunIdentity)> = None;
+    let mut seen_shards: Vec<(usize, String)> = Vec::new();
     for (name, text) in parts {
         let doc: serde_json::Value = serde_json::from_str(text).map_err(|e| {
             Error::Input(vec![InputError {
@@ -335,40 +382,133 @@ pub fn merge(parts: &[(String, String)]) -> Result<serde_json::Value, Error> {
                 line: Some(e.line()),
                 column: Some(e.column()),
                 field: String::new(),
-                message: format!("not a seatrial JSON report: {e}"),
+                message: format!("not a seatrial JSON report (truncated or not JSON?): {e}"),
             }])
         })?;
         let list = doc.get("vessels").and_then(|v| v.as_array()).ok_or_else(|| {
-            Error::input(
-                name.clone(),
+            bad(
+                name,
                 "vessels",
-                "expected a seatrial JSON report with a `vessels` array",
+                "expected a seatrial `check` report with a `vessels` array".into(),
             )
         })?;
-        for v in list {
-            if v.get("index").and_then(|i| i.as_u64()).is_none() {
-                return Err(Error::input(
-                    name.clone(),
-                    "vessels[].index",
-                    "expected an integer index on every vessel",
-                ));
-            }
-            vessels.push(v.clone());
+        let run = doc.get("run").filter(|r| r.is_object()).ok_or_else(|| {
+            bad(
+                name,
+                "run",
+                "expected the `run` record that `seatrial check --json` writes (fleet size, shard, digests); \
+                 this part has none, so it cannot be checked against the others"
+                    .into(),
+            )
+        })?;
+        let field = |k: &str| {
+            run.get(k)
+                .ok_or_else(|| bad(name, &format!("run.{k}"), format!("missing `run.{k}`")))
+        };
+        let fleet_size = field("fleet_size")?
+            .as_u64()
+            .ok_or_else(|| bad(name, "run.fleet_size", "expected a count".into()))? as usize;
+        let shard: Shard = field("shard")?
+            .as_str()
+            .unwrap_or("")
+            .parse()
+            .map_err(|e| bad(name, "run.shard", e))?;
+        let inputs_digest = field("inputs_digest")?.as_str().unwrap_or("").to_string();
+        let claimed = field("vessels_digest")?.as_str().unwrap_or("").to_string();
+        // The vessels as they would have been written: their digest must be the recorded one.
+        let rendered: Vec<String> = list
+            .iter()
+            .map(|v| serde_json::to_string_pretty(v).unwrap_or_default())
+            .collect();
+        if entries_digest(rendered.iter().map(String::as_str)) != claimed {
+            return Err(bad(
+                name,
+                "run.vessels_digest",
+                "the vessels do not match the digest written with them: the part was edited or forged".into(),
+            ));
         }
+        let identity = RunIdentity {
+            fleet_size,
+            inputs_digest,
+            shard: (shard.k, shard.n),
+        };
+        match &first {
+            None => first = Some((name.clone(), identity.clone())),
+            Some((first_name, f)) => {
+                if f.inputs_digest != identity.inputs_digest || f.fleet_size != identity.fleet_size {
+                    return Err(bad(
+                        name,
+                        "run.inputs_digest",
+                        format!(
+                            "this part is of another run than {first_name}: different vessel files or options \
+                             ({} vessels, {}; against {} vessels, {})",
+                            identity.fleet_size, identity.inputs_digest, f.fleet_size, f.inputs_digest
+                        ),
+                    ));
+                }
+                if f.shard.1 != identity.shard.1 {
+                    return Err(bad(
+                        name,
+                        "run.shard",
+                        format!(
+                            "shard {}/{} among parts of {} shards ({first_name})",
+                            shard.k, shard.n, f.shard.1
+                        ),
+                    ));
+                }
+            }
+        }
+        if let Some((_, other)) = seen_shards.iter().find(|(k, _)| *k == shard.k) {
+            return Err(bad(
+                name,
+                "run.shard",
+                format!("shard {}/{} is given twice (also {other})", shard.k, shard.n),
+            ));
+        }
+        seen_shards.push((shard.k, name.clone()));
+        let expected: Vec<u64> = shard.range(fleet_size).map(|i| i as u64).collect();
+        let got: Vec<u64> = list.iter().map(|v| v["index"].as_u64().unwrap_or(u64::MAX)).collect();
+        if got != expected {
+            return Err(bad(
+                name,
+                "vessels[].index",
+                format!(
+                    "shard {}/{} of {fleet_size} vessels holds indices {:?}, but its vessels are {:?}",
+                    shard.k,
+                    shard.n,
+                    expected
+                        .first()
+                        .zip(expected.last())
+                        .map(|(a, b)| format!("{a}…{b}"))
+                        .unwrap_or_else(|| "none".into()),
+                    got.first()
+                        .zip(got.last())
+                        .map(|(a, b)| format!("{a}…{b}"))
+                        .unwrap_or_else(|| "none".into()),
+                ),
+            ));
+        }
+        all.extend(list.iter().cloned());
     }
-    vessels.sort_by_key(|v| v["index"].as_u64().unwrap_or(u64::MAX));
-    if let Some(w) = vessels.windows(2).find(|w| w[0]["index"] == w[1]["index"]) {
+    let Some((_, f)) = first else {
+        return Err(Error::input("merge", "", "expected at least one part"));
+    };
+    let missing: Vec<String> = (1..=f.shard.1)
+        .filter(|k| !seen_shards.iter().any(|(s, _)| s == k))
+        .map(|k| format!("{k}/{}", f.shard.1))
+        .collect();
+    if !missing.is_empty() {
         return Err(Error::input(
             "merge",
-            "vessels[].index",
-            format!("index {} appears in more than one part", w[0]["index"]),
+            "run.shard",
+            format!(
+                "missing shard(s) {}: the merge would not hold the whole fleet",
+                missing.join(", ")
+            ),
         ));
     }
-    let pass = vessels.iter().all(|v| v["pass"] == serde_json::Value::Bool(true));
-    let mut doc = serde_json::Map::new();
-    doc.insert("vessels".into(), serde_json::Value::Array(vessels));
-    doc.insert("pass".into(), serde_json::Value::Bool(pass));
-    Ok(serde_json::Value::Object(doc))
+    all.sort_by_key(|v| v["index"].as_u64().unwrap_or(u64::MAX));
+    Ok((all, RunIdentity { shard: (1, 1), ..f }))
 }
 
 #[cfg(test)]

@@ -327,3 +327,68 @@ fn example_fleet() {
     let lengths: Vec<f64> = v.iter().map(|x| x["length_pp_m"].as_f64().unwrap()).collect();
     assert!(lengths.iter().any(|l| *l < 100.0) && lengths.iter().any(|l| *l > 300.0));
 }
+
+/// `merge` cannot be fooled: a missing, repeated, foreign, re-optioned, forged or truncated part
+/// is refused with exit 2 and a message naming it; the whole set still merges.
+#[test]
+fn merge_refuses_parts_that_do_not_make_the_fleet() {
+    let fleet = fleet_dir();
+    let d = tempfile::tempdir().unwrap();
+    let part = |name: &str, dir: &Path, shard: &str, extra: &[&str]| {
+        let p = d.path().join(name);
+        seatrial()
+            .arg("check")
+            .arg(dir)
+            .args(["--quiet", "--shard", shard, "--json"])
+            .arg(&p)
+            .args(extra)
+            .assert()
+            .code(predicate::in_iter([0, 1, 2]));
+        p
+    };
+    let p: Vec<_> = (1..=3)
+        .map(|k| part(&format!("p{k}.json"), fleet.path(), &format!("{k}/3"), &[]))
+        .collect();
+    let refused = |parts: &[&Path], expect: &str| {
+        let out = seatrial().arg("merge").args(parts).arg("--quiet").output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{expect}: {err}");
+        assert!(err.contains(expect), "`{expect}` not in {err}");
+    };
+    seatrial()
+        .arg("merge")
+        .args([&p[1], &p[2], &p[0]])
+        .arg("--quiet")
+        .assert()
+        .code(1);
+    refused(&[&p[0], &p[2]], "missing shard(s) 2/3");
+    refused(&[&p[0], &p[1], &p[1], &p[2]], "given twice");
+    // Another fleet: one vessel fewer.
+    let other = tempfile::tempdir().unwrap();
+    for e in std::fs::read_dir(fleet.path()).unwrap().skip(1) {
+        let e = e.unwrap();
+        std::fs::copy(e.path(), other.path().join(e.file_name())).unwrap();
+    }
+    let foreign = part("foreign.json", other.path(), "2/3", &[]);
+    refused(&[&p[0], &foreign, &p[2]], "another run");
+    // The same fleet checked with other options.
+    let optioned = part("opt.json", fleet.path(), "2/3", &["--standard", "msc137"]);
+    refused(&[&p[0], &optioned, &p[2]], "another run");
+    // A forged part (the old hole) and an edited one.
+    let forged = d.path().join("forged.json");
+    std::fs::write(&forged, r#"{"vessels":[{"index":0,"pass":true}]}"#).unwrap();
+    refused(&[&forged], "`run` record");
+    let text = std::fs::read_to_string(&p[1]).unwrap();
+    let edited = d.path().join("edited.json");
+    let edit = text.replacen("\"vessel\": \"", "\"vessel\": \"X", 1);
+    assert_ne!(edit, text);
+    std::fs::write(&edited, edit).unwrap();
+    refused(&[&p[0], &edited, &p[2]], "edited or forged");
+    let truncated = d.path().join("truncated.json");
+    std::fs::write(&truncated, &text[..text.len() / 2]).unwrap();
+    refused(&[&p[0], &truncated, &p[2]], "truncated");
+    // A part relabelled as another shard.
+    let relabelled = d.path().join("relabelled.json");
+    std::fs::write(&relabelled, text.replace("\"shard\": \"2/3\"", "\"shard\": \"3/3\"")).unwrap();
+    refused(&[&p[0], &relabelled], "holds indices");
+}

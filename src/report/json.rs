@@ -115,16 +115,64 @@ pub struct DocumentWriter<W: std::io::Write> {
     out: W,
     count: usize,
     pass: bool,
+    run: Option<RunIdentity>,
+    digest: sha2::Sha256,
+}
+
+/// Who a `check` document is: the fleet it belongs to and its shard, so `merge` can refuse
+/// parts that are missing, repeated, foreign or edited. Written as the document's `run`
+/// record, after `vessels`, with `vessels_digest` (SHA-256 of the vessel entries as written).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RunIdentity {
+    /// Number of vessels in the whole input (every shard).
+    pub fleet_size: usize,
+    /// `sha256:…` of the inputs (names, speed overrides, contents) and the options that
+    /// change results.
+    pub inputs_digest: String,
+    /// This shard, `K/N` (`1/1` for an unsharded run or a merge).
+    pub shard: (usize, usize),
+}
+
+/// `sha256:` and the lowercase hex of a digest.
+pub fn hex_digest(d: sha2::Sha256) -> String {
+    use sha2::Digest;
+    let bytes = d.finalize();
+    let mut s = String::with_capacity(7 + 64);
+    s.push_str("sha256:");
+    for b in bytes.iter() {
+        s.push_str(&format!("{b:02x}"));
+    }
+    s
+}
+
+/// The digest of vessel entries as the writer writes them (each one rendered by
+/// `serde_json::to_string_pretty`, followed by a newline).
+pub fn entries_digest<'a>(entries: impl IntoIterator<Item = &'a str>) -> String {
+    use sha2::Digest;
+    let mut d = sha2::Sha256::new();
+    for e in entries {
+        d.update(e.as_bytes());
+        d.update(b"\n");
+    }
+    hex_digest(d)
 }
 
 impl<W: std::io::Write> DocumentWriter<W> {
     /// Start a document.
-    pub fn new(mut out: W) -> std::io::Result<Self> {
+    pub fn new(out: W) -> std::io::Result<Self> {
+        Self::with_run(out, None)
+    }
+
+    /// Start a document that ends with its `run` record.
+    pub fn with_run(mut out: W, run: Option<RunIdentity>) -> std::io::Result<Self> {
+        use sha2::Digest;
         out.write_all(b"{\n  \"vessels\": [")?;
         Ok(DocumentWriter {
             out,
             count: 0,
             pass: true,
+            run,
+            digest: sha2::Sha256::new(),
         })
     }
 
@@ -136,6 +184,11 @@ impl<W: std::io::Write> DocumentWriter<W> {
 
     /// Append one vessel already rendered by `serde_json::to_string_pretty`.
     pub fn push_rendered(&mut self, text: &str, pass: bool) -> std::io::Result<()> {
+        {
+            use sha2::Digest;
+            self.digest.update(text.as_bytes());
+            self.digest.update(b"\n");
+        }
         self.out.write_all(if self.count == 0 { b"\n" } else { b",\n" })?;
         for (i, line) in text.lines().enumerate() {
             if i > 0 {
@@ -155,6 +208,22 @@ impl<W: std::io::Write> DocumentWriter<W> {
             self.out.write_all(b"\n  ]")?;
         } else {
             self.out.write_all(b"]")?;
+        }
+        if let Some(run) = &self.run {
+            let record = serde_json::json!({
+                "fleet_size": run.fleet_size,
+                "shard": format!("{}/{}", run.shard.0, run.shard.1),
+                "inputs_digest": run.inputs_digest,
+                "vessels_digest": hex_digest(self.digest.clone()),
+            });
+            let text = serde_json::to_string_pretty(&record).map_err(std::io::Error::other)?;
+            self.out.write_all(b",\n  \"run\": ")?;
+            for (i, line) in text.lines().enumerate() {
+                if i > 0 {
+                    self.out.write_all(b"\n  ")?;
+                }
+                self.out.write_all(line.as_bytes())?;
+            }
         }
         write!(self.out, ",\n  \"pass\": {}\n}}\n", self.pass)?;
         Ok(self.out)

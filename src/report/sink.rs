@@ -36,6 +36,8 @@ pub struct Targets<'a> {
     pub report: Option<&'a Path>,
     /// Standard output.
     pub stdout: Stdout,
+    /// The fleet and shard of a `check` or `merge` document (its `run` record).
+    pub run: Option<&'a super::json::RunIdentity>,
 }
 
 type FileDoc = DocumentWriter<BufWriter<AtomicFile>>;
@@ -96,7 +98,7 @@ impl<'a> Sink<'a> {
         let json_file = match targets.json {
             Some(p) => {
                 let tmp = AtomicFile::create(p)?;
-                Some(DocumentWriter::new(BufWriter::new(tmp)).map_err(out_err(p))?)
+                Some(DocumentWriter::with_run(BufWriter::new(tmp), targets.run.cloned()).map_err(out_err(p))?)
             }
             None => None,
         };
