@@ -149,7 +149,7 @@ pub fn folders(members: &[Member]) -> Vec<String> {
                 .map_or_else(|| "vessel".into(), |s| s.to_string_lossy().into_owned())
         })
         .collect();
-    crate::report::names::unique_components(stems.iter().map(String::as_str))
+    crate::file_names::unique_components(stems.iter().map(String::as_str))
 }
 
 /// A shard `K/N` of the input order (1 ≤ K ≤ N): a contiguous block.
@@ -310,7 +310,7 @@ pub fn write_tracks(result: &mut VesselResult, out: &Path, folder: &str) -> Resu
         .map(|t| {
             let Some(track) = t.track.take() else { return Ok(()) };
             let file = format!("{}.csv", t.spec.name);
-            let path = crate::report::names::join_under(out, &[folder, &file])?;
+            let path = crate::file_names::join_under(out, &[folder, &file])?;
             let bytes = crate::report::csv::track_csv(&track).map_err(|e| Error::Output {
                 path: path.display().to_string(),
                 source: std::io::Error::other(e),

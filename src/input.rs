@@ -253,3 +253,108 @@ mod tests {
         assert_eq!((e.line, e.column), (Some(7), Some(5)));
     }
 }
+
+/// Collects located errors while checking values against their ranges.
+pub struct Checker<'a> {
+    src: &'a Source,
+    errors: Vec<InputError>,
+}
+
+/// Lower or upper bound of a range.
+#[derive(Clone, Copy)]
+pub enum Bound {
+    /// Value must be strictly beyond this.
+    Open(f64),
+    /// Value may equal this.
+    Closed(f64),
+    /// No bound.
+    None,
+}
+
+impl<'a> Checker<'a> {
+    /// A checker reporting against `src`.
+    pub fn new(src: &'a Source) -> Self {
+        Checker {
+            src,
+            errors: Vec::new(),
+        }
+    }
+
+    /// The source being checked.
+    pub fn source(&self) -> &Source {
+        self.src
+    }
+
+    /// Record an error at a field.
+    pub fn error(&mut self, field: &str, message: impl Into<String>) {
+        self.errors.push(self.src.error_at(field, message));
+    }
+
+    /// Check a number is finite and within `lo`..`hi`; returns whether it is.
+    pub fn range(&mut self, field: &str, v: f64, lo: Bound, hi: Bound, unit: &str) -> bool {
+        if !v.is_finite() {
+            self.error(field, format!("expected a finite number, found {v}"));
+            return false;
+        }
+        let lo_ok = match lo {
+            Bound::Open(l) => v > l,
+            Bound::Closed(l) => v >= l,
+            Bound::None => true,
+        };
+        let hi_ok = match hi {
+            Bound::Open(h) => v < h,
+            Bound::Closed(h) => v <= h,
+            Bound::None => true,
+        };
+        if !(lo_ok && hi_ok) {
+            let l = match lo {
+                Bound::Open(l) => format!("> {l}"),
+                Bound::Closed(l) => format!("≥ {l}"),
+                Bound::None => String::new(),
+            };
+            let h = match hi {
+                Bound::Open(h) => format!("< {h}"),
+                Bound::Closed(h) => format!("≤ {h}"),
+                Bound::None => String::new(),
+            };
+            let both = match (l.is_empty(), h.is_empty()) {
+                (false, false) => format!("{l} and {h}"),
+                (false, true) => l,
+                (true, false) => h,
+                (true, true) => String::new(),
+            };
+            let unit = if unit.is_empty() {
+                String::new()
+            } else {
+                format!(" {unit}")
+            };
+            self.error(field, format!("expected a value {both}{unit}, found {v}"));
+            return false;
+        }
+        true
+    }
+
+    /// Check a coefficient is finite (any sign).
+    pub fn finite(&mut self, field: &str, v: f64) -> bool {
+        self.range(field, v, Bound::None, Bound::None, "")
+    }
+
+    /// Whether no error has been recorded.
+    pub fn ok(&self) -> bool {
+        self.errors.is_empty()
+    }
+
+    /// The errors collected so far.
+    pub fn into_errors(self) -> Vec<InputError> {
+        self.errors
+    }
+
+    /// `Ok(())` when nothing was wrong, else every error.
+    pub fn finish(self) -> Result<(), Error> {
+        if self.errors.is_empty() {
+            Ok(())
+        } else {
+            Err(Error::Input(self.errors))
+        }
+    }
+}

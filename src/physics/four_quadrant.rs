@@ -79,7 +79,7 @@ mod tests {
         assert!((c180 * 1.8991 - -0.347).abs() < 1e-3);
         assert!((ct_star(PI / 2.0) - -0.770).abs() < 1e-3, "{}", ct_star(PI / 2.0));
         // Zero thrust at β = 25.0°, J = 0.7π tan 25° = 1.03.
-        let zero = crate::sim::roots::bisect_secant(ct_star, 0.3, 0.6, 1e-12).unwrap();
+        let zero = crate::numeric::bisect_secant(ct_star, 0.3, 0.6, 1e-12).unwrap();
         assert!((zero.to_degrees() - 25.0).abs() < 0.1, "{}", zero.to_degrees());
         assert!((0.7 * PI * zero.tan() - 1.03).abs() < 0.01);
     }

@@ -481,7 +481,7 @@ impl ShipModel {
             // Thrust is positive even at very light loading: the resistance is ~0.
             return None;
         }
-        crate::sim::roots::bisect_secant(x, lo, hi, 1e-13)
+        crate::numeric::bisect_secant(x, lo, hi, 1e-13)
     }
 
     /// The speed \[m/s\] at which the ship runs straight at `rps` with the rudder amidships (the
@@ -495,7 +495,7 @@ impl ShipModel {
         let u_test = self.vessel.test_speed_m_s;
         let (lo, hi) = (1e-3 * u_test, 3.0 * u_test);
         (x(lo) > 0.0 && x(hi) < 0.0)
-            .then(|| crate::sim::roots::bisect_secant(x, lo, hi, 1e-12 * u_test))
+            .then(|| crate::numeric::bisect_secant(x, lo, hi, 1e-12 * u_test))
             .flatten()
     }
 

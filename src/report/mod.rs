@@ -6,7 +6,6 @@ pub mod form;
 pub mod json;
 pub mod junit;
 pub mod markdown;
-pub mod names;
 pub mod poster;
 pub mod sink;
 pub mod summary;

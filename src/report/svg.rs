@@ -334,7 +334,7 @@ pub fn write_plots(
             source: std::io::Error::other(m),
         })?;
         let file = format!("{name}.svg");
-        let path = super::names::join_under(out, &[folder, &file])?;
+        let path = crate::file_names::join_under(out, &[folder, &file])?;
         super::atomic::write(&path, svg.as_bytes(), super::atomic::Durability::Renamed)?;
         let rel = format!("{folder}/{file}");
         written.push(rel);

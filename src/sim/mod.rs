@@ -10,8 +10,11 @@
 pub mod actuator;
 pub mod dopri;
 pub mod program;
-pub mod roots;
 pub mod track;
+
+/// The root finders and interpolants, now in [`crate::numeric`] (kept here for the paths
+/// that name them).
+pub use crate::numeric as roots;
 
 use crate::error::Error;
 use crate::physics::{Controls, ShipModel, State};

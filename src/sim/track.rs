@@ -1,6 +1,6 @@
 //! Time histories produced by the simulator, and interpolation inside a step.
 
-use super::roots::Hermite;
+use crate::numeric::Hermite;
 use crate::physics::State;
 
 /// The state of the ship at one instant, with its time derivative (so that

@@ -630,7 +630,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
         let k = format!("trial[{i}]");
         // A trial name becomes a file name under --out: refuse anything not portable.
         if let Some(name) = &t.name
-            && let Err(why) = crate::report::names::check_trial_name(name)
+            && let Err(why) = crate::file_names::check_trial_name(name)
         {
             c.error(&format!("{k}.name"), why);
         }

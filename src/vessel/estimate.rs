@@ -7,7 +7,7 @@
 //! form of the public copies the reference page compares.
 
 use super::schema::{EstimationMethod, HullModelName, PropellerModelName, VesselFile};
-use super::validate::Checker;
+use crate::input::Checker;
 use std::f64::consts::PI;
 
 /// Main particulars the regressions need (SI, even keel unless `trim_m`).
@@ -187,7 +187,7 @@ impl SeedPower {
 /// they are absent (an error is recorded when only one of power and η is given)
 /// or out of range.
 fn seed_power(f: &VesselFile, c: &mut Checker) -> Option<SeedPower> {
-    use super::validate::Bound::{Closed, Open};
+    use crate::input::Bound::{Closed, Open};
     let e = f.engine.as_ref()?;
     let (kw, eta) = match (e.delivered_power_kw, e.propulsive_efficiency) {
         (Some(kw), Some(eta)) => (kw, eta),
@@ -283,7 +283,7 @@ fn seed_propeller(
     }
     let b = pr.bollard_thrust_ratio.unwrap_or(1.10);
     let a = pr.astern_thrust_ratio.unwrap_or(0.75);
-    use super::validate::Bound::{Closed, Open};
+    use crate::input::Bound::{Closed, Open};
     let ok_b = c.range(&format!("{k}.bollard_thrust_ratio"), b, Open(1.0), Closed(2.0), "");
     let ok_a = c.range(&format!("{k}.astern_thrust_ratio"), a, Open(0.0), Closed(1.5), "");
     let Some(e) = f.engine.as_ref() else {
@@ -811,8 +811,8 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
                             c.range(
                                 &format!("{k}.{name}"),
                                 v,
-                                super::validate::Bound::Closed(lo),
-                                super::validate::Bound::Closed(hi),
+                                crate::input::Bound::Closed(lo),
+                                crate::input::Bound::Closed(hi),
                                 "(Wageningen B-series range)",
                             )
                         });

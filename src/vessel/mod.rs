@@ -10,9 +10,9 @@ use crate::error::Error;
 use crate::input::Source;
 use std::path::Path;
 
+pub use crate::input::{Bound, Checker};
 pub use crate::physics::lowspeed::LowSpeedHull;
 pub use schema::{Rotation, VesselFile};
-pub use validate::{Bound, Checker};
 
 /// Nondimensional MMG hull coefficients (Yasukawa & Yoshimura 2015 notation).
 #[allow(non_snake_case, missing_docs)]

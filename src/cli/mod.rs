@@ -2,6 +2,18 @@
 //! the outcome to an exit status (0 pass, 1 a criterion failed or could not be
 //! determined, 2 bad input or usage, or a simulation that diverged).
 
+mod check;
+mod completions;
+mod estimate;
+mod loads;
+mod man;
+mod merge;
+mod plot;
+mod poster;
+mod run;
+mod schema;
+mod validate;
+
 use crate::criteria::Selection;
 use crate::error::Error;
 use crate::evaluate::{self, Options, VesselResult};
@@ -359,10 +371,10 @@ where
             plots,
             output,
         } => match options(&output, !no_tracks || plots) {
-            Some(opts) => run(&trials, !no_tracks, plots, &output, &opts),
+            Some(opts) => run::run(&trials, !no_tracks, plots, &output, &opts),
             None => EXIT_ERROR,
         },
-        Command::Plot { trials, out } => plot(&trials, &out),
+        Command::Plot { trials, out } => plot::plot(&trials, &out),
         Command::Check {
             vessels,
             fleet,
@@ -372,7 +384,7 @@ where
             plots,
             output,
         } => match options(&output, tracks || plots) {
-            Some(opts) => check(&vessels, fleet.as_deref(), jobs, shard, tracks, plots, &output, &opts),
+            Some(opts) => check::check(&vessels, fleet.as_deref(), jobs, shard, tracks, plots, &output, &opts),
             None => EXIT_ERROR,
         },
         Command::Merge {
@@ -382,7 +394,7 @@ where
             junit,
             report,
             quiet,
-        } => merge(
+        } => merge::merge(
             &parts,
             format,
             json.as_deref(),
@@ -390,7 +402,7 @@ where
             report.as_deref(),
             quiet,
         ),
-        Command::Validate { file } => validate(&file),
+        Command::Validate { file } => validate::validate(&file),
         Command::Poster {
             vessels,
             format,
@@ -400,7 +412,7 @@ where
             out,
             numerics,
             quiet,
-        } => poster(
+        } => poster::poster(
             &vessels,
             format,
             json.as_deref(),
@@ -414,67 +426,11 @@ where
             vessel,
             wind_m_s,
             current_m_s,
-        } => {
-            for (flag, v) in [("--wind-m-s", wind_m_s), ("--current-m-s", current_m_s)] {
-                if !(v.is_finite() && (0.0..=100.0).contains(&v)) {
-                    crate::errln!("error: {flag}: expected a speed ≥ 0 and ≤ 100 m/s, found {v}");
-                    return EXIT_ERROR;
-                }
-            }
-            match crate::loads::load(&vessel) {
-                Ok(f) => {
-                    let r = crate::loads::anchor(&f, wind_m_s, current_m_s);
-                    print_status(&crate::loads::report(&f, wind_m_s, current_m_s, &r), EXIT_PASS)
-                }
-                Err(e) => {
-                    print_error(&e);
-                    EXIT_ERROR
-                }
-            }
-        }
-        Command::Estimate { vessel } => match crate::vessel::estimate_toml(&vessel) {
-            Ok((text, warnings)) => {
-                for w in warnings {
-                    crate::errln!("warning: {w}");
-                }
-                print_status(&text, EXIT_PASS)
-            }
-            Err(e) => {
-                print_error(&e);
-                EXIT_ERROR
-            }
-        },
-        Command::Schema { kind } => {
-            let schema = match kind {
-                SchemaKind::Vessel => schemars::schema_for!(crate::vessel::VesselFile),
-                SchemaKind::Trial => schemars::schema_for!(crate::trial::schema::TrialFileRaw),
-                SchemaKind::Fleet => schemars::schema_for!(crate::fleet::FleetFile),
-            };
-            match serde_json::to_string_pretty(&schema) {
-                Ok(text) => print_status(&format!("{text}\n"), EXIT_PASS),
-                Err(e) => {
-                    crate::errln!("error: {e}");
-                    EXIT_ERROR
-                }
-            }
-        }
-        Command::Completions { shell } => {
-            use clap::CommandFactory;
-            let mut script = Vec::new();
-            clap_complete::generate(shell, &mut Cli::command(), "seatrial", &mut script);
-            raw_status(&script)
-        }
-        Command::Man => {
-            use clap::CommandFactory;
-            let mut out = Vec::new();
-            match clap_mangen::Man::new(Cli::command()).render(&mut out) {
-                Ok(()) => raw_status(&out),
-                Err(e) => {
-                    crate::errln!("error: {e}");
-                    EXIT_ERROR
-                }
-            }
-        }
+        } => loads::anchor(&vessel, wind_m_s, current_m_s),
+        Command::Estimate { vessel } => estimate::estimate(&vessel),
+        Command::Schema { kind } => schema::schema(kind),
+        Command::Completions { shell } => completions::completions(shell),
+        Command::Man => man::man(),
     }
 }
 
@@ -522,7 +478,7 @@ fn options(output: &OutputArgs, keep_tracks: bool) -> Option<Options> {
 
 /// The folder of a file's outputs under `--out`: its stem, made portable.
 fn stem(p: &Path) -> String {
-    report::names::file_component(&p.file_stem().map_or_else(|| "run".into(), |s| s.to_string_lossy()))
+    crate::file_names::file_component(&p.file_stem().map_or_else(|| "run".into(), |s| s.to_string_lossy()))
 }
 
 /// Most worker threads per core: more only adds switching (results do not depend on it).
@@ -547,149 +503,6 @@ fn worker_threads(jobs: Option<usize>) -> Option<usize> {
         }
         Some(n) => Some(n),
     }
-}
-
-fn plot(trials: &Path, out: &Path) -> u8 {
-    let tf = match trial::load(trials) {
-        Ok(t) => t,
-        Err(e) => {
-            print_error(&e);
-            return EXIT_ERROR;
-        }
-    };
-    let r = evaluate::run_file(&tf, 0, &Options::default());
-    if let Some(e) = &r.error {
-        crate::errln!("error: {e}");
-        return EXIT_ERROR;
-    }
-    match report::svg::write_plots(&r, out, &stem(trials)) {
-        Ok(files) => {
-            let list: String = files.iter().map(|f| format!("{}\n", out.join(f).display())).collect();
-            print_status(&list, EXIT_PASS)
-        }
-        Err(e) => {
-            print_error(&e);
-            EXIT_ERROR
-        }
-    }
-}
-
-fn run(trials: &Path, tracks: bool, plots: bool, output: &OutputArgs, opts: &Options) -> u8 {
-    let tf = match trial::load(trials) {
-        Ok(t) => t,
-        Err(e) => {
-            print_error(&e);
-            return EXIT_ERROR;
-        }
-    };
-    for w in &tf.vessel.warnings {
-        crate::errln!("warning: {}: {w}", tf.vessel.file);
-    }
-    let mut result = evaluate::run_file(&tf, 0, opts);
-    if plots && let Err(e) = report::svg::write_plots(&result, &output.out, &stem(trials)) {
-        print_error(&e);
-        return EXIT_ERROR;
-    }
-    if !tracks {
-        for t in &mut result.trials {
-            t.track = None;
-        }
-    }
-    if tracks && let Err(e) = fleet::write_tracks(&mut result, &output.out, &stem(trials)) {
-        print_error(&e);
-        return EXIT_ERROR;
-    }
-    emit(std::iter::once(Ok(result)), output)
-}
-
-#[allow(clippy::too_many_arguments)]
-fn check(
-    inputs: &[PathBuf],
-    fleet_file: Option<&Path>,
-    jobs: Option<usize>,
-    shard: Option<fleet::Shard>,
-    tracks: bool,
-    plots: bool,
-    output: &OutputArgs,
-    opts: &Options,
-) -> u8 {
-    let mut members = fleet::expand(inputs);
-    if let Some(f) = fleet_file {
-        match fleet::read_fleet_file(f) {
-            Ok(m) => members.extend(m),
-            Err(e) => {
-                print_error(&e);
-                return EXIT_ERROR;
-            }
-        }
-    }
-    if members.is_empty() {
-        let names: Vec<String> = inputs.iter().map(|p| p.display().to_string()).collect();
-        crate::errln!("error: no vessel files found in {}", names.join(", "));
-        return EXIT_ERROR;
-    }
-    let range = shard.map_or(0..members.len(), |s| s.range(members.len()));
-    if let Some(s) = shard
-        && range.is_empty()
-    {
-        crate::errln!(
-            "warning: --shard {}/{} gets no vessel: there are {} vessel file(s) for {} shards",
-            s.k,
-            s.n,
-            members.len(),
-            s.n
-        );
-    }
-    let Some(jobs) = worker_threads(jobs) else {
-        return EXIT_ERROR;
-    };
-    let bar = if !output.quiet && std::io::stderr().is_terminal() {
-        let b = ProgressBar::new(range.len() as u64);
-        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} vessels  {per_sec}  ETA {eta}") {
-            b.set_style(style);
-        }
-        b
-    } else {
-        ProgressBar::hidden()
-    };
-    let track_out = (tracks || plots).then(|| fleet::TrackOutput {
-        out: output.out.clone(),
-        csv: tracks,
-        plots,
-        folders: fleet::folders(&members),
-    });
-    // Chunks of the input order: each is checked and rendered in parallel, then
-    // streamed out and dropped, so memory does not grow with the fleet.
-    let identity = fleet::run_identity(&members, opts, shard);
-    let outcome = (|| {
-        let mut sink = Sink::new(Targets {
-            run: Some(&identity),
-            ..targets(output)
-        })?;
-        let forms = sink.wants_forms();
-        let chunk = 64 * jobs.max(1);
-        for start in range.clone().step_by(chunk) {
-            let end = (start + chunk).min(range.end);
-            let prepared = fleet::check_all_with(
-                &members,
-                start..end,
-                opts,
-                jobs,
-                track_out.as_ref(),
-                &|| bar.inc(1),
-                &|r| Prepared::new(r, forms),
-            );
-            for p in prepared {
-                sink.push_prepared(p)?;
-            }
-        }
-        bar.finish();
-        sink.finish()
-    })();
-    outcome.unwrap_or_else(|e| {
-        print_error(&e);
-        EXIT_ERROR
-    })
 }
 
 fn targets(output: &OutputArgs) -> Targets<'_> {
@@ -728,145 +541,6 @@ fn emit(results: impl Iterator<Item = Result<VesselResult, Error>>, output: &Out
     })
 }
 
-fn merge(
-    parts: &[PathBuf],
-    format: Format,
-    json: Option<&Path>,
-    junit: Option<&Path>,
-    md: Option<&Path>,
-    quiet: bool,
-) -> u8 {
-    let mut texts = Vec::new();
-    for p in parts {
-        match std::fs::read_to_string(p) {
-            Ok(t) => texts.push((crate::input::display_path(p), t)),
-            Err(e) => {
-                crate::errln!("error: {}: cannot read file ({e})", p.display());
-                return EXIT_ERROR;
-            }
-        }
-    }
-    let (vessels, identity) = match fleet::merge(&texts) {
-        Ok(d) => d,
-        Err(e) => {
-            print_error(&e);
-            return EXIT_ERROR;
-        }
-    };
-    let targets = Targets {
-        json,
-        junit,
-        report: md,
-        stdout: stdout_target(format, quiet),
-        run: Some(&identity),
-    };
-    let outcome = (|| {
-        let mut sink = Sink::new(targets)?;
-        for v in &vessels {
-            sink.push_value(v)?;
-        }
-        sink.finish()
-    })();
-    outcome.unwrap_or_else(|e| {
-        print_error(&e);
-        EXIT_ERROR
-    })
-}
-
-fn poster(
-    vessels: &[PathBuf],
-    format: Format,
-    json: Option<&Path>,
-    md: Option<&Path>,
-    plots: Option<&Path>,
-    numerics_args: &NumericsArgs,
-    quiet: bool,
-) -> u8 {
-    let Some((step, tolerance)) = numerics(numerics_args) else {
-        return EXIT_ERROR;
-    };
-    let opts = Options {
-        step_l_over_u: step,
-        tolerance,
-        standards: Selection::Both,
-        keep_tracks: plots.is_some(),
-    };
-    // One page per vessel file (e.g. full load and ballast); a bad file does not stop the rest.
-    let mut results = Vec::new();
-    for (index, path) in vessels.iter().enumerate() {
-        let v = match Vessel::load(path) {
-            Ok(v) => v,
-            Err(e) => {
-                print_error(&e);
-                results.push(evaluate::failed(&crate::input::display_path(path), index, &e));
-                continue;
-            }
-        };
-        for w in &v.warnings {
-            crate::errln!("warning: {}: {w}", v.file);
-        }
-        let mut r = evaluate::poster_vessel(&v, index, &opts);
-        if let Some(out) = plots {
-            match report::svg::write_plots(&r, out, &stem(path)) {
-                Ok(files) => {
-                    for f in files {
-                        crate::errln!("wrote {}", out.join(f).display());
-                    }
-                }
-                Err(e) => {
-                    print_error(&e);
-                    return EXIT_ERROR;
-                }
-            }
-            for t in &mut r.trials {
-                t.track = None;
-            }
-        }
-        if let Some(e) = &r.error {
-            crate::errln!("error: {}: {e}", r.file);
-        }
-        results.push(r);
-    }
-    let document = || -> std::io::Result<Vec<u8>> {
-        let mut w = report::json::DocumentWriter::new(Vec::new())?;
-        for r in &results {
-            w.push(&report::json::vessel_value(r))?;
-        }
-        w.finish()
-    };
-    let pages = |render: fn(&VesselResult) -> String, between: &str| {
-        results.iter().map(render).collect::<Vec<_>>().join(between)
-    };
-    let outcome = (|| -> Result<(), Error> {
-        let io = |e: std::io::Error| Error::Output {
-            path: "<json>".into(),
-            source: e,
-        };
-        if let Some(p) = json {
-            report::write_atomic(p, &document().map_err(io)?)?;
-        }
-        if let Some(p) = md {
-            report::write_atomic(p, pages(report::poster::markdown, "\n---\n\n").as_bytes())?;
-        }
-        if !quiet {
-            match format {
-                Format::Text => crate::terminal::print(&pages(report::poster::text, "\n"))?,
-                Format::Markdown => crate::terminal::print(&pages(report::poster::markdown, "\n---\n\n"))?,
-                Format::Json => crate::terminal::print_raw(&document().map_err(io)?)?,
-            }
-        }
-        Ok(())
-    })();
-    if let Err(e) = outcome {
-        print_error(&e);
-        return EXIT_ERROR;
-    }
-    if results.iter().any(|r| r.error.is_some()) {
-        return EXIT_ERROR;
-    }
-    EXIT_PASS
-}
-
 /// The exit status of a set of results: 2 beats 1 beats 0.
 pub fn status(results: &[VesselResult]) -> u8 {
     if results.iter().any(|r| r.error.is_some()) {
@@ -875,59 +549,5 @@ pub fn status(results: &[VesselResult]) -> u8 {
         EXIT_PASS
     } else {
         EXIT_FAIL
-    }
-}
-
-fn validate(path: &Path) -> u8 {
-    let src = match Source::read(path) {
-        Ok(s) => s,
-        Err(e) => {
-            print_error(&e);
-            return EXIT_ERROR;
-        }
-    };
-    let table: Result<toml::Table, _> = toml::from_str(src.text());
-    let is_trial = match &table {
-        Ok(t) => t.contains_key("vessel") && t.get("vessel").is_some_and(|v| v.is_str()),
-        Err(_) => false,
-    };
-    if is_trial {
-        match trial::load(path) {
-            Ok(tf) => {
-                let line = format!(
-                    "ok: {} — {} trial(s) on {} ({})\n",
-                    tf.file,
-                    tf.trials.len(),
-                    tf.vessel.name,
-                    tf.vessel.file
-                );
-                print_status(&line, EXIT_PASS)
-            }
-            Err(e) => {
-                print_error(&e);
-                EXIT_ERROR
-            }
-        }
-    } else {
-        match Vessel::from_source(&src) {
-            Ok(v) => {
-                for w in &v.warnings {
-                    crate::errln!("warning: {w}");
-                }
-                let line = format!(
-                    "ok: {} — vessel {} (L_pp {} m, C_b {:.3}, scale 1:{})\n",
-                    v.file,
-                    v.name,
-                    v.length_pp_m,
-                    v.block_coefficient(),
-                    v.scale_ratio
-                );
-                print_status(&line, EXIT_PASS)
-            }
-            Err(e) => {
-                print_error(&e);
-                EXIT_ERROR
-            }
-        }
     }
 }

@@ -1,0 +1,93 @@
+//! `seatrial check`: the standard IMO programme on vessels or a fleet, in parallel and in shards.
+
+use super::*;
+
+#[allow(clippy::too_many_arguments)]
+pub(super) fn check(
+    inputs: &[PathBuf],
+    fleet_file: Option<&Path>,
+    jobs: Option<usize>,
+    shard: Option<fleet::Shard>,
+    tracks: bool,
+    plots: bool,
+    output: &OutputArgs,
+    opts: &Options,
+) -> u8 {
+    let mut members = fleet::expand(inputs);
+    if let Some(f) = fleet_file {
+        match fleet::read_fleet_file(f) {
+            Ok(m) => members.extend(m),
+            Err(e) => {
+                print_error(&e);
+                return EXIT_ERROR;
+            }
+        }
+    }
+    if members.is_empty() {
+        let names: Vec<String> = inputs.iter().map(|p| p.display().to_string()).collect();
+        crate::errln!("error: no vessel files found in {}", names.join(", "));
+        return EXIT_ERROR;
+    }
+    let range = shard.map_or(0..members.len(), |s| s.range(members.len()));
+    if let Some(s) = shard
+        && range.is_empty()
+    {
+        crate::errln!(
+            "warning: --shard {}/{} gets no vessel: there are {} vessel file(s) for {} shards",
+            s.k,
+            s.n,
+            members.len(),
+            s.n
+        );
+    }
+    let Some(jobs) = worker_threads(jobs) else {
+        return EXIT_ERROR;
+    };
+    let bar = if !output.quiet && std::io::stderr().is_terminal() {
+        let b = ProgressBar::new(range.len() as u64);
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} vessels  {per_sec}  ETA {eta}") {
+            b.set_style(style);
+        }
+        b
+    } else {
+        ProgressBar::hidden()
+    };
+    let track_out = (tracks || plots).then(|| fleet::TrackOutput {
+        out: output.out.clone(),
+        csv: tracks,
+        plots,
+        folders: fleet::folders(&members),
+    });
+    // Chunks of the input order: each is checked and rendered in parallel, then
+    // streamed out and dropped, so memory does not grow with the fleet.
+    let identity = fleet::run_identity(&members, opts, shard);
+    let outcome = (|| {
+        let mut sink = Sink::new(Targets {
+            run: Some(&identity),
+            ..targets(output)
+        })?;
+        let forms = sink.wants_forms();
+        let chunk = 64 * jobs.max(1);
+        for start in range.clone().step_by(chunk) {
+            let end = (start + chunk).min(range.end);
+            let prepared = fleet::check_all_with(
+                &members,
+                start..end,
+                opts,
+                jobs,
+                track_out.as_ref(),
+                &|| bar.inc(1),
+                &|r| Prepared::new(r, forms),
+            );
+            for p in prepared {
+                sink.push_prepared(p)?;
+            }
+        }
+        bar.finish();
+        sink.finish()
+    })();
+    outcome.unwrap_or_else(|e| {
+        print_error(&e);
+        EXIT_ERROR
+    })
+}

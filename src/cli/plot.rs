@@ -1,0 +1,28 @@
+//! `seatrial plot`: run a trial file and write its SVG figures.
+
+use super::*;
+
+pub(super) fn plot(trials: &Path, out: &Path) -> u8 {
+    let tf = match trial::load(trials) {
+        Ok(t) => t,
+        Err(e) => {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    };
+    let r = evaluate::run_file(&tf, 0, &Options::default());
+    if let Some(e) = &r.error {
+        crate::errln!("error: {e}");
+        return EXIT_ERROR;
+    }
+    match report::svg::write_plots(&r, out, &stem(trials)) {
+        Ok(files) => {
+            let list: String = files.iter().map(|f| format!("{}\n", out.join(f).display())).collect();
+            print_status(&list, EXIT_PASS)
+        }
+        Err(e) => {
+            print_error(&e);
+            EXIT_ERROR
+        }
+    }
+}

@@ -1,0 +1,97 @@
+//! `seatrial poster`: the A.601(15) manoeuvring information of vessels.
+
+use super::*;
+
+pub(super) fn poster(
+    vessels: &[PathBuf],
+    format: Format,
+    json: Option<&Path>,
+    md: Option<&Path>,
+    plots: Option<&Path>,
+    numerics_args: &NumericsArgs,
+    quiet: bool,
+) -> u8 {
+    let Some((step, tolerance)) = numerics(numerics_args) else {
+        return EXIT_ERROR;
+    };
+    let opts = Options {
+        step_l_over_u: step,
+        tolerance,
+        standards: Selection::Both,
+        keep_tracks: plots.is_some(),
+    };
+    // One page per vessel file (e.g. full load and ballast); a bad file does not stop the rest.
+    let mut results = Vec::new();
+    for (index, path) in vessels.iter().enumerate() {
+        let v = match Vessel::load(path) {
+            Ok(v) => v,
+            Err(e) => {
+                print_error(&e);
+                results.push(evaluate::failed(&crate::input::display_path(path), index, &e));
+                continue;
+            }
+        };
+        for w in &v.warnings {
+            crate::errln!("warning: {}: {w}", v.file);
+        }
+        let mut r = evaluate::poster_vessel(&v, index, &opts);
+        if let Some(out) = plots {
+            match report::svg::write_plots(&r, out, &stem(path)) {
+                Ok(files) => {
+                    for f in files {
+                        crate::errln!("wrote {}", out.join(f).display());
+                    }
+                }
+                Err(e) => {
+                    print_error(&e);
+                    return EXIT_ERROR;
+                }
+            }
+            for t in &mut r.trials {
+                t.track = None;
+            }
+        }
+        if let Some(e) = &r.error {
+            crate::errln!("error: {}: {e}", r.file);
+        }
+        results.push(r);
+    }
+    let document = || -> std::io::Result<Vec<u8>> {
+        let mut w = report::json::DocumentWriter::new(Vec::new())?;
+        for r in &results {
+            w.push(&report::json::vessel_value(r))?;
+        }
+        w.finish()
+    };
+    let pages = |render: fn(&VesselResult) -> String, between: &str| {
+        results.iter().map(render).collect::<Vec<_>>().join(between)
+    };
+    let outcome = (|| -> Result<(), Error> {
+        let io = |e: std::io::Error| Error::Output {
+            path: "<json>".into(),
+            source: e,
+        };
+        if let Some(p) = json {
+            report::write_atomic(p, &document().map_err(io)?)?;
+        }
+        if let Some(p) = md {
+            report::write_atomic(p, pages(report::poster::markdown, "\n---\n\n").as_bytes())?;
+        }
+        if !quiet {
+            match format {
+                Format::Text => crate::terminal::print(&pages(report::poster::text, "\n"))?,
+                Format::Markdown => crate::terminal::print(&pages(report::poster::markdown, "\n---\n\n"))?,
+                Format::Json => crate::terminal::print_raw(&document().map_err(io)?)?,
+            }
+        }
+        Ok(())
+    })();
+    if let Err(e) = outcome {
+        print_error(&e);
+        return EXIT_ERROR;
+    }
+    if results.iter().any(|r| r.error.is_some()) {
+        return EXIT_ERROR;
+    }
+    EXIT_PASS
+}

@@ -1,0 +1,31 @@
+//! `seatrial run`: the trials of a trial file, judged, with tracks and figures.
+
+use super::*;
+
+pub(super) fn run(trials: &Path, tracks: bool, plots: bool, output: &OutputArgs, opts: &Options) -> u8 {
+    let tf = match trial::load(trials) {
+        Ok(t) => t,
+        Err(e) => {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    };
+    for w in &tf.vessel.warnings {
+        crate::errln!("warning: {}: {w}", tf.vessel.file);
+    }
+    let mut result = evaluate::run_file(&tf, 0, opts);
+    if plots && let Err(e) = report::svg::write_plots(&result, &output.out, &stem(trials)) {
+        print_error(&e);
+        return EXIT_ERROR;
+    }
+    if !tracks {
+        for t in &mut result.trials {
+            t.track = None;
+        }
+    }
+    if tracks && let Err(e) = fleet::write_tracks(&mut result, &output.out, &stem(trials)) {
+        print_error(&e);
+        return EXIT_ERROR;
+    }
+    emit(std::iter::once(Ok(result)), output)
+}

@@ -1,0 +1,57 @@
+//! `seatrial validate`: a vessel or trial file checked without simulating.
+
+use super::*;
+
+pub(super) fn validate(path: &Path) -> u8 {
+    let src = match Source::read(path) {
+        Ok(s) => s,
+        Err(e) => {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    };
+    let table: Result<toml::Table, _> = toml::from_str(src.text());
+    let is_trial = match &table {
+        Ok(t) => t.contains_key("vessel") && t.get("vessel").is_some_and(|v| v.is_str()),
+        Err(_) => false,
+    };
+    if is_trial {
+        match trial::load(path) {
+            Ok(tf) => {
+                let line = format!(
+                    "ok: {} — {} trial(s) on {} ({})\n",
+                    tf.file,
+                    tf.trials.len(),
+                    tf.vessel.name,
+                    tf.vessel.file
+                );
+                print_status(&line, EXIT_PASS)
+            }
+            Err(e) => {
+                print_error(&e);
+                EXIT_ERROR
+            }
+        }
+    } else {
+        match Vessel::from_source(&src) {
+            Ok(v) => {
+                for w in &v.warnings {
+                    crate::errln!("warning: {w}");
+                }
+                let line = format!(
+                    "ok: {} — vessel {} (L_pp {} m, C_b {:.3}, scale 1:{})\n",
+                    v.file,
+                    v.name,
+                    v.length_pp_m,
+                    v.block_coefficient(),
+                    v.scale_ratio
+                );
+                print_status(&line, EXIT_PASS)
+            }
+            Err(e) => {
+                print_error(&e);
+                EXIT_ERROR
+            }
+        }
+    }
+}
