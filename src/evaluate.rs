@@ -5,12 +5,9 @@ use crate::criteria::{self, Judged, Selection, Verdict};
 use crate::error::{Error, InputError};
 use crate::physics::ShipModel;
 use crate::physics::stability::{self, LinearStability};
-use crate::sim::program::{Action, Program, Trigger};
-use crate::sim::{self, EngineResponse, Settings, Start, track::Track};
+use crate::sim::{self, Start, track::Track};
 use crate::trial::spiral::SpiralPoint;
-use crate::trial::{
-    self, Manoeuvre, Metrics, TrialFile, TrialSpec, crash_stop, pullout, spin, spiral, turning, zigzag,
-};
+use crate::trial::{self, Manoeuvre, Metrics, TrialFile, TrialSpec};
 use crate::units::KNOT_M_S;
 use crate::vessel::Telegraph;
 use crate::vessel::Vessel;
@@ -52,14 +49,7 @@ impl Options {
 
     /// The integration scheme of a run on a ship of length `length_m` at `speed_m_s`.
     pub fn scheme(&self, length_m: f64, speed_m_s: f64) -> sim::Scheme {
-        match self.tolerance {
-            None => sim::Scheme::Rk4,
-            Some(tolerance) => sim::Scheme::DormandPrince {
-                tolerance,
-                scales: sim::dopri::Scales { speed_m_s, length_m },
-                max_step_s: sim::MAX_STEP_L_OVER_U * length_m / speed_m_s,
-            },
-        }
+        sim::Scheme::for_run(self.tolerance, length_m, speed_m_s)
     }
 }
 
@@ -159,137 +149,21 @@ pub fn run_trial(
             true,
         ),
     };
-    let l_over_u = l / approach_speed_m_s;
-    let dt = opts.step_l_over_u * l_over_u;
-    let start = Start::approach(approach_speed_m_s, rps);
+    let dt = opts.step_l_over_u * (l / approach_speed_m_s);
     // A vessel whose file chose the low-speed hull runs every trial in that regime.
     let low_only = v.low_speed_only.then(|| model.low_speed(approach_speed_m_s, rps));
     let model = low_only.as_ref().unwrap_or(model);
-    let settings = |default_l_over_u: f64| Settings {
-        dt_s: dt,
-        time_limit_s: spec.time_limit_s.unwrap_or(default_l_over_u * l_over_u),
+    let out = trial::execute(&trial::context::Context {
+        model,
+        spec,
+        start: Start::approach(approach_speed_m_s, rps),
         approach_speed_m_s,
-        engine: Default::default(),
-        scheme: opts.scheme(l, approach_speed_m_s),
-    };
-    let mut spiral_points = None;
-    let (time_limit, metrics, track) = match spec.manoeuvre {
-        Manoeuvre::Turning { rudder_rad } => {
-            let program = turning::plan(rudder_rad, spec.side);
-            let set = settings(turning::DEFAULT_TIME_LIMIT_L_OVER_U);
-            let mut stop = turning::stop_rule(spec.side, l, approach_speed_m_s);
-            let track = sim::run(model, &start, &program, &set, &mut stop)?;
-            let m = turning::measure(&track, spec.side, model, set.time_limit_s);
-            (set.time_limit_s, m, track)
-        }
-        Manoeuvre::Zigzag {
-            rudder_rad,
-            check_rad,
-            executes,
-        } => {
-            let program = zigzag::plan(rudder_rad, check_rad, spec.side, executes);
-            let set = settings(zigzag::DEFAULT_TIME_LIMIT_L_OVER_U);
-            let mut stop = zigzag::stop_rule(executes);
-            let track = sim::run(model, &start, &program, &set, &mut stop)?;
-            let m = zigzag::measure(&track, spec.side, check_rad, executes, l, set.time_limit_s);
-            (set.time_limit_s, m, track)
-        }
-        Manoeuvre::Spiral { .. } => {
-            let (points, m, track) = spiral::run(model, &start, dt, spec.side)?;
-            spiral_points = Some(points);
-            (spiral::STEP_LIMIT_L_OVER_U * l_over_u, m, track)
-        }
-        Manoeuvre::CrashStop { rudder_rad } => {
-            let tg = Telegraphs::of(model)?;
-            let astern = tg.rps(Telegraph::FullAstern)?;
-            let low = model.low_speed(approach_speed_m_s, rps);
-            let program = crash_stop::plan(astern, spec.side.sign() * rudder_rad);
-            let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
-            set.engine = tg.response;
-            let mut stop = crash_stop::stop_rule(astern, approach_speed_m_s);
-            let track = sim::run(&low, &start, &program, &set, &mut stop)?;
-            let m = crash_stop::measure(&track, l, set.time_limit_s);
-            (set.time_limit_s, m, track)
-        }
-        Manoeuvre::Stopping { order, .. } => {
-            let tg = Telegraphs::of(model)?;
-            let n_order = tg.rps(order)?;
-            let low = model.low_speed(approach_speed_m_s, rps);
-            let program = crash_stop::plan(n_order, 0.0);
-            let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
-            set.engine = tg.response;
-            let mut stop = crash_stop::stop_rule(n_order, approach_speed_m_s);
-            let track = sim::run(&low, &start, &program, &set, &mut stop)?;
-            let m = crash_stop::measure(&track, l, set.time_limit_s);
-            (set.time_limit_s, m, track)
-        }
-        Manoeuvre::Acceleration { order } => {
-            let tg = Telegraphs::of(model)?;
-            let n_order = tg.rps(order)?;
-            let low = model.low_speed(approach_speed_m_s, rps);
-            let program = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Engine { rps: n_order });
-            let mut set = settings(crash_stop::DEFAULT_TIME_LIMIT_L_OVER_U);
-            set.engine = tg.response;
-            let rest = Start::rest();
-            let mut settle = trial::settle::Settle::new(l, l_over_u);
-            let min_t = 2.0 * l_over_u;
-            let mut stop = |t: &Track| {
-                let s = t.last();
-                s.t >= min_t && s.state.u > 0.0 && settle.update(s)
-            };
-            let track = sim::run(&low, &rest, &program, &set, &mut stop)?;
-            // The speed it settles to: the straight-running equilibrium at the final revolutions.
-            let u_end = trial::settle::steady_state(&low, track.last()).u;
-            let m = crash_stop::measure_acceleration(&track, u_end, l, set.time_limit_s);
-            (set.time_limit_s, m, track)
-        }
-        Manoeuvre::Spin { ahead, astern } => {
-            let tg = Telegraphs::of(model)?;
-            let (n_ahead, n_astern) = (tg.rps(ahead)?, tg.rps(astern)?);
-            // From rest: the four-quadrant curve scaled at the test speed's approach, and the
-            // step and time limit from the test speed's L/U.
-            let u_test = v.test_speed_m_s;
-            let low = model.low_speed(u_test, tg.n_full);
-            let program = spin::plan(n_ahead, n_astern, spec.side);
-            let l_over_u_test = l / u_test;
-            let set = Settings {
-                dt_s: opts.step_l_over_u * l_over_u_test,
-                time_limit_s: spec
-                    .time_limit_s
-                    .unwrap_or(spin::DEFAULT_TIME_LIMIT_L_OVER_U * l_over_u_test),
-                approach_speed_m_s: u_test,
-                engine: tg.response,
-                scheme: opts.scheme(l, u_test),
-            };
-            let rest = Start::rest();
-            let mut stop = spin::stop_rule(spec.side);
-            let track = sim::run(&low, &rest, &program, &set, &mut stop)?;
-            let m = spin::measure(&track, spec.side, l, set.time_limit_s);
-            (set.time_limit_s, m, track)
-        }
-        Manoeuvre::Script => {
-            let script = spec
-                .script
-                .as_ref()
-                .ok_or_else(|| Error::input(v.file.clone(), "trial", "a script trial without its orders"))?;
-            let (program, owner, response) = script_program(model, script)?;
-            let low = script.moves_engines().then(|| model.low_speed(approach_speed_m_s, rps));
-            let run_model = low.as_ref().unwrap_or(model);
-            let mut set = settings(0.0);
-            set.time_limit_s = script.duration_s;
-            set.engine = response;
-            let mut stop = trial::script::stop_rule(script.end_heading_change_rad);
-            let rest = Start::rest();
-            let from = if script.from_rest { &rest } else { &start };
-            let track = sim::run(run_model, from, &program, &set, &mut stop)?;
-            let m = trial::script::measure(&track, script, &owner, l);
-            (set.time_limit_s, m, track)
-        }
-        Manoeuvre::PullOut { rudder_rad } => {
-            let (m, track) = pullout::run(model, &start, dt, rudder_rad, spec.side)?;
-            (pullout::PHASE_LIMIT_L_OVER_U * l_over_u, m, track)
-        }
-    };
+        rps,
+        length_m: l,
+        step_l_over_u: opts.step_l_over_u,
+        tolerance: opts.tolerance,
+    })?;
+    let (time_limit, metrics, track, spiral_points) = (out.time_limit_s, out.metrics, out.track, out.spiral);
     Ok(TrialResult {
         spec: spec.clone(),
         approach_speed_m_s,
@@ -306,107 +180,13 @@ pub fn run_trial(
         }),
         track_csv: None,
         spiral: spiral_points,
-        force_model: match spec.manoeuvre {
-            _ if low_only.is_some() => "low-speed",
-            Manoeuvre::CrashStop { .. }
-            | Manoeuvre::Stopping { .. }
-            | Manoeuvre::Acceleration { .. }
-            | Manoeuvre::Spin { .. } => "low-speed",
-            Manoeuvre::Script if spec.script.as_ref().is_some_and(|s| s.moves_engines()) => "low-speed",
-            _ => "mmg",
+        force_model: if low_only.is_some() || out.low_speed {
+            "low-speed"
+        } else {
+            "mmg"
         },
         environment: *model.environment(),
     })
-}
-
-/// A script's program: each script order becomes a rudder order and/or an engine order with
-/// its trigger. Returns the program, the script order each program order came from, and the
-/// engine's response.
-fn script_program(
-    model: &ShipModel,
-    script: &trial::script::Script,
-) -> Result<(Program, Vec<usize>, EngineResponse), Error> {
-    use trial::script::EngineOrder;
-    let mut program = Program::new();
-    let mut owner = Vec::new();
-    // The telegraph only when an order needs it (a rudder-only script needs no engine).
-    let tg = script
-        .orders
-        .iter()
-        .any(|o| o.engine.is_some())
-        .then(|| Telegraphs::of(model))
-        .transpose()?;
-    let response = tg.as_ref().map_or_else(EngineResponse::default, |t| t.response);
-    for (k, o) in script.orders.iter().enumerate() {
-        if let Some(d) = o.rudder_rad {
-            program = program.then(o.trigger, Action::Rudder { angle_rad: d });
-            owner.push(k);
-        }
-        let (Some(engine), Some(tg)) = (o.engine, &tg) else {
-            continue;
-        };
-        let action = match engine {
-            EngineOrder::All(order) => Action::Engine { rps: tg.rps(order)? },
-            EngineOrder::Apart { starboard, port } => Action::Engines {
-                starboard_rps: tg.rps(starboard)?,
-                port_rps: tg.rps(port)?,
-            },
-        };
-        program = program.then(o.trigger, action);
-        owner.push(k);
-    }
-    Ok((program, owner, response))
-}
-
-/// A vessel's telegraph resolved once per run: full ahead at the vessel's test speed (the
-/// engine's full ahead does not change with the approach speed of a run) and the engine's
-/// response to an order.
-struct Telegraphs<'a> {
-    engine: &'a crate::vessel::Engine,
-    file: &'a str,
-    /// Full-ahead revolutions [1/s].
-    n_full: f64,
-    response: EngineResponse,
-}
-
-impl<'a> Telegraphs<'a> {
-    fn of(model: &'a ShipModel) -> Result<Telegraphs<'a>, Error> {
-        let v = model.vessel();
-        let engine = v.engine.as_ref().ok_or_else(|| {
-            Error::input(
-                v.file.clone(),
-                "engine",
-                "a stopping trial needs an [engine] section, found none",
-            )
-        })?;
-        let n_full = model.self_propulsion_rps(v.test_speed_m_s).ok_or_else(|| {
-            Error::input(
-                v.file.clone(),
-                "propeller[0]",
-                "no self-propulsion point at the test speed for full ahead",
-            )
-        })?;
-        Ok(Telegraphs {
-            engine,
-            file: &v.file,
-            n_full,
-            response: EngineResponse {
-                ramp_rps_per_s: engine.ramp_rps_per_s(n_full),
-                lag_s: engine.time_constant_s,
-            },
-        })
-    }
-
-    /// The revolutions [1/s] of an order.
-    fn rps(&self, order: Telegraph) -> Result<f64, Error> {
-        self.engine.rps(order, self.n_full).ok_or_else(|| {
-            Error::input(
-                self.file.to_string(),
-                "engine",
-                format!("the engine has no `{}` order (no astern capability?)", order.name()),
-            )
-        })
-    }
 }
 
 /// Run every trial of a trial file and judge the criteria.

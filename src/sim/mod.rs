@@ -101,6 +101,21 @@ impl Default for EngineResponse {
     }
 }
 
+impl Scheme {
+    /// Dormand–Prince at `tolerance` (scaled by the ship's `length_m` and `speed_m_s`, steps
+    /// of at most [`MAX_STEP_L_OVER_U`]), or RK4 when there is no tolerance.
+    pub fn for_run(tolerance: Option<f64>, length_m: f64, speed_m_s: f64) -> Scheme {
+        match tolerance {
+            None => Scheme::Rk4,
+            Some(tolerance) => Scheme::DormandPrince {
+                tolerance,
+                scales: dopri::Scales { speed_m_s, length_m },
+                max_step_s: MAX_STEP_L_OVER_U * length_m / speed_m_s,
+            },
+        }
+    }
+}
+
 /// What the simulator needs of a force model.
 pub trait Dynamics {
     /// Time derivative of the state at the given controls.

@@ -148,3 +148,53 @@ pub fn measure_acceleration(track: &Track, u_end: f64, length_m: f64, time_limit
     }
     m
 }
+
+/// Run a crash stop, a stopping run or an acceleration from rest (low-speed regime).
+pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, crate::error::Error> {
+    use super::Manoeuvre;
+    use crate::vessel::Telegraph;
+    let tg = super::context::Telegraphs::of(c.model)?;
+    let low = c.low_speed();
+    let l = c.length_m;
+    let mut set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
+    set.engine = tg.response;
+    let (metrics, track) = match c.spec.manoeuvre {
+        Manoeuvre::CrashStop { rudder_rad } => {
+            let astern = tg.rps(Telegraph::FullAstern)?;
+            let program = plan(astern, c.spec.side.sign() * rudder_rad);
+            let mut stop = stop_rule(astern, c.approach_speed_m_s);
+            let track = crate::sim::run(&low, &c.start, &program, &set, &mut stop)?;
+            (measure(&track, l, set.time_limit_s), track)
+        }
+        Manoeuvre::Stopping { order, .. } => {
+            let n_order = tg.rps(order)?;
+            let program = plan(n_order, 0.0);
+            let mut stop = stop_rule(n_order, c.approach_speed_m_s);
+            let track = crate::sim::run(&low, &c.start, &program, &set, &mut stop)?;
+            (measure(&track, l, set.time_limit_s), track)
+        }
+        Manoeuvre::Acceleration { order } => {
+            let n_order = tg.rps(order)?;
+            let program = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Engine { rps: n_order });
+            let l_over_u = c.l_over_u();
+            let mut settle = super::settle::Settle::new(l, l_over_u);
+            let min_t = 2.0 * l_over_u;
+            let mut stop = |t: &Track| {
+                let s = t.last();
+                s.t >= min_t && s.state.u > 0.0 && settle.update(s)
+            };
+            let track = crate::sim::run(&low, &crate::sim::Start::rest(), &program, &set, &mut stop)?;
+            // The speed it settles to: the straight-running equilibrium at the final revolutions.
+            let u_end = super::settle::steady_state(&low, track.last()).u;
+            (measure_acceleration(&track, u_end, l, set.time_limit_s), track)
+        }
+        _ => unreachable!("dispatched by kind"),
+    };
+    Ok(super::context::Outcome {
+        time_limit_s: set.time_limit_s,
+        metrics,
+        track,
+        spiral: None,
+        low_speed: true,
+    })
+}

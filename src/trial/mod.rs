@@ -2,6 +2,7 @@
 //! with its `plan` (a [`Program`](crate::sim::program::Program) and a stop rule)
 //! and its `measure` (trial figures from the track, as IMO/ITTC define them).
 
+pub mod context;
 pub mod crash_stop;
 pub mod metrics;
 pub mod poster;
@@ -541,6 +542,21 @@ pub fn standard_programme(max_rudder_deg: f64) -> Vec<TrialSpec> {
         }
     }
     out
+}
+
+/// Run a trial: each kind of manoeuvre is executed by its own file.
+pub fn execute(c: &context::Context) -> Result<context::Outcome, Error> {
+    match c.spec.manoeuvre {
+        Manoeuvre::Turning { .. } => turning::execute(c),
+        Manoeuvre::Zigzag { .. } => zigzag::execute(c),
+        Manoeuvre::Spiral { .. } => spiral::execute(c),
+        Manoeuvre::PullOut { .. } => pullout::execute(c),
+        Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } | Manoeuvre::Acceleration { .. } => {
+            crash_stop::execute(c)
+        }
+        Manoeuvre::Spin { .. } => spin::execute(c),
+        Manoeuvre::Script => script::execute(c),
+    }
 }
 
 /// Load a trial file and the vessel it names.

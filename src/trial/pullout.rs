@@ -91,3 +91,18 @@ pub fn run(
     m.set("time_to_settle_s", last.t);
     Ok((m, out))
 }
+
+/// Run a pull-out (RK4, MMG regime).
+pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, Error> {
+    let super::Manoeuvre::PullOut { rudder_rad } = c.spec.manoeuvre else {
+        unreachable!("dispatched by kind")
+    };
+    let (metrics, track) = run(c.model, &c.start, c.dt_s(), rudder_rad, c.spec.side)?;
+    Ok(super::context::Outcome {
+        time_limit_s: PHASE_LIMIT_L_OVER_U * c.l_over_u(),
+        metrics,
+        track,
+        spiral: None,
+        low_speed: false,
+    })
+}

@@ -188,3 +188,72 @@ pub fn measure(track: &Track, script: &Script, owner: &[usize], length_m: f64) -
     m.set("max_lateral_offset_L", max_eta / length_m);
     m
 }
+
+/// Run a script (the MMG regime, or the low-speed one when it moves the engines).
+pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, crate::error::Error> {
+    let v = c.model.vessel();
+    let script = c
+        .spec
+        .script
+        .as_ref()
+        .ok_or_else(|| crate::error::Error::input(v.file.clone(), "trial", "a script trial without its orders"))?;
+    let (program, owner, response) = script_program(c.model, script)?;
+    let moves = script.moves_engines();
+    let low = moves.then(|| c.low_speed());
+    let run_model = low.as_ref().unwrap_or(c.model);
+    let mut set = c.settings(0.0);
+    set.time_limit_s = script.duration_s;
+    set.engine = response;
+    let mut stop = stop_rule(script.end_heading_change_rad);
+    let rest = crate::sim::Start::rest();
+    let from = if script.from_rest { &rest } else { &c.start };
+    let track = crate::sim::run(run_model, from, &program, &set, &mut stop)?;
+    let metrics = measure(&track, script, &owner, c.length_m);
+    Ok(super::context::Outcome {
+        time_limit_s: set.time_limit_s,
+        metrics,
+        track,
+        spiral: None,
+        low_speed: moves,
+    })
+}
+
+/// A script's program: each script order becomes a rudder order and/or an engine order with
+/// its trigger. Returns the program, the script order each program order came from, and the
+/// engine's response.
+fn script_program(
+    model: &crate::physics::ShipModel,
+    script: &Script,
+) -> Result<(crate::sim::program::Program, Vec<usize>, crate::sim::EngineResponse), crate::error::Error> {
+    let mut program = crate::sim::program::Program::new();
+    let mut owner = Vec::new();
+    // The telegraph only when an order needs it (a rudder-only script needs no engine).
+    let tg = script
+        .orders
+        .iter()
+        .any(|o| o.engine.is_some())
+        .then(|| super::context::Telegraphs::of(model))
+        .transpose()?;
+    let response = tg
+        .as_ref()
+        .map_or_else(crate::sim::EngineResponse::default, |t| t.response);
+    for (k, o) in script.orders.iter().enumerate() {
+        if let Some(d) = o.rudder_rad {
+            program = program.then(o.trigger, crate::sim::program::Action::Rudder { angle_rad: d });
+            owner.push(k);
+        }
+        let (Some(engine), Some(tg)) = (o.engine, &tg) else {
+            continue;
+        };
+        let action = match engine {
+            EngineOrder::All(order) => crate::sim::program::Action::Engine { rps: tg.rps(order)? },
+            EngineOrder::Apart { starboard, port } => crate::sim::program::Action::Engines {
+                starboard_rps: tg.rps(starboard)?,
+                port_rps: tg.rps(port)?,
+            },
+        };
+        program = program.then(o.trigger, action);
+        owner.push(k);
+    }
+    Ok((program, owner, response))
+}

@@ -95,3 +95,39 @@ pub fn measure(track: &Track, side: Side, length_m: f64, time_limit_s: f64) -> M
     m.set("max_excursion_L", max_exc / length_m);
     m
 }
+
+/// Run a spin on the spot from rest (low-speed regime, at the test speed's scales).
+pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, crate::error::Error> {
+    let super::Manoeuvre::Spin { ahead, astern } = c.spec.manoeuvre else {
+        unreachable!("dispatched by kind")
+    };
+    let tg = super::context::Telegraphs::of(c.model)?;
+    let (n_ahead, n_astern) = (tg.rps(ahead)?, tg.rps(astern)?);
+    // From rest: the four-quadrant curve scaled at the test speed's approach, and the
+    // step and time limit from the test speed's L/U.
+    let v = c.model.vessel();
+    let u_test = v.test_speed_m_s;
+    let low = c.model.low_speed(u_test, tg.n_full);
+    let program = plan(n_ahead, n_astern, c.spec.side);
+    let l_over_u_test = c.length_m / u_test;
+    let set = crate::sim::Settings {
+        dt_s: c.step_l_over_u * l_over_u_test,
+        time_limit_s: c
+            .spec
+            .time_limit_s
+            .unwrap_or(DEFAULT_TIME_LIMIT_L_OVER_U * l_over_u_test),
+        approach_speed_m_s: u_test,
+        engine: tg.response,
+        scheme: c.scheme(u_test),
+    };
+    let mut stop = stop_rule(c.spec.side);
+    let track = crate::sim::run(&low, &crate::sim::Start::rest(), &program, &set, &mut stop)?;
+    let metrics = measure(&track, c.spec.side, c.length_m, set.time_limit_s);
+    Ok(super::context::Outcome {
+        time_limit_s: set.time_limit_s,
+        metrics,
+        track,
+        spiral: None,
+        low_speed: true,
+    })
+}

@@ -181,3 +181,15 @@ pub fn measure(points: &[SpiralPoint], l_over_u: f64) -> Metrics {
     m.set("step_hold_limit_s", STEP_LIMIT_L_OVER_U * l_over_u);
     m
 }
+
+/// Run a direct spiral (RK4, MMG regime).
+pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, Error> {
+    let (points, metrics, track) = run(c.model, &c.start, c.dt_s(), c.spec.side)?;
+    Ok(super::context::Outcome {
+        time_limit_s: STEP_LIMIT_L_OVER_U * c.l_over_u(),
+        metrics,
+        track,
+        spiral: Some(points),
+        low_speed: false,
+    })
+}

@@ -166,3 +166,22 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
     }
     m
 }
+
+/// Run a turning circle (MMG regime).
+pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, crate::error::Error> {
+    let super::Manoeuvre::Turning { rudder_rad } = c.spec.manoeuvre else {
+        unreachable!("dispatched by kind")
+    };
+    let program = plan(rudder_rad, c.spec.side);
+    let set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
+    let mut stop = stop_rule(c.spec.side, c.length_m, c.approach_speed_m_s);
+    let track = crate::sim::run(c.model, &c.start, &program, &set, &mut stop)?;
+    let metrics = measure(&track, c.spec.side, c.model, set.time_limit_s);
+    Ok(super::context::Outcome {
+        time_limit_s: set.time_limit_s,
+        metrics,
+        track,
+        spiral: None,
+        low_speed: false,
+    })
+}

@@ -156,3 +156,27 @@ pub fn measure(track: &Track, side: Side, check_rad: f64, executes: u32, length_
     }
     m
 }
+
+/// Run a zig-zag (MMG regime).
+pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, crate::error::Error> {
+    let super::Manoeuvre::Zigzag {
+        rudder_rad,
+        check_rad,
+        executes,
+    } = c.spec.manoeuvre
+    else {
+        unreachable!("dispatched by kind")
+    };
+    let program = plan(rudder_rad, check_rad, c.spec.side, executes);
+    let set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
+    let mut stop = stop_rule(executes);
+    let track = crate::sim::run(c.model, &c.start, &program, &set, &mut stop)?;
+    let metrics = measure(&track, c.spec.side, check_rad, executes, c.length_m, set.time_limit_s);
+    Ok(super::context::Outcome {
+        time_limit_s: set.time_limit_s,
+        metrics,
+        track,
+        spiral: None,
+        low_speed: false,
+    })
+}

@@ -1,0 +1,131 @@
+//! What every manoeuvre's `execute` is given and gives back, so that each kind of trial
+//! says in its own file how it is run: its approach, its force model, its plan, its stop
+//! rule, its measure and its time limit. `evaluate::run_trial` builds one [`Context`] and
+//! dispatches once ([`super::execute`]).
+
+use super::{Metrics, TrialSpec};
+use crate::error::Error;
+use crate::physics::ShipModel;
+use crate::sim::track::Track;
+use crate::sim::{EngineResponse, Scheme, Settings, Start};
+use crate::vessel::Telegraph;
+
+/// A trial about to run.
+pub struct Context<'a> {
+    /// The ship as this run sees it (the low-speed model throughout for a low-speed-only hull).
+    pub model: &'a ShipModel,
+    /// The trial.
+    pub spec: &'a TrialSpec,
+    /// The steady approach the run starts from.
+    pub start: Start,
+    /// Approach speed \[m/s\].
+    pub approach_speed_m_s: f64,
+    /// Revolutions at the approach \[1/s\].
+    pub rps: f64,
+    /// L_pp \[m\].
+    pub length_m: f64,
+    /// RK4's step as a fraction of L/U.
+    pub step_l_over_u: f64,
+    /// Dormand–Prince's tolerance for the MMG runs, `None` for RK4 throughout.
+    pub tolerance: Option<f64>,
+}
+
+/// What a manoeuvre's run produced.
+pub struct Outcome {
+    /// The time limit the run had \[s\].
+    pub time_limit_s: f64,
+    /// The figures.
+    pub metrics: Metrics,
+    /// The track.
+    pub track: Track,
+    /// The steps of a spiral.
+    pub spiral: Option<Vec<super::spiral::SpiralPoint>>,
+    /// Whether the run used the low-speed force model.
+    pub low_speed: bool,
+}
+
+impl Context<'_> {
+    /// L/U at the approach \[s\].
+    pub fn l_over_u(&self) -> f64 {
+        self.length_m / self.approach_speed_m_s
+    }
+
+    /// RK4's step at the approach \[s\].
+    pub fn dt_s(&self) -> f64 {
+        self.step_l_over_u * self.l_over_u()
+    }
+
+    /// The integration scheme of a run at `speed_m_s`.
+    pub fn scheme(&self, speed_m_s: f64) -> Scheme {
+        Scheme::for_run(self.tolerance, self.length_m, speed_m_s)
+    }
+
+    /// The settings of a run at the approach: the trial's time limit or `default_l_over_u` L/U.
+    pub fn settings(&self, default_l_over_u: f64) -> Settings {
+        Settings {
+            dt_s: self.dt_s(),
+            time_limit_s: self.spec.time_limit_s.unwrap_or(default_l_over_u * self.l_over_u()),
+            approach_speed_m_s: self.approach_speed_m_s,
+            engine: Default::default(),
+            scheme: self.scheme(self.approach_speed_m_s),
+        }
+    }
+
+    /// The ship in the low-speed regime, scaled at this run's approach.
+    pub fn low_speed(&self) -> ShipModel {
+        self.model.low_speed(self.approach_speed_m_s, self.rps)
+    }
+}
+
+/// A vessel's telegraph resolved once per run: full ahead at the vessel's test speed (the
+/// engine's full ahead does not change with the approach speed of a run) and the engine's
+/// response to an order.
+pub struct Telegraphs<'a> {
+    engine: &'a crate::vessel::Engine,
+    file: &'a str,
+    /// Full-ahead revolutions \[1/s\].
+    pub n_full: f64,
+    /// How the engine answers an order.
+    pub response: EngineResponse,
+}
+
+impl<'a> Telegraphs<'a> {
+    /// The telegraph of a model's vessel; an error when it has no engine.
+    pub fn of(model: &'a ShipModel) -> Result<Telegraphs<'a>, Error> {
+        let v = model.vessel();
+        let engine = v.engine.as_ref().ok_or_else(|| {
+            Error::input(
+                v.file.clone(),
+                "engine",
+                "a stopping trial needs an [engine] section, found none",
+            )
+        })?;
+        let n_full = model.self_propulsion_rps(v.test_speed_m_s).ok_or_else(|| {
+            Error::input(
+                v.file.clone(),
+                "propeller[0]",
+                "no self-propulsion point at the test speed for full ahead",
+            )
+        })?;
+        Ok(Telegraphs {
+            engine,
+            file: &v.file,
+            n_full,
+            response: EngineResponse {
+                ramp_rps_per_s: engine.ramp_rps_per_s(n_full),
+                lag_s: engine.time_constant_s,
+            },
+        })
+    }
+
+    /// The revolutions \[1/s\] of an order.
+    pub fn rps(&self, order: Telegraph) -> Result<f64, Error> {
+        self.engine.rps(order, self.n_full).ok_or_else(|| {
+            Error::input(
+                self.file.to_string(),
+                "engine",
+                format!("the engine has no `{}` order (no astern capability?)", order.name()),
+            )
+        })
+    }
+}
