@@ -149,3 +149,30 @@ fn spiral_is_mirror_symmetric_for_a_symmetric_ship() {
         assert!((a - b).abs() < 1e-6, "{k}: {a} vs {b}");
     }
 }
+
+/// `plot` on the course-stability trial file draws the spiral (with both sweeps) and the
+/// pull-out pair (it wrote nothing before), as well-formed SVG.
+#[test]
+fn plot_draws_the_spiral_and_the_pull_out() {
+    let d = tempfile::tempdir().unwrap();
+    let out = assert_cmd::Command::cargo_bin("seatrial")
+        .unwrap()
+        .args(["plot", "trials/kvlcc2-model-course-stability.toml", "--out"])
+        .arg(d.path())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let listed = String::from_utf8(out.stdout).unwrap();
+    for name in ["spiral-starboard.svg", "pull-out-20.svg"] {
+        let p = d.path().join("kvlcc2-model-course-stability").join(name);
+        assert!(listed.contains(name), "{listed}");
+        let svg = std::fs::read_to_string(&p).unwrap();
+        let doc = roxmltree::Document::parse(&svg).expect("well-formed SVG");
+        assert!(
+            doc.descendants().filter(|n| n.has_tag_name("polyline")).count() >= 2,
+            "{name}"
+        );
+    }
+    let spiral = std::fs::read_to_string(d.path().join("kvlcc2-model-course-stability/spiral-starboard.svg")).unwrap();
+    assert!(spiral.contains("first sweep") && spiral.contains("sweep back"));
+}

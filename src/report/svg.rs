@@ -1,7 +1,10 @@
 //! SVG figures (plotters, SVG backend only): turning circles with ship outlines
 //! and the advance, transfer and tactical diameter marked, both sides on one
 //! figure; zig-zag heading and rudder against time with the overshoots marked;
-//! the crash-stop track with its reaches marked. Axes in ship lengths.
+//! the crash-stop track with its reaches marked (axes in ship lengths); the direct spiral
+//! (steady yaw rate against rudder angle, both sweeps, so an unstable ship's hysteresis loop
+//! shows), the pull-out (yaw rate against time, both sides on one figure) and the
+//! acceleration from rest (speed against time).
 
 use crate::evaluate::TrialResult;
 use crate::sim::track::Track;
@@ -317,8 +320,138 @@ pub fn stopping(t: &TrialResult, l: f64, b: f64, title: &str) -> Result<String, 
     Ok(svg)
 }
 
+/// The direct spiral: steady yaw rate against rudder angle, the sweep from one side to the
+/// other and back drawn apart, so the hysteresis loop of a course-unstable ship shows.
+pub fn spiral(t: &TrialResult, title: &str) -> Result<String, String> {
+    let points = t.spiral.as_ref().ok_or("no spiral points")?;
+    let sweep = |name: &str| -> Vec<(f64, f64)> {
+        points
+            .iter()
+            .filter(|p| p.sweep == name)
+            .map(|p| (p.rudder_deg, p.yaw_rate_deg_s))
+            .collect()
+    };
+    let (down, up) = (sweep("down"), sweep("up"));
+    let xmax = points.iter().map(|p| p.rudder_deg.abs()).fold(1.0, f64::max) * 1.1;
+    let ymax = points.iter().map(|p| p.yaw_rate_deg_s.abs()).fold(1e-3, f64::max) * 1.15;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (800, 600)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let mut chart = axes(
+            &root,
+            title,
+            -xmax..xmax,
+            -ymax..ymax,
+            "rudder angle δ [deg] (to starboard +)",
+            "steady yaw rate r [deg/s] (to starboard +)",
+        )?;
+        for (a, b) in [((-xmax, 0.0), (xmax, 0.0)), ((0.0, -ymax), (0.0, ymax))] {
+            chart
+                .draw_series(LineSeries::new(vec![a, b], GREY.mix(0.5).stroke_width(1)))
+                .map_err(fail)?;
+        }
+        for (pts, colour, label) in [(down, STBD, "first sweep"), (up, PORT, "sweep back")] {
+            chart
+                .draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
+                .map_err(fail)?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+            chart
+                .draw_series(pts.into_iter().map(|p| Circle::new(p, 3, colour.filled())))
+                .map_err(fail)?;
+        }
+        draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
+/// One labelled line of a figure: its points, colour and label.
+type Series = (Vec<(f64, f64)>, RGBColor, String);
+
+/// Pull-outs: yaw rate against time after the rudder is put amidships, one line a side.
+pub fn pullout(trials: &[&TrialResult], title: &str) -> Result<String, String> {
+    let series: Vec<Series> = trials
+        .iter()
+        .filter_map(|t| {
+            let track = t.track.as_ref()?;
+            let pts = track.samples.iter().map(|s| (s.t, s.state.r.to_degrees())).collect();
+            Some((pts, side_colour(t), t.spec.name.clone()))
+        })
+        .collect();
+    if series.is_empty() {
+        return Err("no track kept".into());
+    }
+    let t1 = series
+        .iter()
+        .filter_map(|(p, ..)| p.last().map(|x| x.0))
+        .fold(1.0, f64::max);
+    let ymax = series
+        .iter()
+        .flat_map(|(p, ..)| p.iter().map(|x| x.1.abs()))
+        .fold(1e-3, f64::max)
+        * 1.15;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, 500)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let mut chart = axes(
+            &root,
+            title,
+            0.0..t1,
+            -ymax..ymax,
+            "time after the rudder is put amidships [s]",
+            "yaw rate r [deg/s] (to starboard +)",
+        )?;
+        chart
+            .draw_series(LineSeries::new(
+                vec![(0.0, 0.0), (t1, 0.0)],
+                GREY.mix(0.5).stroke_width(1),
+            ))
+            .map_err(fail)?;
+        for (pts, colour, label) in series {
+            chart
+                .draw_series(LineSeries::new(pts, colour.stroke_width(2)))
+                .map_err(fail)?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+        }
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
+/// Acceleration from rest: speed through the water against time.
+pub fn acceleration(t: &TrialResult, title: &str) -> Result<String, String> {
+    let track = t.track.as_ref().ok_or("no track kept")?;
+    let pts: Vec<(f64, f64)> = track
+        .samples
+        .iter()
+        .map(|s| (s.t, crate::units::to_kn(s.state.speed())))
+        .collect();
+    let t1 = track.last().t.max(1e-9);
+    let vmax = pts.iter().map(|p| p.1).fold(1e-3, f64::max) * 1.15;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, 500)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let mut chart = axes(&root, title, 0.0..t1, 0.0..vmax, "time [s]", "speed [kn]")?;
+        chart
+            .draw_series(LineSeries::new(pts, ONE.stroke_width(2)))
+            .map_err(fail)?
+            .label("speed through the water")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], ONE.stroke_width(2)));
+        draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
 /// Write the figures of one vessel's kept tracks under `<out>/<folder>/`:
-/// one per turning pair (both sides on one figure), zig-zag and stopping run.
+/// one per turning pair (both sides on one figure), zig-zag, stopping run, spiral, pull-out
+/// pair and acceleration.
 /// Returns the written paths relative to `out`.
 pub fn write_plots(
     r: &crate::evaluate::VesselResult,
@@ -361,7 +494,18 @@ pub fn write_plots(
                 &t.spec.name,
                 stopping(t, l, b, &format!("{} — {}", v.name, t.spec.name)),
             )?,
-            Manoeuvre::Spiral { .. } | Manoeuvre::PullOut { .. } | Manoeuvre::Acceleration { .. } => {}
+            Manoeuvre::Spiral { .. } => save(&t.spec.name, spiral(t, &format!("{} — {}", v.name, t.spec.name)))?,
+            Manoeuvre::PullOut { .. } => {
+                if done.contains(&base) {
+                    continue;
+                }
+                done.push(base);
+                let pair: Vec<&TrialResult> = r.trials.iter().filter(|x| super::group_name(x) == base).collect();
+                save(base, pullout(&pair, &format!("{} — {base}", v.name)))?;
+            }
+            Manoeuvre::Acceleration { .. } => {
+                save(&t.spec.name, acceleration(t, &format!("{} — {}", v.name, t.spec.name)))?
+            }
         }
     }
     Ok(written)
