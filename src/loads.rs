@@ -1,4 +1,4 @@
-//! The textbook's anchoring load calculation (shared/reference/ship-forces-textbook.txt,
+//! The textbook's anchoring load calculation (the ship-handling textbook the project grew from; docs/methods.md §G,
 //! "the impact of wind and current on the vessel"): with wind and current from
 //! the same direction, the holding force the anchor must provide is
 //! F = F_B + F'_T + F'_G, where

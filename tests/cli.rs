@@ -979,3 +979,26 @@ fn poster_of_the_manoeuvring_information() {
     assert_eq!(out.matches("MANOEUVRING INFORMATION").count(), 3);
     assert!(out.contains("— Twin-screw ferry (assumed)") && out.contains("particulars.beam_m"));
 }
+
+/// The repository carries its own method notes and cites no path outside itself.
+#[test]
+fn no_tracked_file_cites_a_path_outside_the_repository() {
+    let out = std::process::Command::new("git").args(["ls-files"]).output();
+    let Some(out) = out.ok().filter(|o| o.status.success()) else {
+        return; // not a git checkout (a source tarball): nothing to list
+    };
+    let files = String::from_utf8(out.stdout).unwrap();
+    let mut offenders = Vec::new();
+    for f in files.lines().filter(|f| {
+        (f.ends_with(".rs") || f.ends_with(".toml") || f.ends_with(".md") || f.ends_with(".sh")) && *f != "tests/cli.rs"
+    }) {
+        let text = std::fs::read_to_string(f).unwrap_or_default();
+        for needle in ["shared/reference", "../shared", "reference page"] {
+            if text.contains(needle) {
+                offenders.push(format!("{f}: {needle}"));
+            }
+        }
+    }
+    assert!(offenders.is_empty(), "{offenders:#?}");
+    assert!(std::path::Path::new("docs/methods.md").is_file());
+}

@@ -1,5 +1,5 @@
 //! Vessels estimated from main particulars: the estimated KVLCC2 against the
-//! measured-coefficient prediction and against the reference page's independent
+//! measured-coefficient prediction and against an independent
 //! implementation, the frozen file, and bad estimation input.
 
 use assert_cmd::Command;

@@ -65,7 +65,7 @@ fn kvlcc2_resistance_and_wake_match_a_hand_calculation() {
     sig4(v.hull.r0, r0);
     sig4(v.propeller.wake_fraction, w);
     sig4(e.roughness_allowance, dcf);
-    // The reference page's figures for the same hull: S/Ld 3.959, k 0.3129, C_F at the ship 0.001395.
+    // Published figures of the same estimation formulas for this hull: S/Ld 3.959, k 0.3129, C_F at the ship 0.001395.
     sig4(s_ld, 3.959);
     sig4(k, 0.3129);
     sig4(cfs, 0.001395);

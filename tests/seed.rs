@@ -1,4 +1,4 @@
-//! The seed propulsion model (issue #4 item 6; reference page §4 and the textbook's
+//! The seed propulsion model (issue #4 item 6; docs/methods.md §C and the textbook's
 //! "Propulsion"): thrust from the engine data only. Checked against its own defining
 //! figures (T_e = N η η_s η_g / V at the approach, bollard 1.10 T_e, astern 0.75 T_e),
 //! and against the same KVLCC2 with its open-water K_T curve and the four-quadrant

@@ -1,4 +1,4 @@
-//! Twin screw (reference page `low-speed-astern-twin-wind.md` §5): the "Test this" values,
+//! Twin screw (method notes (docs/methods.md) §5): the "Test this" values,
 //! the textbook's rules for one engine working alone, mirror symmetry of a symmetric twin,
 //! side forces cancelling between opposite-handed propellers, and the spin on the spot.
 //! The example ferry (trials/vessels/twin-screw-ferry.toml) is assumed throughout: no public

@@ -1,7 +1,7 @@
 //! Validation of the turning circle against outside references and internal
 //! consistency checks (convergence, Froude scaling, mirror symmetry).
 //!
-//! References (shared/reference/mmg-kvlcc2.md and issue #2):
+//! References (docs/methods.md §A and issue #2):
 //! - the MMG paper model's published KVLCC2 prediction (Yasukawa & Yoshimura 2015,
 //!   model scale, 15.8 °/s, self-propulsion rps, midship point);
 //! - the SIMMAN 2008 MARIN free-running model measurements.
@@ -107,7 +107,7 @@ fn regression_against_the_paper_model() {
 /// Against the SIMMAN 2008 MARIN free-running measurements. Tolerance 0.25 L:
 /// the MMG standard method with this coefficient set is a regression model of
 /// captive tests, expected within about 0.25 L of free-running results
-/// (reference page); the scatter between facilities' free-running KVLCC2 tests
+/// (docs/methods.md); the scatter between facilities' free-running KVLCC2 tests
 /// is of the same order. Differences are printed and reported in the README.
 #[test]
 fn against_marin_free_running_measurements() {
@@ -337,7 +337,7 @@ fn linear_course_stability_index() {
     assert!((s2.index - hull.index).abs() < 1e-6);
 }
 
-/// The textbook (ship-forces-textbook.txt, "Vessel speed"): the diameter of the steady turn at
+/// The textbook (the ship-handling textbook the project grew from, "Vessel speed"): the diameter of the steady turn at
 /// a given rudder angle does not depend on the approach speed, while the early part of the
 /// circle does. In the model the steady turn is speed-free (constant coefficients, the
 /// self-propulsion point at each speed), and the early part depends on the speed through the

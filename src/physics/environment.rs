@@ -1,4 +1,4 @@
-//! Wind and uniform current (reference page `low-speed-astern-twin-wind.md`
+//! Wind and uniform current (method notes (docs/methods.md)
 //! §6, §7).
 //!
 //! Current: for a current uniform in space and constant in time the MMG
@@ -19,7 +19,7 @@ pub const BLENDERMANN: [(&str, [f64; 4]); 7] = [
     ("tanker-ballast", [0.70, 0.75, 0.55, 0.40]),
 ];
 
-/// Isherwood (1972) coefficients by apparent wind angle (reference page §6, as in MSS
+/// Isherwood (1972) coefficients by apparent wind angle (docs/methods.md §6, as in MSS
 /// `isherwood72.m`): [γ°, A0…A6, B0…B6, C0…C5], one row per 10°.
 #[allow(clippy::approx_constant)] // 3.14 is a table value (A1 at 150°), not π
 pub const ISHERWOOD: [[f64; 21]; 19] = [
@@ -254,7 +254,7 @@ mod tests {
         }
     }
 
-    // "Test this" values of the reference page §6 (Blendermann, container, A_F/A_L = 1/3, s_L = 0).
+    // "Test this" values of the docs/methods.md §6 (Blendermann, container, A_F/A_L = 1/3, s_L = 0).
     #[test]
     fn blendermann_reference_values() {
         let w = container();

@@ -1,10 +1,9 @@
 //! Four-quadrant open-water propeller thrust: the Wageningen B4-70 (P/D 1.0)
 //! Fourier model, valid for any sign of the revolutions and the advance speed
-//! (reference page `low-speed-astern-twin-wind.md` §1a).
+//! (method notes (docs/methods.md) §1a).
 //!
 //! Coefficients: NTNU-MCS/MarPowSim `thrusterInit.m` (credited there to Smogeli
-//! 2006), from the MARIN four-quadrant B-series tests. P/D 1.0 is the reference
-//! page's inference (it reproduces the Oosterveld & van Oossanen B4-70 polynomial).
+//! 2006), from the MARIN four-quadrant B-series tests. P/D 1.0 is an inference (it reproduces the Oosterveld & van Oossanen B4-70 polynomial).
 
 use std::f64::consts::PI;
 
@@ -68,7 +67,7 @@ pub fn scale_to(kt_ship_at_j0: f64, j0: f64) -> f64 {
 mod tests {
     use super::*;
 
-    // "Test this" values of the reference page §1a.
+    // "Test this" values of the docs/methods.md §1a.
     #[test]
     fn reference_values() {
         assert!((ct_star(0.0) - 0.2344).abs() < 5e-4, "{}", ct_star(0.0));

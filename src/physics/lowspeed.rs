@@ -1,5 +1,5 @@
-//! Low-speed, large-drift and astern forces (reference page
-//! `low-speed-astern-twin-wind.md` §1c, §2, §3): the hull's cross-flow model,
+//! Low-speed, large-drift and astern forces (docs/methods.md
+//! §1c, §2, §3): the hull's cross-flow model,
 //! the propeller's lateral force when working astern, and the rudder inflow
 //! with the propeller race reversed. Every formula here is finite as U → 0 and
 //! for sternway; nothing divides by a speed that can reach zero.
@@ -154,7 +154,7 @@ pub const K_REV: f64 = 0.144;
 /// See [`K_REV`].
 pub const C_PR: f64 = -0.176;
 
-/// Rudder inflow speed u_R \[m/s\] at low speed and astern (reference page §1c),
+/// Rudder inflow speed u_R \[m/s\] at low speed and astern (docs/methods.md §1c),
 /// with the reference's two astern branches joined continuously at u = 0.
 ///
 /// `u` surge, `u_p` = u(1 − w_P) the propeller advance speed (u for sternway),
@@ -189,7 +189,7 @@ pub fn rudder_inflow(u: f64, u_p: f64, thrust: f64, n: f64, rho: f64, dp: f64, e
 mod tests {
     use super::*;
 
-    // "Test this" values of the reference page §2–§3.
+    // "Test this" values of the docs/methods.md §2–§3.
     #[test]
     fn hoerner_values() {
         assert!((hoerner_cd(1.0) - 0.826).abs() < 1e-3, "{}", hoerner_cd(1.0));

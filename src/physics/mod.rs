@@ -291,7 +291,7 @@ impl ShipModel {
         }
     }
 
-    /// Low-speed and astern forces (reference page `low-speed-astern-twin-wind.md`
+    /// Low-speed and astern forces (method notes (docs/methods.md)
     /// §1–§3, and §5 for a twin screw): finite at U = 0 and for any sign of u and n.
     fn forces_low_speed(&self, s: &State, c: &Controls, kt_scale: f64) -> Forces {
         let v = &self.vessel;
@@ -367,7 +367,7 @@ impl ShipModel {
     }
 
     /// MMG standard forces (first quadrant: u > 0, n > 0); a twin screw sums its two
-    /// units (reference page §5), each with its own inflow u − y_P r.
+    /// units (docs/methods.md §5), each with its own inflow u − y_P r.
     #[inline]
     fn forces_mmg(&self, s: &State, c: &Controls) -> Forces {
         let v = &self.vessel;

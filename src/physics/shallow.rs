@@ -1,13 +1,13 @@
-//! Shallow-water corrections (reference page `low-speed-astern-twin-wind.md` §8):
+//! Shallow-water corrections (method notes (docs/methods.md) §8):
 //! the Kijima et al. (1990) and Ankudinov factors as compiled by Taimuri et al.
 //! (2020), Ocean Eng. 218:108103, in the form coded in nikpau/mmgdynamics
-//! `_shallow_water_hdm` (the reference page's pointer for the terms it does not
+//! `_shallow_water_hdm` (the pointer for the terms the compilation does not
 //! print). With τ = T/H and h = H/T − 1:
 //!
-//! - linear terms (reference page): Y'_v ×= −τ + (1 − τ)^−(0.4 C_b B/T),
+//! - linear terms (docs/methods.md): Y'_v ×= −τ + (1 − τ)^−(0.4 C_b B/T),
 //!   N'_r ×= −τ + (1 − τ)^−(1.5 − 14.28 T/L);
-//! - w_P0 ×= 1 + (−4.932 + 0.6425 C_b L/T − 0.0165 (C_b L/T)²) τ^1.655 (reference page);
-//! - nonlinear terms: Ankudinov's K0, K1, K2 (reference page) with B₁ = C_b B (1 + B/L)²
+//! - w_P0 ×= 1 + (−4.932 + 0.6425 C_b L/T − 0.0165 (C_b L/T)²) τ^1.655 (docs/methods.md);
+//! - nonlinear terms: Ankudinov's K0, K1, K2 (docs/methods.md) with B₁ = C_b B (1 + B/L)²
 //!   build f_nr = K0 + ½K1 B₁/T + ⅓K2 (B₁/T)², f_yv = 1.5 f_nr − 0.5,
 //!   f_yr = K0 + ⅖K1 B₁/T + (24/105)K2 (B₁/T)², g_nr = K0 + (8/15)K1 B₁/T + (40/105)K2 (B₁/T)²,
 //!   applied as X'_vv, X'_vvvv, Y'_vvv, Y'_vvr, Y'_vrr, N'_vvv × f_yv; X'_rr × f_nr;
@@ -68,7 +68,7 @@ impl Factors {
     };
 }
 
-/// Ankudinov's K0, K1, K2 at h = H/T − 1 (reference page §8).
+/// Ankudinov's K0, K1, K2 at h = H/T − 1 (docs/methods.md §8).
 pub fn ankudinov_k(h: f64, b_over_t: f64) -> (f64, f64, f64) {
     let k0 = 1.0 + 0.0775 / h.powi(2) - 0.011 / h.powi(3) + 0.000068 / h.powi(5);
     let k1 = -0.0643 / h + 0.0724 / h.powi(2) - 0.0113 / h.powi(3) + 0.0000767 / h.powi(5);
@@ -148,7 +148,7 @@ mod tests {
         Vessel::load(Path::new("trials/vessels/kvlcc2.toml")).unwrap()
     }
 
-    // "Test this" values of the reference page §8: KVLCC2, H/T 1.5.
+    // "Test this" values of the docs/methods.md §8: KVLCC2, H/T 1.5.
     #[test]
     fn kvlcc2_at_h_over_t_1_5() {
         let v = kvlcc2();

@@ -1,4 +1,4 @@
-//! Spin on the spot of a twin-screw ship (reference page `low-speed-astern-twin-wind.md`
+//! Spin on the spot of a twin-screw ship (method notes (docs/methods.md)
 //! §5; the textbook's "turning the ship on the spot when the propellers are working
 //! against each other"; A.601 low-speed manoeuvring).
 //!

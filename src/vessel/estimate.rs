@@ -1,10 +1,10 @@
-//! MMG coefficients estimated from main particulars (shared/reference/estimation.md):
+//! MMG coefficients estimated from main particulars (docs/methods.md §C):
 //! Kijima et al. (1990) and Yoshimura & Masumoto (2012) hull derivatives, Zhou
 //! et al. (1983) added masses, Fujii's lift slope, Yoshimura's interaction
 //! factors, Taylor's wake, Holtrop's thrust deduction, ITTC-1957 resistance
 //! with Watanabe's form factor and Denny–Mumford's wetted surface, and the
 //! Wageningen B-series K_T fitted by a quadratic. Each formula is the majority
-//! form of the public copies the reference page compares.
+//! form of the public copies compared (docs/methods.md §C).
 
 use super::schema::{EstimationMethod, HullModelName, PropellerModelName, VesselFile};
 use crate::input::Checker;

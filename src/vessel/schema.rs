@@ -171,7 +171,7 @@ pub struct HullSection {
     pub N_vvr: Option<f64>,
     pub N_vrr: Option<f64>,
     pub N_rrr: Option<f64>,
-    /// Low-speed and astern hull parameters (defaults: the reference page's combination rule).
+    /// Low-speed and astern hull parameters (defaults: the combination rule of docs/methods.md §3).
     pub low_speed: Option<LowSpeedSection>,
     /// Scale λ_M of the model on which `resistance` and the propeller's `wake_fraction` were
     /// measured. When it differs from `[vessel] scale_ratio`, both are extrapolated to the run
