@@ -8,6 +8,38 @@ use crate::error::{Error, InputError};
 use serde::de::DeserializeOwned;
 use std::path::{Path, PathBuf};
 
+/// The kinds of seatrial input file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FileKind {
+    /// A vessel file (`[vessel]`, `[particulars]`, …).
+    Vessel,
+    /// A trial script (`vessel = "…"`, `[[trial]]`).
+    Trial,
+    /// A fleet file (`[[member]]`).
+    Fleet,
+}
+
+impl FileKind {
+    fn name(self) -> &'static str {
+        match self {
+            FileKind::Vessel => "vessel",
+            FileKind::Trial => "trial",
+            FileKind::Fleet => "fleet",
+        }
+    }
+
+    /// What to do with a file of this kind.
+    fn command(self) -> &'static str {
+        match self {
+            FileKind::Vessel => {
+                "run the IMO programme on it with `seatrial check FILE`, or name it in a trial file's `vessel = \"…\"`"
+            }
+            FileKind::Trial => "run it with `seatrial run FILE`",
+            FileKind::Fleet => "check it with `seatrial check --fleet FILE`",
+        }
+    }
+}
+
 /// One input file: its name for messages, its text, and a span-preserving parse.
 pub struct Source {
     /// The file name as shown in messages.
@@ -41,6 +73,41 @@ impl Source {
             path,
             text,
             doc,
+        }
+    }
+
+    /// What kind of seatrial file this looks like, from its top-level keys: a trial file names
+    /// its vessel (`vessel = "…"`) and has `[[trial]]`s, a vessel file has `[particulars]`, a
+    /// fleet file `[[member]]`s. `None` when it is none of them (or not TOML).
+    pub fn looks_like(&self) -> Option<FileKind> {
+        let doc = self.doc.as_ref()?;
+        let has = |k: &str| doc.get(k).is_some();
+        if doc.get("vessel").is_some_and(|v| v.is_str()) || has("trial") {
+            Some(FileKind::Trial)
+        } else if has("particulars") {
+            Some(FileKind::Vessel)
+        } else if has("member") {
+            Some(FileKind::Fleet)
+        } else {
+            None
+        }
+    }
+
+    /// An error when this file is of another kind than `expected`, saying which command takes
+    /// it (a vessel file given to `run`, a trial file given to `check`).
+    pub fn expect_kind(&self, expected: FileKind) -> Result<(), Error> {
+        match self.looks_like() {
+            Some(k) if k != expected => Err(Error::input(
+                self.name.clone(),
+                "",
+                format!(
+                    "this is a {} file, not a {} file: {}",
+                    k.name(),
+                    expected.name(),
+                    k.command()
+                ),
+            )),
+            _ => Ok(()),
         }
     }
 

@@ -216,8 +216,8 @@ fn validate_accepts_bundled_files() {
     for dir in ["trials", "trials/vessels", "trials/fleet"] {
         for e in std::fs::read_dir(dir).unwrap() {
             let p = e.unwrap().path();
-            // The anchoring example carries only what `loads` reads.
-            if p.extension().is_some_and(|x| x == "toml") && !p.ends_with("seed-anchoring-example.toml") {
+            // Every bundled example validates, the anchoring example as a loads file.
+            if p.extension().is_some_and(|x| x == "toml") {
                 files.push(p.display().to_string());
             }
         }
@@ -1001,4 +1001,27 @@ fn no_tracked_file_cites_a_path_outside_the_repository() {
     }
     assert!(offenders.is_empty(), "{offenders:#?}");
     assert!(std::path::Path::new("docs/methods.md").is_file());
+}
+
+/// A vessel file given to `run`, or a trial file given to `check`, says what it is and which
+/// command takes it.
+#[test]
+fn a_file_of_the_other_kind_names_the_command_that_takes_it() {
+    let out = seatrial().args(["run", "trials/vessels/kvlcc2.toml"]).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("this is a vessel file") && err.contains("seatrial check"),
+        "{err}"
+    );
+    let out = seatrial()
+        .args(["check", "trials/kvlcc2-turning.toml"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("this is a trial file") && err.contains("seatrial run"),
+        "{err}"
+    );
 }

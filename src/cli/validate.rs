@@ -1,4 +1,4 @@
-//! `seatrial validate`: a vessel or trial file checked without simulating.
+//! `seatrial validate`: a vessel, trial or loads file checked without simulating.
 
 use super::*;
 
@@ -15,6 +15,19 @@ pub(super) fn validate(path: &Path) -> u8 {
         Ok(t) => t.contains_key("vessel") && t.get("vessel").is_some_and(|v| v.is_str()),
         Err(_) => false,
     };
+    // A loads file (`[anchoring]`, for `seatrial loads anchor`) is validated as one.
+    if table.as_ref().is_ok_and(|t| t.contains_key("anchoring")) {
+        return match crate::loads::load(path) {
+            Ok(_) => print_status(
+                &format!("ok: {} — loads file (seatrial loads anchor)\n", src.name),
+                EXIT_PASS,
+            ),
+            Err(e) => {
+                print_error(&e);
+                EXIT_ERROR
+            }
+        };
+    }
     if is_trial {
         match trial::load(path) {
             Ok(tf) => {

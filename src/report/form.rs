@@ -134,7 +134,11 @@ pub fn build(v: &VesselResult) -> Form {
         stability: Vec::new(),
         error: v.error.as_ref().map(|e| e.to_string()),
         result,
-        decides: decided.unwrap_or_else(|| "none of these trials is an IMO criterion, or none could be run".into()),
+        decides: if v.error.is_some() {
+            "the vessel could not be evaluated: see the error above".into()
+        } else {
+            decided.unwrap_or_else(|| "none of these trials is an IMO criterion, or none could be run".into())
+        },
     };
     let Some(ves) = &v.vessel else {
         return form;
