@@ -267,6 +267,21 @@ pub fn display_path(path: &Path) -> String {
 /// Add a "did you mean" to serde's unknown-field and unknown-variant messages.
 fn improve_message(msg: &str) -> String {
     let msg = msg.trim_end();
+    // serde's type names read as a person would write them.
+    if let Some(rest) = msg.strip_prefix("invalid type: ") {
+        let (found, expected) = rest.split_once(", expected ").unwrap_or((rest, ""));
+        let found = match found.strip_prefix("string ") {
+            Some(text) => format!("the text {text} (a number is written without quotes)"),
+            None => found.to_string(),
+        };
+        let expected = match expected {
+            "f64" | "f32" => "a number".to_string(),
+            "u32" | "u64" | "usize" | "i64" | "i32" => "a whole number".to_string(),
+            "a boolean" | "bool" => "true or false".to_string(),
+            e => e.to_string(),
+        };
+        return format!("expected {expected}, found {found}");
+    }
     for kind in ["unknown field `", "unknown variant `"] {
         if let Some(rest) = msg.strip_prefix(kind) {
             let Some(end) = rest.find('`') else { break };
@@ -289,6 +304,20 @@ fn improve_message(msg: &str) -> String {
 /// (Jaro–Winkler similarity above 0.7, as clap uses for its suggestions).
 pub fn suggest<'a>(found: &str, candidates: &[&'a str]) -> Option<&'a str> {
     let found_l = found.to_ascii_lowercase();
+    // The abbreviations of a ship's sides that no similarity measure links to the words.
+    const ALIASES: [(&str, &str); 6] = [
+        ("stbd", "starboard"),
+        ("sb", "starboard"),
+        ("s", "starboard"),
+        ("ps", "port"),
+        ("p", "port"),
+        ("bb", "port"),
+    ];
+    if let Some((_, full)) = ALIASES.iter().find(|(a, _)| *a == found_l)
+        && let Some(c) = candidates.iter().find(|c| *c == full)
+    {
+        return Some(c);
+    }
     candidates
         .iter()
         .filter(|c| !c.is_empty())
@@ -301,6 +330,16 @@ pub fn suggest<'a>(found: &str, candidates: &[&'a str]) -> Option<&'a str> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn messages_read_as_a_person_writes() {
+        assert_eq!(
+            improve_message("invalid type: string \"32.2\", expected f64"),
+            "expected a number, found the text \"32.2\" (a number is written without quotes)"
+        );
+        assert_eq!(suggest("stbd", &["port", "starboard", "both"]), Some("starboard"));
+        assert_eq!(suggest("PS", &["port", "starboard", "both"]), Some("port"));
+    }
 
     #[test]
     fn suggestion_for_typo() {

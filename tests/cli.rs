@@ -257,7 +257,12 @@ fn wrong_type() {
     bad_vessel(
         "beam_m = 58.0",
         "beam_m = \"wide\"",
-        &["vessel.toml:23:10", "`particulars.beam_m`", "expected f64", "\"wide\""],
+        &[
+            "vessel.toml:23:10",
+            "`particulars.beam_m`",
+            "expected a number",
+            "the text \"wide\"",
+        ],
     );
 }
 
@@ -1024,4 +1029,36 @@ fn a_file_of_the_other_kind_names_the_command_that_takes_it() {
         err.contains("this is a trial file") && err.contains("seatrial run"),
         "{err}"
     );
+}
+
+/// Implausible but possible inputs warn with the usual range and its source: a hard-over angle
+/// in radians by mistake, a rudder far below the rule minimum; abbreviations get a suggestion.
+#[test]
+fn implausible_inputs_warn_and_abbreviations_are_understood() {
+    let f = Fixture::new();
+    for (from, to, expect) in [
+        ("max_deg = 35.0", "max_deg = 0.61", "is it in radians?"),
+        (
+            "area_m2 = 112.5",
+            "area_m2 = 11.25",
+            "less than half DNV's rule minimum",
+        ),
+    ] {
+        let v = f.vessel_with(from, to);
+        let out = seatrial().arg("validate").arg(&v).output().unwrap();
+        assert_eq!(out.status.code(), Some(0));
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(expect), "{err}");
+    }
+    let d = tempfile::tempdir().unwrap();
+    std::fs::copy("trials/vessels/kvlcc2.toml", d.path().join("v.toml")).unwrap();
+    let t = d.path().join("t.toml");
+    std::fs::write(
+        &t,
+        "vessel = \"v.toml\"\n[[trial]]\nkind = \"turning\"\nside = \"stbd\"\n",
+    )
+    .unwrap();
+    let out = seatrial().arg("validate").arg(&t).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("did you mean `starboard`?"));
 }

@@ -309,6 +309,29 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
                 SOLAS_MAIN_RATE_DEG_S * froude
             ));
         }
+        // Implausible but possible: a hard-over angle in radians by mistake, a rudder far smaller
+        // than the rule minimum. DNV's rule formula for the rudder area of a merchant ship,
+        // A_R = (L T / 100)(1 + 25 (B/L)²) (DNV Rules for Ships, Pt.3 Ch.3, rudder and steering).
+        if ru.max_deg.is_finite() && ru.max_deg > 0.0 && ru.max_deg < 10.0 {
+            warnings.push(format!(
+                "`{k}.max_deg` = {} ° is an unusually small hard-over angle (35° is the usual, SOLAS II-1/29.3.2): \
+                 is it in radians? ({} rad = {:.1}°)",
+                ru.max_deg,
+                ru.max_deg,
+                ru.max_deg.to_degrees()
+            ));
+        }
+        let (l, t, b) = (f.particulars.length_pp_m, f.particulars.draught_m, f.particulars.beam_m);
+        let rule = l * t / 100.0 * (1.0 + 25.0 * (b / l).powi(2));
+        if rule.is_finite() && rule > 0.0 && ru.area_m2.is_finite() && ru.area_m2 < 0.5 * rule {
+            warnings.push(format!(
+                "`{k}.area_m2` = {} m² (A_R/(L·T) = {:.2} %) is less than half DNV's rule minimum \
+                 (L T/100)(1 + 25 (B/L)²) = {:.1} m²: is the area per rudder and in m²?",
+                ru.area_m2,
+                100.0 * ru.area_m2 / (l * t),
+                rule
+            ));
+        }
     }
     c.range(
         "vessel.track_reach_limit_L",
