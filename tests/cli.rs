@@ -476,7 +476,9 @@ fn every_bundled_trial_file_runs() {
     let out = tempfile::tempdir().unwrap();
     for entry in std::fs::read_dir("trials").unwrap() {
         let p = entry.unwrap().path();
-        if p.extension().is_some_and(|e| e == "toml") {
+        // A fleet file sits beside the trial files (`check --fleet`); `validate` covers it.
+        let fleet_file = std::fs::read_to_string(&p).is_ok_and(|t| t.contains("[[member]]"));
+        if p.extension().is_some_and(|e| e == "toml") && !fleet_file {
             seatrial()
                 .arg("run")
                 .arg(&p)

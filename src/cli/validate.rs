@@ -1,4 +1,4 @@
-//! `seatrial validate`: a vessel, trial or loads file checked without simulating.
+//! `seatrial validate`: a vessel, trial, fleet or loads file checked without simulating.
 
 use super::*;
 
@@ -15,6 +15,30 @@ pub(super) fn validate(path: &Path) -> u8 {
         Ok(t) => t.contains_key("vessel") && t.get("vessel").is_some_and(|v| v.is_str()),
         Err(_) => false,
     };
+    // A fleet file: its members listed and each one's file validated as a vessel.
+    if table.as_ref().is_ok_and(|t| t.contains_key("member")) {
+        let members = match fleet::read_fleet_file(path) {
+            Ok(m) => m,
+            Err(e) => {
+                print_error(&e);
+                return EXIT_ERROR;
+            }
+        };
+        let mut status = EXIT_PASS;
+        for m in &members {
+            if let Err(e) = Vessel::load(&m.path) {
+                print_error(&e);
+                status = EXIT_ERROR;
+            }
+        }
+        if status == EXIT_PASS {
+            return print_status(
+                &format!("ok: {} — fleet file of {} member(s)\n", src.name, members.len()),
+                EXIT_PASS,
+            );
+        }
+        return status;
+    }
     // A loads file (`[anchoring]`, for `seatrial loads anchor`) is validated as one.
     if table.as_ref().is_ok_and(|t| t.contains_key("anchoring")) {
         return match crate::loads::load(path) {
