@@ -59,7 +59,7 @@ pub(super) fn poster(
     let document = || -> std::io::Result<Vec<u8>> {
         let mut w = report::json::DocumentWriter::new(Vec::new())?;
         for r in &results {
-            w.push(&report::json::vessel_value(r))?;
+            w.push(&report::json::vessel_value(r).map_err(std::io::Error::other)?)?;
         }
         w.finish()
     };

@@ -192,7 +192,10 @@ impl ShipModel {
         let xg = vessel.lcg_m;
         // Sway–yaw coupling through v̇_m and ṙ (MMG eq. 4): constant, so inverted once.
         let m2 = Matrix2::new(mass + m_y, xg * mass, xg * mass, i_zg + xg * xg * mass + j_z);
-        let inv = m2.try_inverse().expect("positive-definite sway-yaw mass matrix");
+        // Positive definite for any validated vessel (m > 0, I_zG > 0, added masses ≥ 0); a
+        // determinant that underflows (a displacement of 1e-300 m³) gives NaN accelerations,
+        // which the simulator reports as a diverged run instead of stopping the program.
+        let inv = m2.try_inverse().unwrap_or_else(|| Matrix2::from_element(f64::NAN));
         let p = &vessel.propeller;
         let r = &vessel.rudder;
         let sign = |rot: Option<crate::vessel::Rotation>| match rot {

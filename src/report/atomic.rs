@@ -73,11 +73,29 @@ pub enum Durability {
 }
 
 /// A file being written atomically; [`AtomicFile::commit`] puts it in place,
-/// dropping it without a commit removes it.
+/// dropping it without a commit removes it (the temporary file removes itself, and its
+/// registration for the signal handler goes with `Registered`).
 pub struct AtomicFile {
-    tmp: Option<tempfile::NamedTempFile>,
+    tmp: tempfile::NamedTempFile,
+    _registered: Registered,
     target: PathBuf,
     keep_mode: Option<std::fs::Permissions>,
+}
+
+/// A temporary file's entry in the signal handler's list, for as long as it lives.
+struct Registered(PathBuf);
+
+impl Registered {
+    fn new(p: &Path) -> Registered {
+        register(p);
+        Registered(p.to_path_buf())
+    }
+}
+
+impl Drop for Registered {
+    fn drop(&mut self) {
+        unregister(&self.0);
+    }
 }
 
 fn err(path: &Path) -> impl Fn(std::io::Error) -> Error + '_ {
@@ -203,9 +221,9 @@ impl AtomicFile {
             b.permissions(std::fs::Permissions::from_mode(0o666));
         }
         let tmp = b.tempfile_in(dir).map_err(err(target))?;
-        register(tmp.path());
         Ok(AtomicFile {
-            tmp: Some(tmp),
+            _registered: Registered::new(tmp.path()),
+            tmp,
             target: target.to_path_buf(),
             keep_mode: existing.map(|m| m.permissions()),
         })
@@ -213,7 +231,7 @@ impl AtomicFile {
 
     /// The file to write to.
     pub fn file(&mut self) -> &mut File {
-        self.tmp.as_mut().expect("not committed").as_file_mut()
+        self.tmp.as_file_mut()
     }
 
     /// The target path.
@@ -222,24 +240,24 @@ impl AtomicFile {
     }
 
     /// Put the file in place.
-    pub fn commit(mut self, durability: Durability) -> Result<(), Error> {
-        let tmp = self.tmp.take().expect("not committed");
-        let e = err(&self.target);
-        let tmp_path = tmp.path().to_path_buf();
-        let result = (|| {
-            if let Some(mode) = &self.keep_mode {
-                tmp.as_file().set_permissions(mode.clone()).map_err(&e)?;
-            }
-            if durability == Durability::Synced {
-                tmp.as_file().sync_all().map_err(&e)?;
-            }
-            // The target may have become a FIFO or a folder since we looked.
-            check_target(&self.target)?;
-            tmp.persist(&self.target).map_err(|p| e(p.error))?;
-            Ok(())
-        })();
-        unregister(&tmp_path);
-        result
+    pub fn commit(self, durability: Durability) -> Result<(), Error> {
+        let AtomicFile {
+            tmp,
+            _registered,
+            target,
+            keep_mode,
+        } = self;
+        let e = err(&target);
+        if let Some(mode) = keep_mode {
+            tmp.as_file().set_permissions(mode).map_err(&e)?;
+        }
+        if durability == Durability::Synced {
+            tmp.as_file().sync_all().map_err(&e)?;
+        }
+        // The target may have become a FIFO or a folder since we looked.
+        check_target(&target)?;
+        tmp.persist(&target).map_err(|p| e(p.error))?;
+        Ok(())
     }
 }
 
@@ -249,15 +267,6 @@ impl Write for AtomicFile {
     }
     fn flush(&mut self) -> std::io::Result<()> {
         self.file().flush()
-    }
-}
-
-impl Drop for AtomicFile {
-    fn drop(&mut self) {
-        if let Some(tmp) = self.tmp.take() {
-            unregister(tmp.path());
-            // NamedTempFile removes itself on drop.
-        }
     }
 }
 

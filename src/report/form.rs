@@ -284,7 +284,8 @@ fn criteria_rows(verdicts: &[Verdict], form: &mut Form) {
             Some(_) => (lone, lone),
             None => (find(Some(Side::Port)), find(Some(Side::Starboard))),
         };
-        let any = p.or(s).expect("a row comes from a verdict");
+        // Every key was read off a verdict, so one side at least is there.
+        let Some(any) = p.or(s) else { continue };
         for v in [p, s].into_iter().flatten() {
             if let Some(r) = &v.reason {
                 let note = format!("{} {} {}: {r}", v.standard.name(), v.clause, v.trial);

@@ -102,9 +102,11 @@ struct TrialJson<'a> {
     spiral_points: Option<&'a [SpiralPoint]>,
 }
 
-/// One vessel's entry of the document, as a JSON value (field order kept).
-pub fn vessel_value(v: &VesselResult) -> serde_json::Value {
-    serde_json::to_value(vessel(v)).expect("serialisable vessel")
+/// One vessel's entry of the document, as a JSON value (field order kept). Every map key is a
+/// string and non-finite numbers become `null`, so this does not fail in practice; the error
+/// is passed on rather than assumed away.
+pub fn vessel_value(v: &VesselResult) -> Result<serde_json::Value, serde_json::Error> {
+    serde_json::to_value(vessel(v))
 }
 
 /// Writes the document `{"vessels": [...], "pass": …}` one vessel at a time,

@@ -45,23 +45,24 @@ type FileDoc = DocumentWriter<BufWriter<AtomicFile>>;
 /// A result with its reports rendered (on a worker thread, see [`Prepared::new`]).
 pub struct Prepared {
     result: VesselResult,
-    value: serde_json::Value,
-    pretty: String,
+    /// The JSON entry and its pretty text, or why it could not be rendered.
+    json: Result<(serde_json::Value, String), serde_json::Error>,
     form: Option<String>,
 }
 
 impl Prepared {
     /// Render a result's JSON entry (and its Markdown form when `forms`).
     pub fn new(result: VesselResult, forms: bool) -> Prepared {
-        let value = vessel_value(&result);
-        let pretty = serde_json::to_string_pretty(&value).expect("serialisable vessel");
+        let json = vessel_value(&result).and_then(|v| serde_json::to_string_pretty(&v).map(|t| (v, t)));
         let form = forms.then(|| markdown::vessel(&result));
-        Prepared {
-            result,
-            value,
-            pretty,
-            form,
-        }
+        Prepared { result, json, form }
+    }
+}
+
+fn json_err(e: serde_json::Error) -> Error {
+    Error::Output {
+        path: "the JSON report".into(),
+        source: std::io::Error::other(e),
     }
 }
 
@@ -117,7 +118,16 @@ impl<'a> Sink<'a> {
                 None => None,
             },
             rows: Vec::new(),
-            forms: None,
+            // The Markdown forms' spool, when a Markdown report is wanted.
+            forms: if targets.report.is_some() || targets.stdout == Stdout::Markdown {
+                let spool = tempfile::tempfile().map_err(|e| Error::Output {
+                    path: "temporary Markdown spool".into(),
+                    source: e,
+                })?;
+                Some(std::io::BufWriter::new(spool))
+            } else {
+                None
+            },
             forms_written: false,
             first: None,
             count: 0,
@@ -142,22 +152,19 @@ impl<'a> Sink<'a> {
         if let Some(e) = &p.result.error {
             crate::errln!("error: {e}");
         }
-        if let Some(form) = &p.form {
+        if let (Some(form), Some(w)) = (&p.form, self.forms.as_mut()) {
             let spool_err = |e| Error::Output {
                 path: "temporary Markdown spool".into(),
                 source: e,
             };
-            if self.forms.is_none() {
-                self.forms = Some(std::io::BufWriter::new(tempfile::tempfile().map_err(spool_err)?));
-            }
-            let w = self.forms.as_mut().expect("just made");
             if self.count > 0 {
                 w.write_all(markdown::SEPARATOR.as_bytes()).map_err(spool_err)?;
             }
             w.write_all(form.as_bytes()).map_err(spool_err)?;
             self.forms_written = true;
         }
-        self.push_entry(&p.value, Some(&p.pretty))?;
+        let (value, pretty) = p.json.map_err(json_err)?;
+        self.push_entry(&value, Some(&pretty))?;
         self.first = (self.count == 1).then_some(p.result);
         Ok(())
     }
@@ -173,7 +180,7 @@ impl<'a> Sink<'a> {
         let text = match pretty {
             Some(t) => t,
             None => {
-                rendered = serde_json::to_string_pretty(v).expect("serialisable entry");
+                rendered = serde_json::to_string_pretty(v).map_err(json_err)?;
                 &rendered
             }
         };

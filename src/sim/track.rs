@@ -252,7 +252,8 @@ impl Track {
         self.samples = out;
     }
 
-    /// The last sample.
+    /// The last sample. Every track `sim::run` returns holds its initial sample, whatever the
+    /// input, so this panics only on an empty `Track` built by hand.
     pub fn last(&self) -> &Sample {
         self.samples.last().expect("a track has at least its initial sample")
     }

@@ -121,7 +121,9 @@ pub fn run(
         }
     }
     let metrics = measure(&points, l_over_u);
-    Ok((points, metrics, whole.expect("at least one step")))
+    let whole =
+        whole.ok_or_else(|| Error::input(v.file.clone(), "trial", "a spiral needs at least one rudder step"))?;
+    Ok((points, metrics, whole))
 }
 
 /// Where a sweep's steady yaw rate first changes sign: the midpoint between

@@ -399,7 +399,9 @@ impl Vessel {
         let mut c = Checker::new(src);
         let v = validate::vessel(&file, &mut c);
         c.finish()?;
-        Ok(v.expect("validated vessel"))
+        // `validate` returns `None` only after recording why; should a check ever forget to,
+        // the file is still refused rather than the program stopped.
+        v.ok_or_else(|| Error::input(src.name.clone(), "", "the vessel file could not be validated"))
     }
 }
 
