@@ -81,7 +81,7 @@ impl Source {
     /// fleet file `[[member]]`s. `None` when it is none of them (or not TOML).
     pub fn looks_like(&self) -> Option<FileKind> {
         let doc = self.doc.as_ref()?;
-        let has = |k: &str| doc.get(k).is_some();
+        let has = |k: &str| self.has_key(k);
         if doc.get("vessel").is_some_and(|v| v.is_str()) || has("trial") {
             Some(FileKind::Trial)
         } else if has("particulars") {
@@ -91,6 +91,11 @@ impl Source {
         } else {
             None
         }
+    }
+
+    /// Whether the file has this top-level key.
+    pub fn has_key(&self, key: &str) -> bool {
+        self.doc.as_ref().is_some_and(|d| d.get(key).is_some())
     }
 
     /// An error when this file is of another kind than `expected`, saying which command takes

@@ -5,6 +5,8 @@
 use seatrial::vessel::Vessel;
 use std::path::Path;
 
+mod common;
+
 fn load(text: &str) -> Result<Vessel, seatrial::Error> {
     let d = tempfile::tempdir().unwrap();
     let p = d.path().join("v.toml");
@@ -182,9 +184,8 @@ fn impossible_extrapolation_inputs_are_refused_with_their_field() {
 /// reversal and the closed form after coasting at u₀ through the whole reversal.
 #[test]
 fn the_extrapolated_crash_stop_against_the_straight_track_estimate() {
-    use seatrial::evaluate::{Options, run_trial};
     use seatrial::physics::{Controls, ShipModel, State};
-    use seatrial::trial::{Manoeuvre, Side, TrialSpec};
+    use seatrial::trial::{Manoeuvre, Side};
     let v = load(&extrapolated_text()).unwrap();
     let model = ShipModel::new(&v);
     let u0 = v.test_speed_m_s;
@@ -200,15 +201,8 @@ fn the_extrapolated_crash_stop_against_the_straight_track_estimate() {
     let brake = mass / (2.0 * a) * (1.0 + a * u0 * u0 / t_a).ln();
     let reversal = v.engine.as_ref().unwrap().reversal_time_s;
     let (lo, hi) = (brake / l, (brake + u0 * reversal) / l);
-    let spec = TrialSpec {
-        name: "crash-stop".into(),
-        manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
-        side: Side::Starboard,
-        time_limit_s: None,
-        script: None,
-    };
-    let m = run_trial(&model, &spec, u0, None, &Options::default()).unwrap().metrics;
-    let reach = m.value("track_reach_L").unwrap();
+    let m = common::run(&v, Manoeuvre::CrashStop { rudder_rad: 0.0 }, Side::Starboard);
+    let reach = common::get(&m, "track_reach_L");
     println!(
         "astern thrust at rest {:.0} kN, R'_0 {:.5}: straight-track estimate {lo:.2} L (instant reversal) … {hi:.2} L \
          (coasting through the {reversal:.0} s reversal); simulated track reach {reach:.2} L",

@@ -10,13 +10,11 @@ pub(super) fn validate(path: &Path) -> u8 {
             return EXIT_ERROR;
         }
     };
-    let table: Result<toml::Table, _> = toml::from_str(src.text());
-    let is_trial = match &table {
-        Ok(t) => t.contains_key("vessel") && t.get("vessel").is_some_and(|v| v.is_str()),
-        Err(_) => false,
-    };
+    // The kind of file, by the same rule the loaders use to name the command a file needs.
+    let kind = src.looks_like();
+    let is_trial = kind == Some(crate::input::FileKind::Trial);
     // A fleet file: its members listed and each one's file validated as a vessel.
-    if table.as_ref().is_ok_and(|t| t.contains_key("member")) {
+    if kind == Some(crate::input::FileKind::Fleet) {
         let members = match fleet::read_fleet_file(path) {
             Ok(m) => m,
             Err(e) => {
@@ -40,7 +38,7 @@ pub(super) fn validate(path: &Path) -> u8 {
         return status;
     }
     // A loads file (`[anchoring]`, for `seatrial loads anchor`) is validated as one.
-    if table.as_ref().is_ok_and(|t| t.contains_key("anchoring")) {
+    if src.has_key("anchoring") {
         return match crate::loads::load(path) {
             Ok(_) => print_status(
                 &format!("ok: {} — loads file (seatrial loads anchor)\n", src.name),

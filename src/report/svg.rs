@@ -135,6 +135,21 @@ fn draw_legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosit
         .map_err(fail)
 }
 
+/// A labelled line, 2 px wide, with its legend entry.
+fn draw_line(
+    chart: &mut Chart,
+    pts: Vec<(f64, f64)>,
+    colour: RGBColor,
+    label: impl Into<String>,
+) -> Result<(), String> {
+    chart
+        .draw_series(LineSeries::new(pts, colour.stroke_width(2)))
+        .map_err(fail)?
+        .label(label)
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+    Ok(())
+}
+
 /// A marked point with its label.
 fn draw_mark(chart: &mut Chart, p: (f64, f64), colour: RGBColor, text: String, at: (f64, f64)) -> Result<(), String> {
     chart
@@ -174,11 +189,7 @@ pub fn turning(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<S
         for (t, track) in &tracks {
             let colour = side_colour(t);
             let pts = frame_points(track, l);
-            chart
-                .draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
-                .map_err(fail)?
-                .label(format!("{} ", t.spec.name))
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+            draw_line(&mut chart, pts.clone(), colour, format!("{} ", t.spec.name))?;
             draw_outlines(&mut chart, track, l, b, colour.mix(0.25), 8.0)?;
             let sign = t.spec.side.sign();
             let mark = |name: &str| t.metrics.value(name);
@@ -239,16 +250,8 @@ pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
             "time [s]",
             "angle [deg] (to starboard +)",
         )?;
-        chart
-            .draw_series(LineSeries::new(heading, ONE.stroke_width(2)))
-            .map_err(fail)?
-            .label("heading change ψ − ψ0")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], ONE.stroke_width(2)));
-        chart
-            .draw_series(LineSeries::new(rudder, GREY.stroke_width(2)))
-            .map_err(fail)?
-            .label("rudder angle δ")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], GREY.stroke_width(2)));
+        draw_line(&mut chart, heading, ONE, "heading change ψ − ψ0")?;
+        draw_line(&mut chart, rudder, GREY, "rudder angle δ")?;
         if let Manoeuvre::Zigzag { check_rad, .. } = t.spec.manoeuvre {
             let c = check_rad.to_degrees();
             for y in [c, -c] {
@@ -352,11 +355,7 @@ pub fn spiral(t: &TrialResult, title: &str) -> Result<String, String> {
                 .map_err(fail)?;
         }
         for (pts, colour, label) in [(down, STBD, "first sweep"), (up, PORT, "sweep back")] {
-            chart
-                .draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
-                .map_err(fail)?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+            draw_line(&mut chart, pts.clone(), colour, label)?;
             chart
                 .draw_series(pts.into_iter().map(|p| Circle::new(p, 3, colour.filled())))
                 .map_err(fail)?;
@@ -411,11 +410,7 @@ pub fn pullout(trials: &[&TrialResult], title: &str) -> Result<String, String> {
             ))
             .map_err(fail)?;
         for (pts, colour, label) in series {
-            chart
-                .draw_series(LineSeries::new(pts, colour.stroke_width(2)))
-                .map_err(fail)?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+            draw_line(&mut chart, pts, colour, label)?;
         }
         draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
         root.present().map_err(fail)?;
@@ -438,11 +433,7 @@ pub fn acceleration(t: &TrialResult, title: &str) -> Result<String, String> {
         let root = SVGBackend::with_string(&mut svg, (1000, 500)).into_drawing_area();
         root.fill(&WHITE).map_err(fail)?;
         let mut chart = axes(&root, title, 0.0..t1, 0.0..vmax, "time [s]", "speed [kn]")?;
-        chart
-            .draw_series(LineSeries::new(pts, ONE.stroke_width(2)))
-            .map_err(fail)?
-            .label("speed through the water")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], ONE.stroke_width(2)));
+        draw_line(&mut chart, pts, ONE, "speed through the water")?;
         draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
         root.present().map_err(fail)?;
     }

@@ -44,6 +44,19 @@ pub struct Outcome {
     pub low_speed: bool,
 }
 
+impl Outcome {
+    /// A run's outcome: its time limit, figures and track, in the MMG regime unless `low_speed`.
+    pub fn new(time_limit_s: f64, metrics: Metrics, track: Track, low_speed: bool) -> Outcome {
+        Outcome {
+            time_limit_s,
+            metrics,
+            track,
+            spiral: None,
+            low_speed,
+        }
+    }
+}
+
 impl Context<'_> {
     /// L/U at the approach \[s\].
     pub fn l_over_u(&self) -> f64 {

@@ -190,11 +190,5 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
         }
         _ => unreachable!("dispatched by kind"),
     };
-    Ok(super::context::Outcome {
-        time_limit_s: set.time_limit_s,
-        metrics,
-        track,
-        spiral: None,
-        low_speed: true,
-    })
+    Ok(super::context::Outcome::new(set.time_limit_s, metrics, track, true))
 }

@@ -98,11 +98,10 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, E
         unreachable!("dispatched by kind")
     };
     let (metrics, track) = run(c.model, &c.start, c.dt_s(), rudder_rad, c.spec.side)?;
-    Ok(super::context::Outcome {
-        time_limit_s: PHASE_LIMIT_L_OVER_U * c.l_over_u(),
+    Ok(super::context::Outcome::new(
+        PHASE_LIMIT_L_OVER_U * c.l_over_u(),
         metrics,
         track,
-        spiral: None,
-        low_speed: false,
-    })
+        false,
+    ))
 }

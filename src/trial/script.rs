@@ -209,13 +209,7 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let from = if script.from_rest { &rest } else { &c.start };
     let track = crate::sim::run(run_model, from, &program, &set, &mut stop)?;
     let metrics = measure(&track, script, &owner, c.length_m);
-    Ok(super::context::Outcome {
-        time_limit_s: set.time_limit_s,
-        metrics,
-        track,
-        spiral: None,
-        low_speed: moves,
-    })
+    Ok(super::context::Outcome::new(set.time_limit_s, metrics, track, moves))
 }
 
 /// A script's program: each script order becomes a rudder order and/or an engine order with

@@ -123,11 +123,5 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let mut stop = stop_rule(c.spec.side);
     let track = crate::sim::run(&low, &crate::sim::Start::rest(), &program, &set, &mut stop)?;
     let metrics = measure(&track, c.spec.side, c.length_m, set.time_limit_s);
-    Ok(super::context::Outcome {
-        time_limit_s: set.time_limit_s,
-        metrics,
-        track,
-        spiral: None,
-        low_speed: true,
-    })
+    Ok(super::context::Outcome::new(set.time_limit_s, metrics, track, true))
 }

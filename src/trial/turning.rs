@@ -177,11 +177,5 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let mut stop = stop_rule(c.spec.side, c.length_m, c.approach_speed_m_s);
     let track = crate::sim::run(c.model, &c.start, &program, &set, &mut stop)?;
     let metrics = measure(&track, c.spec.side, c.model, set.time_limit_s);
-    Ok(super::context::Outcome {
-        time_limit_s: set.time_limit_s,
-        metrics,
-        track,
-        spiral: None,
-        low_speed: false,
-    })
+    Ok(super::context::Outcome::new(set.time_limit_s, metrics, track, false))
 }

@@ -172,11 +172,5 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let mut stop = stop_rule(executes);
     let track = crate::sim::run(c.model, &c.start, &program, &set, &mut stop)?;
     let metrics = measure(&track, c.spec.side, check_rad, executes, c.length_m, set.time_limit_s);
-    Ok(super::context::Outcome {
-        time_limit_s: set.time_limit_s,
-        metrics,
-        track,
-        spiral: None,
-        low_speed: false,
-    })
+    Ok(super::context::Outcome::new(set.time_limit_s, metrics, track, false))
 }
