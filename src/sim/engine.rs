@@ -95,6 +95,11 @@ impl DriveSpec {
     /// Revolutions of a fuelled engine commanded to `n_cmd` at inflow `v_a`: the command, or
     /// where the load meets the limit.
     pub fn fuelled_rps(&self, v_a: f64, n_cmd: f64) -> f64 {
+        self.fuelled_rps_near(v_a, n_cmd, f64::NAN)
+    }
+
+    /// [`DriveSpec::fuelled_rps`] started from `guess` (the revolutions a moment ago).
+    fn fuelled_rps_near(&self, v_a: f64, n_cmd: f64, guess: f64) -> f64 {
         if n_cmd == 0.0 || self.excess(v_a, n_cmd) <= 1.0 + 1e-12 {
             return n_cmd;
         }
@@ -103,12 +108,17 @@ impl DriveSpec {
         if self.excess(v_a, tiny) >= 1.0 {
             return 0.0;
         }
-        crate::numeric::bisect_secant(|n| self.excess(v_a, n) - 1.0, tiny, n_cmd, 1e-12 * n_cmd.abs()).unwrap_or(0.0)
+        crate::numeric::root_near(|n| self.excess(v_a, n) - 1.0, guess, tiny, n_cmd, 1e-12 * n_cmd.abs()).unwrap_or(0.0)
     }
 
     /// Revolutions of a windmilling shaft (no engine torque) at inflow `v_a`: where the flow's
     /// torque balances the friction; zero when friction holds the shaft or there is no headway.
     pub fn windmill_rps(&self, v_a: f64) -> f64 {
+        self.windmill_rps_near(v_a, f64::NAN)
+    }
+
+    /// [`DriveSpec::windmill_rps`] started from `guess` (the revolutions a moment ago).
+    fn windmill_rps_near(&self, v_a: f64, guess: f64) -> f64 {
         if v_a <= 0.0 {
             return 0.0;
         }
@@ -121,7 +131,7 @@ impl DriveSpec {
         }
         // K_Q > 0 below J ≈ 1.1: at J = 0.3 the propeller absorbs torque.
         let hi = v_a / (0.3 * d);
-        crate::numeric::bisect_secant(f, lo, hi, 1e-12 * hi).unwrap_or(0.0)
+        crate::numeric::root_near(f, guess, lo, hi, 1e-12 * hi).unwrap_or(0.0)
     }
 
     /// The inflow \[m/s\] below which the windmilling shaft turns slower than `n_b`.
@@ -252,6 +262,7 @@ impl Drive {
         // The revolutions at the actual inflow (the last step ended on an extrapolation), unless
         // `sync` has just found them there.
         if !known && !matches!(self.phase, Phase::AirStart { .. }) {
+            self.fresh = false;
             self.value = self.value_after(0.0);
         }
         if let Phase::Windmilling {
@@ -263,6 +274,7 @@ impl Drive {
         {
             self.start_air(target);
         }
+        self.fresh = true;
     }
 
     /// Brake air and air start toward `target`, from the revolutions now to the threshold's
@@ -281,6 +293,7 @@ impl Drive {
     pub fn sync(&mut self, inflow_m_s: f64) {
         self.inflow_m_s = inflow_m_s;
         if !matches!(self.phase, Phase::AirStart { .. }) {
+            self.fresh = false;
             self.value = self.value_after(0.0);
         }
         self.fresh = true;
@@ -308,10 +321,16 @@ impl Drive {
     /// Shaft revolutions `dt` seconds from now.
     #[inline]
     pub fn value_after(&self, dt: f64) -> f64 {
+        if dt == 0.0 && self.fresh {
+            // Solved at this inflow already.
+            return self.value;
+        }
         let v_a = self.inflow_m_s + self.inflow_rate_m_s2 * dt;
         match self.phase {
-            Phase::Fuelled => self.spec.fuelled_rps(v_a, self.command.value_after(dt)),
-            Phase::Windmilling { .. } => self.spec.windmill_rps(v_a),
+            Phase::Fuelled => self
+                .spec
+                .fuelled_rps_near(v_a, self.command.value_after(dt), self.value),
+            Phase::Windmilling { .. } => self.spec.windmill_rps_near(v_a, self.value),
             Phase::AirStart {
                 from, to, elapsed_s, ..
             } => {
@@ -323,9 +342,47 @@ impl Drive {
 
     /// Advance by `dt` seconds (a step ends at a kink, never past one).
     pub fn advance(&mut self, dt: f64) {
+        self.step(dt, true);
+    }
+
+    /// Advance by `dt` seconds and take the actual inflow reached: the same as
+    /// [`Drive::advance`] then [`Drive::sync`], without solving for the revolutions on the
+    /// extrapolated inflow first.
+    pub fn advance_to_inflow(&mut self, dt: f64, inflow_m_s: f64) {
+        self.step(dt, false);
+        self.sync(inflow_m_s);
+    }
+
+    /// Whether the revolutions may change sign within the next `dt` seconds. A fuelled shaft
+    /// turns the way of its command or stands (never the other way), a windmilling one ahead
+    /// or not at all, so only a command through zero or air start can reverse it.
+    pub fn may_reverse_within(&self, dt: f64) -> bool {
+        let n = self.value;
+        match self.phase {
+            Phase::Fuelled => {
+                let (c0, c1) = (self.command.value_after(0.0), self.command.value_after(dt));
+                !(c0 != 0.0 && c1 != 0.0 && c0.signum() == c1.signum() && n != 0.0 && n.signum() == c0.signum())
+            }
+            Phase::Windmilling { .. } => n <= 0.0,
+            Phase::AirStart { .. } => true,
+        }
+    }
+
+    /// [`Drive::advance`]; `solve`: also take the revolutions at the step's end on the
+    /// extrapolated inflow (not needed when [`Drive::sync`] follows at once).
+    fn step(&mut self, dt: f64, solve: bool) {
         let at_kink = dt >= self.time_to_order() * (1.0 - 1e-12);
         self.fresh = false;
-        self.value = self.value_after(dt);
+        // Air start's revolutions are a function of time, and the windmilling revolutions at
+        // the threshold are where air start begins: those are needed whatever follows.
+        let needed = match self.phase {
+            Phase::Fuelled => solve,
+            Phase::Windmilling { .. } => solve || at_kink,
+            Phase::AirStart { .. } => true,
+        };
+        if needed {
+            self.value = self.value_after(dt);
+        }
         self.inflow_m_s += self.inflow_rate_m_s2 * dt;
         match &mut self.phase {
             Phase::Fuelled => self.command.advance(dt),
@@ -347,7 +404,9 @@ impl Drive {
                         rate: self.spec.ramp_rps_per_s,
                     };
                     self.phase = Phase::Fuelled;
-                    self.value = self.spec.fuelled_rps(self.inflow_m_s, to);
+                    if solve {
+                        self.value = self.spec.fuelled_rps(self.inflow_m_s, to);
+                    }
                 }
             }
         }
@@ -395,6 +454,24 @@ impl Shaft {
         match self {
             Shaft::Ramp(e) => e.advance(dt),
             Shaft::Typed(d) => d.advance(dt),
+        }
+    }
+
+    /// Advance by `dt` seconds and take the actual inflow reached (typed engines; a ramp
+    /// just advances).
+    pub fn advance_to_inflow(&mut self, dt: f64, inflow_m_s: f64) {
+        match self {
+            Shaft::Ramp(e) => e.advance(dt),
+            Shaft::Typed(d) => d.advance_to_inflow(dt, inflow_m_s),
+        }
+    }
+
+    /// Whether the revolutions may pass through zero within `dt` seconds (always asked of a
+    /// ramp, whose revolutions cost nothing to evaluate).
+    pub fn may_reverse_within(&self, dt: f64) -> bool {
+        match self {
+            Shaft::Ramp(_) => true,
+            Shaft::Typed(d) => d.may_reverse_within(dt),
         }
     }
 

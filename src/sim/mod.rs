@@ -141,6 +141,11 @@ pub trait Dynamics {
         let _ = unit;
         s.u
     }
+    /// Whether the port shaft is a propeller of its own (a twin screw). With one propeller
+    /// the port shaft's revolutions are unused and are kept equal to the single shaft's.
+    fn twin_shafts(&self) -> bool {
+        true
+    }
 }
 
 impl Dynamics for ShipModel {
@@ -163,6 +168,9 @@ impl Dynamics for ShipModel {
     }
     fn propeller_inflow(&self, s: &State, unit: usize) -> f64 {
         ShipModel::propeller_inflow(self, s, unit)
+    }
+    fn twin_shafts(&self) -> bool {
+        self.vessel().twin.is_some()
     }
 }
 
@@ -219,16 +227,37 @@ struct Actuators {
     rudder: RateLimited,
     engine: Shaft,
     engine_port: Shaft,
+    /// Whether `engine_port` drives a propeller of its own; with one propeller it only
+    /// mirrors `engine` (same orders, same inflow) and is not solved separately.
+    twin: bool,
 }
 
 impl Actuators {
     /// The controls `t` seconds from now.
     #[inline]
     fn after(&self, t: f64) -> Controls {
+        let propeller_rps = self.engine.value_after(t);
         Controls {
             rudder_rad: self.rudder.value_after(t),
-            propeller_rps: self.engine.value_after(t),
-            propeller_rps_port: self.engine_port.value_after(t),
+            propeller_rps,
+            propeller_rps_port: if self.twin {
+                self.engine_port.value_after(t)
+            } else {
+                propeller_rps
+            },
+        }
+    }
+
+    /// The shafts that are solved (the port shaft of a single screw follows the first).
+    fn shafts_mut(&mut self) -> impl Iterator<Item = (usize, &mut Shaft)> {
+        let n = if self.twin { 2 } else { 1 };
+        [(0, &mut self.engine), (1, &mut self.engine_port)].into_iter().take(n)
+    }
+
+    /// After the first shaft has moved: a single screw's port shaft is the same again.
+    fn mirror_single(&mut self) {
+        if !self.twin {
+            self.engine_port = self.engine;
         }
     }
 }
@@ -408,6 +437,7 @@ pub fn run<D: Dynamics + ?Sized>(
             },
             engine,
             engine_port: engine,
+            twin: model.twin_shafts(),
         },
         eps_t: 1e-9 * dt,
     };
@@ -439,11 +469,12 @@ pub fn run<D: Dynamics + ?Sized>(
             for _ in 0..2 {
                 let ahead = state.add_scaled(&deriv, h);
                 let before = ex.controls();
-                for (unit, e) in [(0, &mut ex.act.engine), (1, &mut ex.act.engine_port)] {
+                for (unit, e) in ex.act.shafts_mut() {
                     let v0 = model.propeller_inflow(&state, unit);
                     let v1 = model.propeller_inflow(&ahead, unit);
                     e.prepare(v0, if h > 0.0 { (v1 - v0) / h } else { 0.0 });
                 }
+                ex.act.mirror_single();
                 if ex.controls() == before {
                     break;
                 }
@@ -462,15 +493,26 @@ pub fn run<D: Dynamics + ?Sized>(
             }
         }
         // The force models switch at n = 0 (thrust deduction, race direction): cut the
-        // step where the revolutions pass through zero, so no step straddles the switch.
-        for e in [ex.act.engine, ex.act.engine_port] {
-            let (n_now, n_end) = (e.value(), e.value_after(h));
-            if n_now != 0.0
-                && n_now.signum() != n_end.signum()
-                && let Some(t0) = roots::bisect_secant(|t| e.value_after(t), 0.0, h, 1e-12 * h)
-                && t0 > ex.eps_t
-            {
-                h = t0;
+        // step where the revolutions pass through zero, so no step straddles the switch and
+        // its last stage sees the side the step ran on (the root is taken again inside the
+        // first one until the step's end is not past the zero).
+        for (_, e) in ex.act.shafts_mut() {
+            if !e.may_reverse_within(h) {
+                continue;
+            }
+            let n_now = e.value();
+            for _ in 0..8 {
+                let n_end = e.value_after(h);
+                if n_now != 0.0
+                    && n_now.signum() != n_end.signum()
+                    && let Some(t0) = roots::bisect_secant(|t| e.value_after(t), 0.0, h, 1e-12 * h)
+                    && t0 > ex.eps_t
+                    && t0 < h
+                {
+                    h = t0;
+                } else {
+                    break;
+                }
             }
         }
         if let Some(Trigger::AtTime { t_s }) = ex.pending()
@@ -556,8 +598,15 @@ pub fn run<D: Dynamics + ?Sized>(
             state_event = true;
         }
         ex.act.rudder.advance(h);
-        ex.act.engine.advance(h);
-        ex.act.engine_port.advance(h);
+        for (unit, e) in ex.act.shafts_mut() {
+            if e.needs_inflow() {
+                // The revolutions at the inflow the step arrived at (it ran on an extrapolation).
+                e.advance_to_inflow(h, model.propeller_inflow(&new, unit));
+            } else {
+                e.advance(h);
+            }
+        }
+        ex.act.mirror_single();
         t += h;
         if let Some(Trigger::AtTime { t_s }) = ex.pending()
             && (t - t_s).abs() <= ex.eps_t
@@ -565,12 +614,6 @@ pub fn run<D: Dynamics + ?Sized>(
             t = t_s;
         }
         state = new;
-        if ex.act.engine.needs_inflow() {
-            // The revolutions at the inflow the step arrived at (it ran on an extrapolation).
-            for (unit, e) in [(0, &mut ex.act.engine), (1, &mut ex.act.engine_port)] {
-                e.sync(model.propeller_inflow(&state, unit));
-            }
-        }
         check_state(&state, t, u0, max_speed, ahead_only)?;
         ex.fire_due(t, &state, state_event, track.samples.len(), &mut track.fired);
         let controls = ex.controls();
