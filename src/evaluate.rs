@@ -79,7 +79,7 @@ pub struct TrialResult {
     pub track_shown: Option<String>,
     /// The steps of a spiral trial.
     pub spiral: Option<Vec<SpiralPoint>>,
-    /// The force model of the run: `"mmg"` or `"low-speed"`.
+    /// The force model of the run: `"mmg"`, `"low-speed"` or `"son-nomoto"` (the 4-DOF container ship).
     pub force_model: &'static str,
     /// Wind and current of the run.
     pub environment: crate::physics::environment::Environment,
@@ -199,6 +199,8 @@ pub fn run_trial(
         spiral: spiral_points,
         force_model: if low_only.is_some() || out.low_speed {
             "low-speed"
+        } else if model.roll_model().is_some() {
+            "son-nomoto"
         } else {
             "mmg"
         },
@@ -245,6 +247,10 @@ pub fn poster_vessel(vessel: &Vessel, index: usize, opts: &Options) -> VesselRes
 pub fn check_vessel(vessel: &Vessel, index: usize, opts: &Options) -> VesselResult {
     let mut specs = trial::standard_programme(vessel.rudder.max_rad.to_degrees());
     let stop_missing = match &vessel.engine {
+        _ if vessel.son_nomoto.is_some() => Some(
+            "the Son & Nomoto (1982) model divides by the speed through the water and is singular at rest: \
+             the full-astern stopping trial cannot be run on it",
+        ),
         None => Some("the vessel file has no [engine]: the full-astern stopping trial cannot be run"),
         Some(e) if e.full_astern.is_none() => Some("the engine has no astern capability (no `full_astern_rps`)"),
         Some(_) if vessel.propeller.rotation.is_none() => {

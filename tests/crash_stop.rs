@@ -54,6 +54,7 @@ impl Dynamics for StraightLine {
             x: s.u,
             y: 0.0,
             psi: 0.0,
+            ..State::default()
         }
     }
     fn rudder_rate_rad_s(&self) -> f64 {

@@ -11,6 +11,7 @@ pub mod lowspeed;
 pub mod propeller;
 pub mod rudder;
 pub mod shallow;
+pub mod son_nomoto;
 pub mod stability;
 
 use crate::vessel::Vessel;
@@ -31,6 +32,11 @@ pub struct State {
     pub y: f64,
     /// Heading ψ \[rad\], clockwise from north, unwrapped.
     pub psi: f64,
+    /// Roll rate p \[rad/s\], positive starboard side down (roll-coupled models only; 0 and
+    /// never changed in the 3-DOF models).
+    pub p: f64,
+    /// Heel φ \[rad\], positive to starboard (roll-coupled models only).
+    pub phi: f64,
 }
 
 impl State {
@@ -44,6 +50,8 @@ impl State {
             x: self.x + h * d.x,
             y: self.y + h * d.y,
             psi: self.psi + h * d.psi,
+            p: self.p + h * d.p,
+            phi: self.phi + h * d.phi,
         }
     }
 
@@ -61,7 +69,7 @@ impl State {
 
     /// Whether every component is finite.
     pub fn is_finite(&self) -> bool {
-        [self.u, self.v, self.r, self.x, self.y, self.psi]
+        [self.u, self.v, self.r, self.x, self.y, self.psi, self.p, self.phi]
             .iter()
             .all(|c| c.is_finite())
     }
@@ -454,6 +462,10 @@ impl ShipModel {
     /// Time derivative of the state (MMG eq. 4 and the kinematics).
     #[inline]
     pub fn derivative(&self, s: &State, c: &Controls) -> State {
+        if let Some(sn) = &self.vessel.son_nomoto {
+            // A roll-coupled model family of its own (its own forces and mass matrix).
+            return sn.derivative(s, c, self.env.current_m_s);
+        }
         let mut f = self.forces(s, c);
         let (sp, cp) = s.psi.sin_cos();
         let (c_north, c_east) = self.env.current_m_s;
@@ -477,7 +489,22 @@ impl ShipModel {
             x: s.u * cp - s.v * sp + c_north,
             y: s.u * sp + s.v * cp + c_east,
             psi: s.r,
+            p: 0.0,
+            phi: 0.0,
         }
+    }
+
+    /// Surge force \[N\] at a state and controls (either model family).
+    fn surge_force(&self, s: &State, c: &Controls) -> f64 {
+        match &self.vessel.son_nomoto {
+            Some(sn) => sn.surge_force_n(s, c, self.vessel.water_density_kg_m3),
+            None => self.forces(s, c).x,
+        }
+    }
+
+    /// The roll-coupled model, when the vessel has one.
+    pub fn roll_model(&self) -> Option<&son_nomoto::SonNomoto> {
+        self.vessel.son_nomoto.as_deref()
     }
 
     /// Nondimensional mass m' = m / (½ρL²d).
@@ -493,7 +520,7 @@ impl ShipModel {
             u: speed_m_s,
             ..State::default()
         };
-        let x = |n: f64| self.forces(&s, &Controls::uniform(0.0, n)).x;
+        let x = |n: f64| self.surge_force(&s, &Controls::uniform(0.0, n));
         // Bracket: from a very light loading upwards until the surge force is positive.
         let mut lo = speed_m_s / self.diameter * 1e-3;
         let mut hi = speed_m_s / self.diameter;
@@ -517,10 +544,7 @@ impl ShipModel {
     /// inverse of [`Self::self_propulsion_rps`]): a bracketed root solve of the surge force in
     /// u, between a thousandth and three times the test speed. `None` when there is none there.
     pub fn self_propelled_speed(&self, rps: f64) -> Option<f64> {
-        let x = |u: f64| {
-            self.forces(&State { u, ..State::default() }, &Controls::uniform(0.0, rps))
-                .x
-        };
+        let x = |u: f64| self.surge_force(&State { u, ..State::default() }, &Controls::uniform(0.0, rps));
         let u_test = self.vessel.test_speed_m_s;
         let (lo, hi) = (1e-3 * u_test, 3.0 * u_test);
         (x(lo) > 0.0 && x(hi) < 0.0)
@@ -532,6 +556,9 @@ impl ShipModel {
     /// found by Newton's method from `guess` (a settled sample of a simulated
     /// turn). Returns `None` when Newton does not converge.
     pub fn steady_turn(&self, guess: &State, controls: &Controls) -> Option<State> {
+        if let Some(sn) = &self.vessel.son_nomoto {
+            return sn.steady_turn(guess, controls);
+        }
         let acc = |s: &State| {
             let d = self.derivative(s, controls);
             Vector3::new(d.u, d.v, d.r)

@@ -4,7 +4,8 @@
 //! speed_kn, drift_deg, rudder_deg, rudder_order_deg, propeller_rps, sog_kn`
 //! (`speed_kn` through the water, `sog_kn` over ground). When the two shafts of a twin
 //! screw were ordered apart (a spin), `propeller_rps` is the starboard shaft and a last
-//! column `propeller_rps_port` follows.
+//! column `propeller_rps_port` follows. A roll-coupled ship's track ends with `heel_deg`
+//! (positive to starboard) and `roll_rate_deg_s`.
 
 use crate::sim::track::Track;
 use crate::units::{to_deg, to_kn};
@@ -104,6 +105,9 @@ pub fn track_csv(track: &Track) -> Result<Vec<u8>, ::csv::Error> {
     if apart {
         header.push("propeller_rps_port");
     }
+    if track.roll {
+        header.extend(["heel_deg", "roll_rate_deg_s"]);
+    }
     w.write_record(&header)?;
     let mut field = Vec::with_capacity(32);
     for s in &track.samples {
@@ -131,6 +135,13 @@ pub fn track_csv(track: &Track) -> Result<Vec<u8>, ::csv::Error> {
             field.clear();
             push_fixed(&mut field, *x, *d);
             w.write_field(&field)?;
+        }
+        if track.roll {
+            for (x, d) in [(to_deg(st.phi), 5), (to_deg(st.p), 6)] {
+                field.clear();
+                push_fixed(&mut field, x, d);
+                w.write_field(&field)?;
+            }
         }
         w.write_record(None::<&[u8]>)?;
     }

@@ -353,6 +353,11 @@ fn conditions(v: &VesselResult, draught_m: f64) -> String {
 
 /// The engine's reversal in words, with every assumption it rests on.
 pub fn engine_basis(ves: &crate::vessel::Vessel) -> String {
+    if ves.son_nomoto.is_some() {
+        return "Engine: none — the propeller turns at constant revolutions from the self-propulsion point; the Son & Nomoto \
+                model is singular at rest, so no stopping trial is run."
+            .to_string();
+    }
     let Some(e) = &ves.engine else {
         return "Engine: none described — no stopping trial can be run (give an [engine] section).".to_string();
     };
@@ -438,6 +443,16 @@ pub fn basis(ves: &crate::vessel::Vessel) -> String {
 }
 
 fn coefficient_basis(ves: &crate::vessel::Vessel) -> String {
+    if let Some(sn) = &ves.son_nomoto {
+        return format!(
+            "Prediction basis: the Son & Nomoto (1982) 4-DOF coefficient set as published (surge, sway, roll and yaw coupled; \
+             no extrapolation), GM {} m, natural roll period {:.1} s; heel is positive outward in a turn. The source ran it with \
+             the rudder limited to {}°: figures at larger angles extrapolate its rudder-force fit.",
+            sn.gm_m,
+            sn.roll_period_s(),
+            crate::vessel::SON_NOMOTO_SOURCE_RUDDER_DEG
+        );
+    }
     match &ves.extrapolation {
         Some(e) => {
             let i = &e.inputs;

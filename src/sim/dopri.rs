@@ -68,6 +68,8 @@ fn combo(s: &State, h: f64, terms: &[(f64, &State)]) -> State {
         o.x += w * k.x;
         o.y += w * k.y;
         o.psi += w * k.psi;
+        o.p += w * k.p;
+        o.phi += w * k.phi;
     }
     o
 }
@@ -120,7 +122,9 @@ pub(super) fn step<D: Dynamics + ?Sized>(
         .max(e.r.abs() / rs)
         .max(e.x.abs() / ls)
         .max(e.y.abs() / ls)
-        .max(e.psi.abs());
+        .max(e.psi.abs())
+        .max(e.p.abs() / rs)
+        .max(e.phi.abs());
     Step {
         state,
         deriv: k7,

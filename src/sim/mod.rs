@@ -141,6 +141,10 @@ pub trait Dynamics {
         let _ = unit;
         s.u
     }
+    /// Whether the model has a roll degree of freedom (p and φ move).
+    fn roll_coupled(&self) -> bool {
+        false
+    }
     /// Whether the port shaft is a propeller of its own (a twin screw). With one propeller
     /// the port shaft's revolutions are unused and are kept equal to the single shaft's.
     fn twin_shafts(&self) -> bool {
@@ -171,6 +175,9 @@ impl Dynamics for ShipModel {
     }
     fn twin_shafts(&self) -> bool {
         self.vessel().twin.is_some()
+    }
+    fn roll_coupled(&self) -> bool {
+        self.roll_model().is_some()
     }
 }
 
@@ -279,6 +286,8 @@ fn rk4<D: Dynamics + ?Sized>(model: &D, s: &State, k1: &State, act: &Actuators, 
         x: s.x + w * (k1.x + 2.0 * (k2.x + k3.x) + k4.x),
         y: s.y + w * (k1.y + 2.0 * (k2.y + k3.y) + k4.y),
         psi: s.psi + w * (k1.psi + 2.0 * (k2.psi + k3.psi) + k4.psi),
+        p: s.p + w * (k1.p + 2.0 * (k2.p + k3.p) + k4.p),
+        phi: s.phi + w * (k1.phi + 2.0 * (k2.phi + k3.phi) + k4.phi),
     }
 }
 
@@ -448,6 +457,7 @@ pub fn run<D: Dynamics + ?Sized>(
         samples: Vec::with_capacity(512),
         fired: Vec::new(),
         end: End::TimeLimit,
+        roll: model.roll_coupled(),
     };
     ex.fire_due(t, &state, false, 0, &mut track.fired);
     let mut deriv = model.derivative(&state, &ex.controls());

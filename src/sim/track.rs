@@ -64,6 +64,8 @@ pub struct Track {
     pub fired: Vec<Fired>,
     /// Why the run ended.
     pub end: End,
+    /// Whether the model rolls (heel and roll rate are part of the state).
+    pub roll: bool,
 }
 
 /// Which state component to interpolate.
@@ -81,6 +83,10 @@ pub enum Component {
     Y,
     /// Heading.
     Psi,
+    /// Roll rate.
+    P,
+    /// Heel.
+    Phi,
 }
 
 fn pick(s: &State, c: Component) -> f64 {
@@ -91,6 +97,8 @@ fn pick(s: &State, c: Component) -> f64 {
         Component::X => s.x,
         Component::Y => s.y,
         Component::Psi => s.psi,
+        Component::P => s.p,
+        Component::Phi => s.phi,
     }
 }
 
@@ -135,6 +143,8 @@ impl Track {
             x: v(Component::X),
             y: v(Component::Y),
             psi: v(Component::Psi),
+            p: v(Component::P),
+            phi: v(Component::Phi),
         }
     }
 
@@ -239,6 +249,8 @@ impl Track {
             Component::X,
             Component::Y,
             Component::Psi,
+            Component::P,
+            Component::Phi,
         ]
         .map(|c| self.segment(i, c));
         let st = |f: &dyn Fn(&Hermite) -> f64| State {
@@ -248,6 +260,8 @@ impl Track {
             x: f(&segs[3]),
             y: f(&segs[4]),
             psi: f(&segs[5]),
+            p: f(&segs[6]),
+            phi: f(&segs[7]),
         };
         Sample {
             t: a.t + tau,
@@ -296,6 +310,7 @@ impl Track {
             samples: out,
             fired,
             end: self.end,
+            roll: self.roll,
         }
     }
 

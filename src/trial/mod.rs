@@ -4,6 +4,7 @@
 
 pub mod context;
 pub mod crash_stop;
+pub mod heel;
 pub mod metrics;
 pub mod poster;
 pub mod pullout;

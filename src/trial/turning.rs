@@ -164,6 +164,22 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
             m.undetermined(k, reason.clone());
         }
     }
+    if model.roll_model().is_some() {
+        let why = |what: &str| match what.parse::<f64>() {
+            Ok(deg) => why(deg),
+            Err(_) if reached < 2.0 * PI => why(360.0),
+            Err(_) => format!("the turn had not settled within the time limit of {time_limit_s:.1} s"),
+        };
+        let state = |c: &Option<(f64, State)>| c.as_ref().map(|(_, s)| *s);
+        super::heel::turning(
+            &mut m,
+            track,
+            side,
+            [state(&c90), state(&c180), state(&c360)],
+            steady,
+            &why,
+        );
+    }
     m
 }
 

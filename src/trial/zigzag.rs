@@ -171,6 +171,9 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
     let mut stop = stop_rule(executes);
     let track = crate::sim::run(c.model, &c.start, &program, &set, &mut stop)?;
-    let metrics = measure(&track, c.spec.side, check_rad, executes, c.length_m, set.time_limit_s);
+    let mut metrics = measure(&track, c.spec.side, check_rad, executes, c.length_m, set.time_limit_s);
+    if c.model.roll_model().is_some() {
+        super::heel::zigzag(&mut metrics, &track);
+    }
     Ok(super::context::Outcome::new(set.time_limit_s, metrics, track, false))
 }

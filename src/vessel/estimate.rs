@@ -568,6 +568,10 @@ pub fn range_warnings(p: &Particulars) -> Vec<String> {
 /// missing value is estimated and its method recorded. Returns the completed
 /// file, the sources, and warnings (particulars outside a regression's range).
 pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources, Vec<String>)> {
+    if f.hull.model == HullModelName::SonNomoto {
+        // A published model of its own: nothing to estimate.
+        return None;
+    }
     let mut out = f.clone();
     let mut sources: Sources = Vec::new();
     let estimate = f.hull.model == HullModelName::Estimate;

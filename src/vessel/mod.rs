@@ -5,6 +5,8 @@ pub mod engine_kind;
 pub mod estimate;
 pub mod scale;
 pub mod schema;
+mod son_nomoto;
+pub use son_nomoto::SOURCE_RUDDER_DEG as SON_NOMOTO_SOURCE_RUDDER_DEG;
 mod validate;
 
 use crate::error::Error;
@@ -299,6 +301,10 @@ pub struct Vessel {
     pub test_speed_m_s: f64,
     /// Hull coefficients.
     pub hull: MmgHull,
+    /// The Son & Nomoto (1982) 4-DOF model, for a `[hull] model = "son-nomoto"` file: then it
+    /// decides every force, and `hull`, `propeller` and `rudder` hold its 3-DOF part in MMG
+    /// terms (roll held upright), for the linear stability indices and the form.
+    pub son_nomoto: Option<Box<crate::physics::son_nomoto::SonNomoto>>,
     /// The propeller (of a twin screw: the starboard unit).
     pub propeller: Propeller,
     /// The rudder (of twin rudders: the starboard one).

@@ -26,6 +26,16 @@ pub struct VesselFile {
     pub engine: Option<EngineSection>,
     /// Above-water windage (needed for wind forces).
     pub windage: Option<WindageSection>,
+    /// Roll: the stability a roll-coupled hull model needs (`[hull] model = "son-nomoto"`).
+    pub roll: Option<RollSection>,
+}
+
+/// `[roll]`: stability data of a roll-coupled model.
+#[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct RollSection {
+    /// Upright metacentric height GM [m] (> 0; corrected for free surfaces).
+    pub metacentric_height_m: f64,
 }
 
 /// `[windage]`: projected areas above water and the Blendermann ship type.
@@ -131,6 +141,9 @@ pub enum HullModelName {
     /// The low-speed cross-flow hull for every run: linear derivatives, `resistance`
     /// (= −X'_0 ahead) and `[hull.low_speed]`; no cubic terms.
     LowSpeed,
+    /// The Son & Nomoto (1982) 4-DOF container-ship model (surge, sway, roll, yaw) with its own
+    /// coefficients in `[hull.son_nomoto]` and the GM in `[roll]`.
+    SonNomoto,
 }
 
 /// Regression used to estimate hull derivatives.
@@ -180,6 +193,8 @@ pub struct HullSection {
     pub N_rrr: Option<f64>,
     /// Low-speed and astern hull parameters (defaults: the combination rule of docs/methods.md §3).
     pub low_speed: Option<LowSpeedSection>,
+    /// The Son & Nomoto (1982) coefficients, by the source's names (`model = "son-nomoto"`).
+    pub son_nomoto: Option<crate::physics::son_nomoto::Coefficients>,
     /// Scale λ_M of the model on which `resistance` and the propeller's `wake_fraction` were
     /// measured. When it differs from `[vessel] scale_ratio`, both are extrapolated to the run
     /// scale by the ITTC-1978 method (form factor, ITTC-1957 line, roughness allowance); absent,

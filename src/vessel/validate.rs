@@ -174,6 +174,9 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         }
     };
 
+    if f.hull.model == super::schema::HullModelName::SonNomoto {
+        return super::son_nomoto::vessel(f, c, displacement?, warnings);
+    }
     let h = &f.hull;
     for (name, v) in [
         ("added_mass_x", g(h.added_mass_x)),
@@ -645,6 +648,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         trim_m: f.particulars.trim_m,
         loading_condition: f.vessel.loading_condition.clone(),
         low_speed_only: f.hull.model == super::schema::HullModelName::LowSpeed,
+        son_nomoto: None,
     })
 }
 
