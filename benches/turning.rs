@@ -22,6 +22,14 @@ fn bench(c: &mut Criterion) {
     c.bench_function("turning_circle_kvlcc2_35deg", |b| {
         b.iter(|| run_trial(black_box(&model), &spec, speed, rps, &opts).unwrap())
     });
+    // The 4-DOF roll-coupled model family on its own ship, the same 35° circle (to 360° and settled).
+    let sn =
+        seatrial::vessel::Vessel::load(Path::new("trials/vessels/container-son-nomoto.toml")).expect("bundled vessel");
+    let sn_model = ShipModel::new(&sn);
+    let sn_rps = sn_model.self_propulsion_rps(sn.test_speed_m_s);
+    c.bench_function("turning_circle_son_nomoto_4dof_35deg", |b| {
+        b.iter(|| run_trial(black_box(&sn_model), &spec, sn.test_speed_m_s, sn_rps, &opts).unwrap())
+    });
     c.bench_function("self_propulsion_solve", |b| {
         b.iter(|| model.self_propulsion_rps(black_box(speed)))
     });

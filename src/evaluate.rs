@@ -189,9 +189,11 @@ pub fn run_trial(
         dt_s: dt,
         metrics,
         track: opts.keep_tracks.then(|| {
-            // Rows and figure points at least every RK4 step, whatever the scheme's steps.
+            // Rows and figure points at least every RK4 step, whatever the scheme's steps, and
+            // twenty a natural roll period for a rolling ship.
             let mut track = track;
-            track.densify(dt * (1.0 + 1e-9));
+            let rows_s = model.roll_model().map_or(dt, |sn| dt.min(sn.roll_period_s() / 20.0));
+            track.densify(rows_s * (1.0 + 1e-9));
             track
         }),
         track_csv: None,

@@ -436,3 +436,62 @@ fn every_three_dof_model_keeps_its_roll_state_at_zero() {
         assert_eq!((d.p, d.phi), (0.0, 0.0), "{stem}");
     }
 }
+
+#[test]
+fn plot_draws_heel_against_time_for_a_rolling_ship_only() {
+    let dir = tempfile::tempdir().unwrap();
+    for file in [
+        "trials/container-son-nomoto-turning.toml",
+        "trials/kvlcc2-model-turning.toml",
+    ] {
+        assert_cmd::Command::cargo_bin("seatrial")
+            .unwrap()
+            .args(["plot", file, "--out"])
+            .arg(dir.path())
+            .assert()
+            .code(0);
+    }
+    let svg = std::fs::read_to_string(dir.path().join("container-son-nomoto-turning/turning-35-heel.svg")).unwrap();
+    assert!(svg.contains("heel [deg] (outward +)") && svg.contains("outward peak") && svg.contains("steady heel"));
+    let zz = std::fs::read_to_string(
+        dir.path()
+            .join("container-son-nomoto-turning/zigzag-10-10-starboard-heel.svg"),
+    )
+    .unwrap();
+    assert!(zz.contains("largest heel"));
+    let three_dof: Vec<_> = std::fs::read_dir(dir.path().join("kvlcc2-model-turning"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    assert!(!three_dof.iter().any(|n| n.contains("heel")), "{three_dof:?}");
+}
+
+#[test]
+fn the_poster_shows_the_heel_beside_the_turning_figures() {
+    let out = assert_cmd::Command::cargo_bin("seatrial")
+        .unwrap()
+        .args(["poster", "trials/vessels/container-son-nomoto.toml"])
+        .assert()
+        .code(0)
+        .get_output()
+        .clone();
+    let text = String::from_utf8_lossy(&out.stdout);
+    let turning = text.find("Turning circles at full sea speed").unwrap();
+    let heel = text
+        .find("Heel in those turns at full sea speed (outward +; GM 0.3 m)")
+        .unwrap();
+    assert!(heel > turning, "{text}");
+    assert!(
+        text.contains("largest heel, outward") && text.contains("steady heel"),
+        "{text}"
+    );
+    // A 3-DOF ship's poster has no heel section.
+    let out = assert_cmd::Command::cargo_bin("seatrial")
+        .unwrap()
+        .args(["poster", "trials/vessels/kvlcc2.toml"])
+        .assert()
+        .code(0)
+        .get_output()
+        .clone();
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("Heel in those turns"));
+}

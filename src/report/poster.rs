@@ -139,6 +139,20 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
             ("speed at 360°", "kn", Value("speed_at_360_kn")),
         ],
     ));
+    if let Some(sn) = &ves.son_nomoto {
+        // A rolling ship's heel in the same turns: what a master wants before putting it over.
+        out.extend(sided(
+            v,
+            names::TURNING,
+            format!("Heel in those turns at full sea speed (outward +; GM {} m)", sn.gm_m),
+            &[
+                ("first heel, inward", "deg", Value("largest_inward_heel_deg")),
+                ("largest heel, outward", "deg", Value("largest_outward_heel_deg")),
+                ("  reached after", "s", Value("largest_outward_heel_time_s")),
+                ("steady heel", "deg", Value("steady_heel_deg")),
+            ],
+        ));
+    }
     out.extend(sided(
         v,
         names::ACCELERATING_TURN,

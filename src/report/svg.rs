@@ -608,6 +608,110 @@ pub fn acceleration(t: &TrialResult, title: &str) -> Result<String, String> {
     Ok(svg)
 }
 
+/// Heel against time of a roll-coupled ship's turns (positive outward, so both sides read alike)
+/// or zig-zag (positive to starboard), with the inward heel, the outward peak and the steady
+/// heel marked: the figure drawn beside the track's.
+pub fn heel(trials: &[&TrialResult], title: &str) -> Result<String, String> {
+    let runs: Vec<(&TrialResult, &Track)> = trials
+        .iter()
+        .filter_map(|t| t.track.as_ref().filter(|k| k.roll).map(|k| (*t, k)))
+        .collect();
+    let Some((first, _)) = runs.first() else {
+        return Err("no roll-coupled track kept".to_string());
+    };
+    let turn = matches!(first.spec.manoeuvre, Manoeuvre::Turning { .. });
+    // Outward positive in a turn: −φ in a starboard turn, +φ in a port one.
+    let sign = |t: &TrialResult| if turn { -t.spec.side.sign() } else { 1.0 };
+    let t1 = runs.iter().map(|(_, k)| k.last().t).fold(1e-9, f64::max);
+    // The roll can be much quicker than the track's rows: the curve is drawn on the steps' cubic
+    // interpolant at a thousandth of the run.
+    let curves: Vec<(&TrialResult, Vec<(f64, f64)>)> = runs
+        .iter()
+        .map(|(t, k)| {
+            let fine = k.resampled(t1 / 1000.0);
+            (
+                *t,
+                fine.samples
+                    .iter()
+                    .map(|s| (s.t, sign(t) * s.state.phi.to_degrees()))
+                    .collect(),
+            )
+        })
+        .collect();
+    let ymax = curves
+        .iter()
+        .flat_map(|(_, c)| c.iter().map(|p| p.1.abs()))
+        .fold(0.1, f64::max)
+        * 1.6;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, 420)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let y_desc = if turn {
+            "heel [deg] (outward +)"
+        } else {
+            "heel [deg] (to starboard +)"
+        };
+        let mut chart = axes(&root, title, 0.0..t1, -ymax..ymax, "time [s]", y_desc)?;
+        for (t, c) in &curves {
+            draw_line(&mut chart, c.clone(), side_colour(t), legend_words(t))?;
+        }
+        // Marks once (both sides of a turn read alike): the first run's figures.
+        let m = &first.metrics;
+        if turn {
+            if let Some(s) = m.value("steady_heel_deg") {
+                draw_limit(
+                    &mut chart,
+                    (0.0, s),
+                    (t1, s),
+                    &format!("steady heel {s:.2}°"),
+                    (0.99 * t1, s + 0.02 * ymax),
+                    HPos::Right,
+                )?;
+            }
+            for (deg, time, dir, words) in [
+                (
+                    "largest_outward_heel_deg",
+                    "largest_outward_heel_time_s",
+                    1.0,
+                    "outward peak",
+                ),
+                ("largest_inward_heel_deg", "largest_inward_heel_time_s", -1.0, "inward"),
+            ] {
+                if let (Some(h), Some(at)) = (m.value(deg), m.value(time)) {
+                    let p = (at, dir * h);
+                    let text = format!("{words} {h:.2}° at {at:.0} s");
+                    draw_mark(&mut chart, p, BLACK, text, (at + 0.015 * t1, p.1 + dir * 0.08 * ymax))?;
+                }
+            }
+        } else if let (Some(h), Some(at)) = (m.value("largest_heel_deg"), m.value("largest_heel_time_s")) {
+            let phi = curves[0]
+                .1
+                .iter()
+                .min_by(|a, b| (a.0 - at).abs().total_cmp(&(b.0 - at).abs()))
+                .map_or(h, |p| p.1.signum() * h);
+            let text = format!("largest heel {h:.2}° at {at:.0} s");
+            // The label on the side of the point with room for it.
+            let (x, anchor) = if at > 0.6 * t1 {
+                (at - 0.015 * t1, HPos::Right)
+            } else {
+                (at + 0.015 * t1, HPos::Left)
+            };
+            draw_mark_anchored(
+                &mut chart,
+                (at, phi),
+                BLACK,
+                text,
+                (x, phi + phi.signum() * 0.08 * ymax),
+                anchor,
+            )?;
+        }
+        draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
 /// Write the figures of one vessel's kept tracks under `<out>/<folder>/`:
 /// one per turning pair (both sides on one figure), zig-zag, stopping run, spiral, pull-out
 /// pair and acceleration.
@@ -647,8 +751,20 @@ pub fn write_plots(
                 done.push(base);
                 let pair: Vec<&TrialResult> = r.trials.iter().filter(|x| super::group_name(x) == base).collect();
                 save(base, turning(&pair, l, b, &format!("{} — {base}", v.name)))?;
+                if pair.iter().any(|x| x.track.as_ref().is_some_and(|k| k.roll)) {
+                    save(
+                        &format!("{base}-heel"),
+                        heel(&pair, &format!("{} — {base}: heel", v.name)),
+                    )?;
+                }
             }
-            Manoeuvre::Zigzag { .. } => save(&t.spec.name, zigzag(t, &format!("{} — {}", v.name, t.spec.name)))?,
+            Manoeuvre::Zigzag { .. } => {
+                save(&t.spec.name, zigzag(t, &format!("{} — {}", v.name, t.spec.name)))?;
+                if t.track.as_ref().is_some_and(|k| k.roll) {
+                    let name = format!("{}-heel", t.spec.name);
+                    save(&name, heel(&[t], &format!("{} — {}: heel", v.name, t.spec.name)))?;
+                }
+            }
             Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } => save(
                 &t.spec.name,
                 stopping(t, l, b, &format!("{} — {}", v.name, t.spec.name)),
