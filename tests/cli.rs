@@ -1016,7 +1016,18 @@ fn no_tracked_file_cites_a_path_outside_the_repository() {
         (f.ends_with(".rs") || f.ends_with(".toml") || f.ends_with(".md") || f.ends_with(".sh")) && *f != "tests/cli.rs"
     }) {
         let text = std::fs::read_to_string(f).unwrap_or_default();
-        for needle in ["shared/reference", "../shared", "reference page"] {
+        // The outside notes by name, too (their file names mean nothing to a reader of this tree).
+        for needle in [
+            "shared/reference",
+            "../shared",
+            "reference page",
+            "imo-criteria.md",
+            "estimation.md",
+            "mmg-kvlcc2.md",
+            "low-speed-astern-twin-wind.md",
+            "roll-heel.md",
+            "ship-forces-textbook",
+        ] {
             if text.contains(needle) {
                 offenders.push(format!("{f}: {needle}"));
             }

@@ -167,7 +167,7 @@ fn kvlcc2_crash_stop_figures() {
     assert!(track.samples.iter().all(|s| s.state.is_finite()));
 }
 
-/// Sensitivity: the full-scale R'_0 = 0.00725 of estimation.md §8 (ITTC-1957, Watanabe form
+/// Sensitivity: the full-scale R'_0 = 0.00725 (ITTC-1957, Watanabe form
 /// factor, Denny–Mumford wetted surface). The straight-line estimate is 13–18 L; the curved
 /// track shortens it.
 #[test]

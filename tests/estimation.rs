@@ -29,7 +29,7 @@ fn get(m: &Metrics, k: &str) -> f64 {
     m.value(k).unwrap()
 }
 
-/// estimation.md §9: on an independent MMG implementation the default estimated set gives
+/// On an independent MMG implementation the default estimated set gives
 /// advance 3.015 L, TD 2.801 L and 10.48 rps (measured set: 3.080 L, 3.118 L, 11.85 rps).
 /// The same method here (Yoshimura 2012 terms, Zhou masses, Fujii, Taylor, Holtrop,
 /// model-scale R'_0, B-series fit, C2± = 1, x'_P = x'_R = −0.5) must agree to 0.01 L and

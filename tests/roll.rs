@@ -386,13 +386,22 @@ fn the_track_carries_heel_and_roll_rate_and_three_dof_tracks_do_not() {
     assert!(!header.contains("heel"), "{header}");
 }
 
-fn refused(replace: (&str, &str), expect: &[&str]) {
+fn refused_edit(edit: impl Fn(&str) -> String, expect: &[&str]) {
     let dir = tempfile::tempdir().unwrap();
     let text = std::fs::read_to_string(format!("trials/vessels/{FILE}.toml")).unwrap();
-    assert!(text.contains(replace.0), "{}", replace.0);
     let f = dir.path().join("v.toml");
-    std::fs::write(&f, text.replacen(replace.0, replace.1, 1)).unwrap();
+    std::fs::write(&f, edit(&text)).unwrap();
     common::refused_by_binary(&["validate".as_ref(), f.as_os_str()], expect);
+}
+
+fn refused(replace: (&str, &str), expect: &[&str]) {
+    refused_edit(
+        |text| {
+            assert!(text.contains(replace.0), "{}", replace.0);
+            text.replacen(replace.0, replace.1, 1)
+        },
+        expect,
+    );
 }
 
 #[test]
@@ -410,8 +419,12 @@ fn bad_roll_input_is_refused_with_file_line_and_field() {
         ("K_vvv = 0.002843                  # [S&N]\n", ""),
         &["v.toml:", "K_vvv"],
     );
-    refused(
-        ("[roll]\nmetacentric_height_m = 0.3", ""),
+    // No [roll] at all.
+    refused_edit(
+        |text| {
+            let (a, b) = (text.rfind("\n[roll]").unwrap(), text.find("\n[[propeller]]").unwrap());
+            format!("{}{}", &text[..a], &text[b..])
+        },
         &["roll", "metacentric_height_m"],
     );
     refused(

@@ -7,6 +7,7 @@
 //! as `not_determined`, with the reason.
 
 pub mod applicability;
+pub mod heel_on_turning;
 pub mod limits;
 pub mod test_speed;
 

@@ -95,6 +95,8 @@ pub struct Form {
     pub footer: String,
     /// The test-speed check of MSC.137(76) §4.2.1, in words.
     pub test_speed: Option<String>,
+    /// The 2008 IS Code's heel on turning beside the simulated heel, for a vessel with `[roll]`.
+    pub heel_on_turning: Option<String>,
 }
 
 /// The deciding standard of a set of verdicts, in words, or `None` when no criterion was judged.
@@ -164,6 +166,11 @@ pub fn build(v: &VesselResult) -> Form {
         },
         warnings: v.vessel.as_ref().map(|x| x.warnings.clone()).unwrap_or_default(),
         test_speed: v.vessel.as_ref().map(|x| crate::criteria::test_speed::check(x).line()),
+        heel_on_turning: v
+            .vessel
+            .as_ref()
+            .filter(|x| x.roll_stability.is_some())
+            .map(|x| heel_on_turning_line(x, &v.trials)),
         footer: format!(
             "seatrial {} · {}{}",
             env!("CARGO_PKG_VERSION"),
@@ -636,4 +643,52 @@ fn figure_tables(trials: &[TrialResult]) -> Vec<FigureTable> {
             }
         })
         .collect()
+}
+
+/// The simulated heel of the vessel's turning circles to show beside the formula's: the largest
+/// steady heel and the largest outward peak over its turns, with the trial names.
+fn simulated_heel(trials: &[TrialResult]) -> Option<((f64, String), (f64, String))> {
+    let turns: Vec<_> = trials
+        .iter()
+        .filter(|t| matches!(t.spec.manoeuvre, crate::trial::Manoeuvre::Turning { .. }))
+        .collect();
+    let best = |key: &str| {
+        turns
+            .iter()
+            .filter_map(|t| t.metrics.value(key).map(|x| (x, t.spec.name.clone())))
+            .max_by(|a, b| a.0.total_cmp(&b.0))
+    };
+    Some((best("steady_heel_deg")?, best("largest_outward_heel_deg")?))
+}
+
+/// The form's line for the 2008 IS Code's heel on turning, with the simulated heel beside it.
+pub fn heel_on_turning_line(v: &crate::vessel::Vessel, trials: &[TrialResult]) -> String {
+    use crate::criteria::heel_on_turning::{HeelOnTurning, LIMIT_DEG, check};
+    let head = "Heel on turning (2008 IS Code, Part A, 3.1, passenger ships; not an MSC.137(76) criterion, not in the exit status)";
+    let sim = simulated_heel(trials).map_or_else(
+        || " The simulation does not roll (3-DOF): no dynamic heel to set beside it.".to_string(),
+        |((steady, st), (peak, pt))| {
+            format!(" Simulated beside it: steady heel {steady:.2}° ({st}), outward peak {peak:.2}° ({pt}).")
+        },
+    );
+    match check(v) {
+        HeelOnTurning::NotChecked(why) => format!("{head}: not computed — {why}."),
+        HeelOnTurning::Checked(s) => {
+            let verdict = match (s.within_limit(), s.judged) {
+                (Some(true), true) => "PASS".to_string(),
+                (Some(false), true) => "FAIL".to_string(),
+                (None, true) => "FAIL (the lever exceeds the GZ curve)".to_string(),
+                (_, false) => "advisory (not a passenger ship)".to_string(),
+            };
+            let heel = s
+                .heel_deg
+                .map_or("beyond the curve".to_string(), |h| format!("{h:.2}°"));
+            format!(
+                "{head}: M_R = {:.0} kN·m, heeling lever {:.4} m, static heel {heel} by {} against {LIMIT_DEG:.0}° — {verdict}.{sim}",
+                s.heeling_moment_knm,
+                s.heeling_lever_m,
+                s.lever.words()
+            )
+        }
+    }
 }

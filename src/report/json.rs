@@ -39,6 +39,8 @@ struct VesselJson<'a> {
     applicability: Option<String>,
     /// MSC.137(76) §4.2.1: the speed at 85 % MCR and the least test speed, or why not checked.
     test_speed_check: Option<serde_json::Value>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    heel_on_turning: Option<serde_json::Value>,
     /// Every judged criterion of the deciding standard passed (whether or not they apply).
     criteria_pass: bool,
     pass: bool,
@@ -392,6 +394,22 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
                 "complies": c.complies(),
             }),
             crate::criteria::test_speed::TestSpeed::NotChecked(why) => serde_json::json!({ "not_checked": why }),
+        }),
+        heel_on_turning: ves.filter(|x| x.roll_stability.is_some()).map(|x| {
+            use crate::criteria::heel_on_turning::{HeelOnTurning, LIMIT_DEG, check};
+            match check(x) {
+                HeelOnTurning::Checked(s) => serde_json::json!({
+                    "standard": "2008 IS Code Part A 3.1",
+                    "heeling_moment_kNm": s.heeling_moment_knm,
+                    "heeling_lever_m": s.heeling_lever_m,
+                    "static_heel_deg": s.heel_deg,
+                    "righting_lever": s.lever.name(),
+                    "limit_deg": LIMIT_DEG,
+                    "judged": s.judged,
+                    "within_limit": s.within_limit(),
+                }),
+                HeelOnTurning::NotChecked(why) => serde_json::json!({ "not_checked": why }),
+            }
         }),
         criteria_pass: v.criteria_pass(),
         pass: v.pass(),

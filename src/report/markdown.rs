@@ -54,6 +54,9 @@ fn render(f: &Form) -> String {
         if let Some(t) = &f.test_speed {
             let _ = writeln!(o, "{}\n", esc(t));
         }
+        if let Some(t) = &f.heel_on_turning {
+            let _ = writeln!(o, "{}\n", esc(t));
+        }
         if let Some(a) = &f.applicability {
             let _ = writeln!(o, "{}\n", esc(a));
         }

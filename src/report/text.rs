@@ -26,6 +26,9 @@ fn render(f: &Form) -> String {
         if let Some(t) = &f.test_speed {
             let _ = writeln!(o, "  {t}");
         }
+        if let Some(t) = &f.heel_on_turning {
+            let _ = writeln!(o, "  {t}");
+        }
         if let Some(a) = &f.applicability {
             let _ = writeln!(o, "  {a}");
         }

@@ -1,5 +1,5 @@
 //! The A.601(15) manoeuvring-information programme (the wheelhouse poster and the
-//! manoeuvring booklet; `imo-criteria.md`, "what users also ask for"): turning circles at
+//! manoeuvring booklet of IMO A.601(15)): turning circles at
 //! full sea speed, the accelerating turn from rest, the Williamson turn, the crash stop,
 //! stopping from lower speeds, coasting, and acceleration — as many as the vessel file's
 //! engine allows. Full sea speed is the file's test speed; the lower speeds are those at

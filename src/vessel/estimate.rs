@@ -548,7 +548,7 @@ pub fn bseries_quadratic(pd: f64, ae_a0: f64, z: f64) -> [f64; 3] {
 pub type Sources = Vec<(String, String)>;
 
 /// The Lee et al. (MARSIM 2003) limits of the hull regressions' databases, used
-/// as the warning limits for every hull method (estimation.md §9).
+/// as the warning limits for every hull method (docs/methods.md §C).
 pub fn range_warnings(p: &Particulars) -> Vec<String> {
     let mut w = Vec::new();
     if p.cb > 0.83 {
@@ -1083,7 +1083,7 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
 mod tests {
     use super::*;
 
-    /// KVLCC2 full scale, ∇ = C_b L B d (estimation.md §8 test vector).
+    /// KVLCC2 full scale, ∇ = C_b L B d (the particulars of the test vector of docs/methods.md §C).
     fn kvlcc2() -> Particulars {
         let (l, b, d, cb) = (320.0, 58.0, 20.8, 0.810);
         Particulars {

@@ -3,6 +3,7 @@
 
 pub mod engine_kind;
 pub mod estimate;
+mod roll;
 pub mod scale;
 pub mod schema;
 mod son_nomoto;
@@ -209,6 +210,23 @@ impl Engine {
     }
 }
 
+/// Transverse stability of a loading condition (`[roll]`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RollStability {
+    /// GM \[m\].
+    pub gm_m: f64,
+    /// KG \[m\], when given.
+    pub kg_m: Option<f64>,
+    /// KB \[m\], when given.
+    pub kb_m: Option<f64>,
+    /// V_0 \[m/s\] of the heel-on-turning formula.
+    pub service_speed_m_s: f64,
+    /// L_WL \[m\] of the heel-on-turning formula.
+    pub waterline_length_m: f64,
+    /// GZ curve as (heel rad, GZ m), from (0, 0), angles increasing.
+    pub gz_curve: Option<Vec<(f64, f64)>>,
+}
+
 /// A rudder behind the propeller.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rudder {
@@ -305,6 +323,8 @@ pub struct Vessel {
     /// decides every force, and `hull`, `propeller` and `rudder` hold its 3-DOF part in MMG
     /// terms (roll held upright), for the linear stability indices and the form.
     pub son_nomoto: Option<Box<crate::physics::son_nomoto::SonNomoto>>,
+    /// Transverse stability from `[roll]`, for the heel-on-turning criterion.
+    pub roll_stability: Option<RollStability>,
     /// The propeller (of a twin screw: the starboard unit).
     pub propeller: Propeller,
     /// The rudder (of twin rudders: the starboard one).

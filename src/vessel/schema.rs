@@ -36,6 +36,19 @@ pub struct VesselFile {
 pub struct RollSection {
     /// Upright metacentric height GM [m] (> 0; corrected for free surfaces).
     pub metacentric_height_m: f64,
+    /// Height of the centre of gravity above the keel KG [m] (for the heeling moment of the
+    /// 2008 IS Code's heel on turning).
+    pub kg_m: Option<f64>,
+    /// Height of the centre of buoyancy above the keel KB [m] (gives BM = KG + GM − KB for the
+    /// wall-sided righting lever when no `gz_curve` is given).
+    pub kb_m: Option<f64>,
+    /// Service speed V_0 [kn] at the scale of this file, for the heel-on-turning formula (default
+    /// the test speed, warned).
+    pub service_speed_kn: Option<f64>,
+    /// Waterline length L_WL [m] of the heel-on-turning formula (default L_pp, warned).
+    pub waterline_length_m: Option<f64>,
+    /// Righting-lever curve as [heel deg, GZ m] pairs from (0, 0), angles increasing.
+    pub gz_curve: Option<Vec<[f64; 2]>>,
 }
 
 /// `[windage]`: projected areas above water and the Blendermann ship type.

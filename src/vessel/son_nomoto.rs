@@ -97,15 +97,10 @@ pub(super) fn vessel(
     }
     c.range("hull.son_nomoto.I_x", k.I_x, Open(0.0), Bound::None, "");
     c.range("hull.son_nomoto.I_z", k.I_z, Open(0.0), Bound::None, "");
+    let roll_stability = super::roll::stability(f, c, &mut warnings);
     let gm = match &f.roll {
         Some(r) => {
-            if c.range(
-                "roll.metacentric_height_m",
-                r.metacentric_height_m,
-                Open(0.0),
-                Bound::None,
-                "m",
-            ) {
+            if r.metacentric_height_m > 0.0 {
                 if r.metacentric_height_m > 0.1 * p.beam_m {
                     warnings.push(format!(
                         "roll: GM = {} m is more than a tenth of the beam: the Son & Nomoto coefficients were measured \
@@ -237,6 +232,7 @@ pub(super) fn vessel(
             N_rrr: k.N_rrr * to_mmg,
         },
         son_nomoto: Some(Box::new(model)),
+        roll_stability,
         propeller: Propeller {
             diameter_m: pr.diameter_m,
             x_l: k.x_P,

@@ -177,6 +177,9 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     if f.hull.model == super::schema::HullModelName::SonNomoto {
         return super::son_nomoto::vessel(f, c, displacement?, warnings);
     }
+    // [roll] on an MMG hull: its stability data for the heel-on-turning criterion (the 3-DOF
+    // model does not roll).
+    let roll_stability = super::roll::stability(f, c, &mut warnings);
     let h = &f.hull;
     for (name, v) in [
         ("added_mass_x", g(h.added_mass_x)),
@@ -649,6 +652,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         loading_condition: f.vessel.loading_condition.clone(),
         low_speed_only: f.hull.model == super::schema::HullModelName::LowSpeed,
         son_nomoto: None,
+        roll_stability,
     })
 }
 

@@ -1,0 +1,137 @@
+//! Heel on turning of the 2008 IS Code (MSC.267(85)), Part A, chapter 3.1 (passenger ships): the
+//! angle of heel on account of turning shall not exceed 10°, calculated with the heeling moment
+//! M_R = 0.200 (V_0²/L_WL) Δ (KG − d/2) \[kN·m\] (V_0 service speed \[m/s\], L_WL waterline length
+//! \[m\], Δ displacement \[t\], KG and the mean draught d \[m\]). The heel is where the righting
+//! lever GZ(φ) meets the heeling lever M_R/(gΔ): on the file's GZ curve, or the wall-sided
+//! GZ = sin φ (GM + ½BM tan²φ) with BM = KG + GM − KB, or, with neither, tan φ = lever/GM (small
+//! angles). The sub-clause number within chapter 3.1 could not be checked against the Code's text
+//! here. It is static and empirical; the simulated steady heel and its peak are reported beside
+//! it (docs/methods.md §F1; the form sets them side by side). It is judged for passenger ships ("passenger", "ro-pax") and advisory
+//! for every other type; it never changes the MSC.137(76) verdict or the exit status.
+
+use crate::vessel::{RollStability, Vessel};
+
+/// The IS Code's limit \[deg\].
+pub const LIMIT_DEG: f64 = 10.0;
+
+/// Gravity \[m/s²\] of the formula's units (kN and t).
+const G_M_S2: f64 = 9.81;
+
+/// The ship types the criterion is judged for (passenger ships).
+pub const PASSENGER_TYPES: [&str; 2] = ["passenger", "ro-pax"];
+
+/// How the righting lever was taken.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Lever {
+    /// The file's GZ curve, interpolated linearly.
+    Curve,
+    /// Wall-sided, GZ = sin φ (GM + ½BM tan²φ).
+    WallSided,
+    /// tan φ = heeling lever / GM.
+    SmallAngle,
+}
+
+impl Lever {
+    /// In words.
+    pub fn words(self) -> &'static str {
+        match self {
+            Lever::Curve => "the file's GZ curve",
+            Lever::WallSided => "the wall-sided GZ (BM from KB)",
+            Lever::SmallAngle => "the small-angle tan φ = lever/GM (no GZ curve or KB given)",
+        }
+    }
+
+    /// Its JSON name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Lever::Curve => "gz-curve",
+            Lever::WallSided => "wall-sided",
+            Lever::SmallAngle => "small-angle",
+        }
+    }
+}
+
+/// The static heel of the formula.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Static {
+    /// M_R \[kN·m\].
+    pub heeling_moment_knm: f64,
+    /// M_R/(gΔ) \[m\].
+    pub heeling_lever_m: f64,
+    /// The heel \[deg\]; `None` when the lever exceeds the curve's largest GZ.
+    pub heel_deg: Option<f64>,
+    /// How GZ was taken.
+    pub lever: Lever,
+    /// Whether the ship type is judged (a passenger ship).
+    pub judged: bool,
+}
+
+impl Static {
+    /// Whether the heel is within the limit (`None`: no heel found on the curve).
+    pub fn within_limit(&self) -> Option<bool> {
+        self.heel_deg.map(|h| h <= LIMIT_DEG)
+    }
+}
+
+/// The outcome for a vessel.
+#[derive(Debug, Clone, PartialEq)]
+pub enum HeelOnTurning {
+    /// Computed.
+    Checked(Static),
+    /// Not computed, and why.
+    NotChecked(String),
+}
+
+/// The righting lever \[m\] at heel `phi` \[rad\] and how it was taken.
+pub fn righting_lever(s: &RollStability, phi: f64) -> (f64, Lever) {
+    if let Some(curve) = &s.gz_curve {
+        let last = curve[curve.len() - 1];
+        if phi >= last.0 {
+            return (last.1, Lever::Curve);
+        }
+        let k = curve.iter().position(|q| q.0 > phi).unwrap_or(curve.len() - 1).max(1);
+        let (a, b) = (curve[k - 1], curve[k]);
+        return (a.1 + (b.1 - a.1) * (phi - a.0) / (b.0 - a.0), Lever::Curve);
+    }
+    match (s.kb_m, s.kg_m) {
+        (Some(kb), Some(kg)) => {
+            let bm = kg + s.gm_m - kb;
+            let t = phi.tan();
+            (phi.sin() * (s.gm_m + 0.5 * bm * t * t), Lever::WallSided)
+        }
+        _ => (s.gm_m * phi.tan(), Lever::SmallAngle),
+    }
+}
+
+/// The static heel of the IS Code formula for a vessel.
+pub fn check(v: &Vessel) -> HeelOnTurning {
+    let Some(s) = &v.roll_stability else {
+        return HeelOnTurning::NotChecked("give a [roll] section with GM and `kg_m` to compute it".into());
+    };
+    let Some(kg) = s.kg_m else {
+        return HeelOnTurning::NotChecked("give `[roll] kg_m` (the heeling moment needs KG − d/2)".into());
+    };
+    let delta_t = v.water_density_kg_m3 * v.displacement_m3 / 1000.0;
+    let v0 = s.service_speed_m_s;
+    let m_r = 0.200 * v0 * v0 / s.waterline_length_m * delta_t * (kg - v.draught_m / 2.0);
+    let lever_m = m_r / (G_M_S2 * delta_t);
+    let (_, how) = righting_lever(s, 0.0);
+    // The first heel where GZ reaches the lever, bracketed on a 0.1° scan to 90° and refined.
+    let gz = |phi: f64| righting_lever(s, phi).0 - lever_m;
+    let heel = if lever_m <= 0.0 {
+        Some(0.0)
+    } else {
+        let step = 0.1_f64.to_radians();
+        (1..=900)
+            .map(|k| k as f64 * step)
+            .find(|&phi| gz(phi) >= 0.0)
+            .and_then(|hi| crate::numeric::bisect_secant(gz, hi - step, hi, 1e-12).map(f64::to_degrees))
+    };
+    HeelOnTurning::Checked(Static {
+        heeling_moment_knm: m_r,
+        heeling_lever_m: lever_m,
+        heel_deg: heel,
+        lever: how,
+        judged: v.ship_type.as_deref().is_some_and(|t| PASSENGER_TYPES.contains(&t)),
+    })
+}
