@@ -79,7 +79,8 @@ pub struct TrialResult {
     pub track_shown: Option<String>,
     /// The steps of a spiral trial.
     pub spiral: Option<Vec<SpiralPoint>>,
-    /// The force model of the run: `"mmg"`, `"low-speed"` or `"son-nomoto"` (the 4-DOF container ship).
+    /// The force model of the run: `"mmg"`, `"low-speed"`, `"son-nomoto"` (the 4-DOF container ship)
+    /// or `"mmg-roll"` (the MMG forces with a roll equation).
     pub force_model: &'static str,
     /// Wind and current of the run.
     pub environment: crate::physics::environment::Environment,
@@ -192,7 +193,7 @@ pub fn run_trial(
             // Rows and figure points at least every RK4 step, whatever the scheme's steps, and
             // twenty a natural roll period for a rolling ship.
             let mut track = track;
-            let rows_s = model.roll_model().map_or(dt, |sn| dt.min(sn.roll_period_s() / 20.0));
+            let rows_s = model.roll_period_s().map_or(dt, |t| dt.min(t / 20.0));
             track.densify(rows_s * (1.0 + 1e-9));
             track
         }),
@@ -203,6 +204,8 @@ pub fn run_trial(
             "low-speed"
         } else if model.roll_model().is_some() {
             "son-nomoto"
+        } else if model.rolls() {
+            "mmg-roll"
         } else {
             "mmg"
         },

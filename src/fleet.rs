@@ -237,9 +237,17 @@ pub fn check_all_with<T: Send>(
         r
     };
     let indexed: Vec<(usize, &Member)> = members.iter().enumerate().skip(range.start).take(range.len()).collect();
+    in_pool(jobs, indexed, &work)
+}
+
+/// Run `work` on every item on a pool of `jobs` threads, results in the items' order whatever
+/// the threads' (so the outcome never depends on `jobs`): the one pool of every loop that
+/// multiplies runs — a fleet, a GM sweep. Without a pool (it could not be built) the items run
+/// in turn on this thread.
+pub fn in_pool<I: Send, T: Send>(jobs: usize, items: Vec<I>, work: &(dyn Fn(I) -> T + Sync)) -> Vec<T> {
     match rayon::ThreadPoolBuilder::new().num_threads(jobs.max(1)).build() {
-        Ok(pool) => pool.install(|| indexed.into_par_iter().map(work).collect()),
-        Err(_) => indexed.into_iter().map(work).collect(),
+        Ok(pool) => pool.install(|| items.into_par_iter().map(work).collect()),
+        Err(_) => items.into_iter().map(work).collect(),
     }
 }
 

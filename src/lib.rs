@@ -20,6 +20,7 @@ pub mod numeric;
 pub mod physics;
 pub mod report;
 pub mod sim;
+pub mod sweep;
 pub mod terminal;
 pub mod trial;
 pub mod units;

@@ -5,6 +5,7 @@
 mod check;
 mod completions;
 mod estimate;
+mod gm_sweep;
 mod loads;
 mod man;
 mod merge;
@@ -266,6 +267,34 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
+    /// Run the standard programme of a vessel with a `[roll]` section at several GM values
+    /// (KM held, so KG moves with them) and print tactical diameter, overshoots and heel
+    /// against GM: a table, JSON and one SVG figure. The points run on the fleet's pool;
+    /// results do not depend on --jobs.
+    ///
+    /// Example: seatrial gm-sweep trials/vessels/ropax-ferry-roll.toml --gm-m 1,1.5,2,3 --svg gm.svg
+    GmSweep {
+        /// A vessel file with `[roll]` (GM, and for the heel on turning KG).
+        vessel: PathBuf,
+        /// The GM values [m], comma separated.
+        #[arg(long = "gm-m", value_delimiter = ',', required = true, num_args = 1..)]
+        gm_m: Vec<f64>,
+        /// Output format on standard output (text or json).
+        #[arg(long, value_enum, default_value_t = Format::Text)]
+        format: Format,
+        /// Also write the JSON to this file (atomically).
+        #[arg(long, value_name = "FILE")]
+        json: Option<PathBuf>,
+        /// Also write the figure to this SVG file (atomically).
+        #[arg(long, value_name = "FILE")]
+        svg: Option<PathBuf>,
+        /// Worker threads (default: all cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Integration settings.
+        #[command(flatten)]
+        numerics: NumericsArgs,
+    },
     /// Print a vessel file with every estimated coefficient filled in (each with
     /// its method), ready to inspect and freeze as a `model = "mmg"` file.
     ///
@@ -435,6 +464,15 @@ where
             current_m_s,
         } => loads::anchor(&vessel, wind_m_s, current_m_s),
         Command::Estimate { vessel } => estimate::estimate(&vessel),
+        Command::GmSweep {
+            vessel,
+            gm_m,
+            format,
+            json,
+            svg,
+            jobs,
+            numerics,
+        } => gm_sweep::gm_sweep(&vessel, &gm_m, format, json.as_deref(), svg.as_deref(), jobs, &numerics),
         Command::Schema { kind } => schema::schema(kind),
         Command::Completions { shell } => completions::completions(shell),
         Command::Man { subcommand } => man::man(subcommand.as_deref()),

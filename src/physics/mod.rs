@@ -8,6 +8,7 @@ pub mod environment;
 pub mod four_quadrant;
 pub mod hull;
 pub mod lowspeed;
+pub mod mmg_roll;
 pub mod propeller;
 pub mod rudder;
 pub mod shallow;
@@ -467,6 +468,11 @@ impl ShipModel {
             return sn.derivative(s, c, self.env.current_m_s);
         }
         let mut f = self.forces(s, c);
+        if self.regime == Regime::Mmg
+            && let Some(roll) = &self.vessel.mmg_roll
+        {
+            return self.derivative_rolling(s, c, f, roll);
+        }
         let (sp, cp) = s.psi.sin_cos();
         let (c_north, c_east) = self.env.current_m_s;
         if let (Some(w), Some((v_true, from))) = (&self.vessel.windage, self.env.wind) {
@@ -491,6 +497,58 @@ impl ShipModel {
             psi: s.r,
             p: 0.0,
             phi: 0.0,
+        }
+    }
+
+    /// The MMG derivative of a rolling ship (docs/methods.md §A2): the 3-DOF forces `f` with the
+    /// heel derivatives added, the roll equation, and the heel-corrected kinematics.
+    fn derivative_rolling(&self, s: &State, c: &Controls, mut f: Forces, roll: &mmg_roll::MmgRoll) -> State {
+        let q = s.u * s.u + s.v * s.v;
+        // The rudders' lateral force; the rest of the sway force is the hull's.
+        let rudder_y = -(1.0 + self.vessel.rudder.a_h) * c.rudder_rad.cos() * f.rudder_normal;
+        let hull_y = f.y - rudder_y;
+        let p_dot = roll.roll_acceleration(s, hull_y, rudder_y);
+        f.y += self.half_rho_l_d * q * roll.y_phi * s.phi;
+        f.n += self.half_rho_l2_d * q * roll.n_phi * s.phi;
+        let (sp, cp) = s.psi.sin_cos();
+        let (c_north, c_east) = self.env.current_m_s;
+        if let (Some(w), Some((v_true, from))) = (&self.vessel.windage, self.env.wind) {
+            let u_g = s.u + c_north * cp + c_east * sp;
+            let v_g = s.v - c_north * sp + c_east * cp;
+            let (sr, cr) = (from - s.psi).sin_cos();
+            let (xa, ya, na) = w.forces(u_g + v_true * cr, v_g + v_true * sr);
+            f.x += xa;
+            f.y += ya;
+            f.n += na;
+        }
+        let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) / self.m_plus_mx;
+        let rhs = Vector2::new(f.y - self.m_plus_mx * s.u * s.r, f.n - self.xg_m * s.u * s.r);
+        let acc = self.inv_sway_yaw * rhs;
+        let cphi = s.phi.cos();
+        State {
+            u: u_dot,
+            v: acc[0],
+            r: acc[1],
+            x: s.u * cp - s.v * sp * cphi + c_north,
+            y: s.u * sp + s.v * cp * cphi + c_east,
+            psi: s.r * cphi,
+            p: p_dot,
+            phi: s.p,
+        }
+    }
+
+    /// Whether the ship rolls in this model (p and φ move): the Son & Nomoto model, or an MMG
+    /// ship with a roll equation in the MMG regime (stops and spins run upright).
+    pub fn rolls(&self) -> bool {
+        self.vessel.son_nomoto.is_some() || (self.vessel.mmg_roll.is_some() && self.regime == Regime::Mmg)
+    }
+
+    /// The natural roll period \[s\] of a rolling ship.
+    pub fn roll_period_s(&self) -> Option<f64> {
+        match (&self.vessel.son_nomoto, &self.vessel.mmg_roll) {
+            (Some(sn), _) => Some(sn.roll_period_s()),
+            (None, Some(r)) if self.rolls() => Some(r.roll_period_s()),
+            _ => None,
         }
     }
 

@@ -446,6 +446,15 @@ pub fn basis(ves: &crate::vessel::Vessel) -> String {
             assumed.join("; ")
         ));
     }
+    if let Some(r) = &ves.mmg_roll {
+        text.push_str(&format!(
+            " Roll: the MMG forces with a roll equation about G (after Yasukawa, Sakuno & Yoshimura 2019), natural roll \
+             period {:.1} s at GM {} m; {}; heel positive outward in a turn; stopping runs and spins are run upright.",
+            r.roll_period_s(),
+            r.restoring.gm_m(),
+            ves.roll_basis.join("; ")
+        ));
+    }
     text
 }
 

@@ -3,6 +3,7 @@
 pub mod atomic;
 pub mod csv;
 pub mod form;
+pub mod gm_sweep;
 pub mod json;
 pub mod junit;
 pub mod markdown;

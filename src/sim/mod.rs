@@ -177,7 +177,7 @@ impl Dynamics for ShipModel {
         self.vessel().twin.is_some()
     }
     fn roll_coupled(&self) -> bool {
-        self.roll_model().is_some()
+        self.rolls()
     }
 }
 

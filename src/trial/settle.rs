@@ -55,6 +55,35 @@ impl Settle {
 /// slow near the edges of an instability loop.
 pub const SETTLED_ACCELERATION_FINE: f64 = 1e-5;
 
+/// A rolling ship's turn that ends in a small, undamped roll oscillation never meets the settling
+/// rule, although its turn has long been steady. Over the last two natural roll periods of a
+/// track that ran to its time limit: when the yaw rate has stayed within 1 % of its mean and the
+/// equilibrium turn (Newton, as [`steady_state`]) lies close to the last state, the equilibrium
+/// and the oscillation's amplitude (half the heel's range there \[rad\]).
+pub fn steady_of_rolling(model: &ShipModel, track: &crate::sim::track::Track) -> Option<(State, f64)> {
+    let period = model.roll_period_s()?;
+    let last = track.last();
+    let from = last.t - 2.0 * period;
+    let window: Vec<&Sample> = track.samples.iter().filter(|s| s.t >= from).collect();
+    if from <= 0.0 || window.len() < 8 {
+        return None;
+    }
+    let mean_r = window.iter().map(|s| s.state.r).sum::<f64>() / window.len() as f64;
+    if window.iter().any(|s| (s.state.r - mean_r).abs() > 0.01 * mean_r.abs()) {
+        return None;
+    }
+    let (lo, hi) = window
+        .iter()
+        .map(|s| s.state.phi)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+    let eq = model.steady_turn(&last.state, &last.controls())?;
+    let u = last.state.speed();
+    let close = ((eq.r - last.state.r) * model.length_m() / u).abs() <= 0.01
+        && ((eq.v - last.state.v) / u).abs() <= 0.01
+        && ((eq.u - last.state.u) / u).abs() <= 0.01;
+    close.then_some((eq, 0.5 * (hi - lo)))
+}
+
 /// The exact equilibrium (u̇ = v̇ = ṙ = 0) at the controls of a settled sample,
 /// by Newton's method from it. Newton's answer is taken only when it lies close
 /// to the simulated state (|Δr'| and |Δv'| ≤ 0.01, |Δu|/U ≤ 0.01): near the

@@ -143,7 +143,16 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
         "steady_drift_deg",
         "steady_yaw_rate_deg_s",
     ];
-    let steady = (track.end == End::Complete).then(|| steady_state(model, track.last()));
+    let mut steady = (track.end == End::Complete).then(|| steady_state(model, track.last()));
+    if steady.is_none()
+        && reached >= 2.0 * PI
+        && model.rolls()
+        && let Some((eq, amplitude)) = super::settle::steady_of_rolling(model, track)
+    {
+        // Steady but for a small roll oscillation the settling rule cannot see through.
+        steady = Some(eq);
+        m.set("residual_roll_amplitude_deg", to_deg(amplitude));
+    }
     if let Some(s) = steady {
         let u = s.speed();
         let d = 2.0 * u / s.r.abs();
@@ -164,7 +173,7 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
             m.undetermined(k, reason.clone());
         }
     }
-    if model.roll_model().is_some() {
+    if model.rolls() {
         let why = |what: &str| match what.parse::<f64>() {
             Ok(deg) => why(deg),
             Err(_) if reached < 2.0 * PI => why(360.0),

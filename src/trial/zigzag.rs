@@ -172,7 +172,7 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let mut stop = stop_rule(executes);
     let track = crate::sim::run(c.model, &c.start, &program, &set, &mut stop)?;
     let mut metrics = measure(&track, c.spec.side, check_rad, executes, c.length_m, set.time_limit_s);
-    if c.model.roll_model().is_some() {
+    if c.model.rolls() {
         super::heel::zigzag(&mut metrics, &track);
     }
     Ok(super::context::Outcome::new(set.time_limit_s, metrics, track, false))

@@ -210,6 +210,46 @@ impl Engine {
     }
 }
 
+impl Vessel {
+    /// The same ship loaded to another GM \[m\], its metacentre KM held: KG moves by the
+    /// difference, so the heights of the forces below G, the GZ curve (by ΔGM sin φ) and the
+    /// heeling moment follow; the roll inertia and the damping coefficients are held. `Err` when
+    /// the file gives no GM (`[roll]`) or the GM is not positive.
+    pub fn with_gm(&self, gm_m: f64) -> Result<Vessel, String> {
+        if !(gm_m.is_finite() && gm_m > 0.0) {
+            return Err(format!("expected a GM above 0 m, found {gm_m}"));
+        }
+        let Some(s) = &self.roll_stability else {
+            return Err("the vessel file has no [roll] section with its GM".into());
+        };
+        let dg = gm_m - s.gm_m;
+        let mut v = self.clone();
+        if let Some(rs) = v.roll_stability.as_mut() {
+            rs.gm_m = gm_m;
+            rs.kg_m = rs.kg_m.map(|kg| kg - dg);
+            if let Some(c) = rs.gz_curve.as_mut() {
+                for q in c.iter_mut() {
+                    q.1 += dg * q.0.sin();
+                }
+            }
+        }
+        if let Some(r) = v.mmg_roll.as_mut() {
+            use crate::physics::mmg_roll::Restoring;
+            r.restoring = match &r.restoring {
+                Restoring::Curve(c) => Restoring::Curve(c.iter().map(|q| (q.0, q.1 + dg * q.0.sin())).collect()),
+                Restoring::WallSided { bm_m, .. } => Restoring::WallSided { gm_m, bm_m: *bm_m },
+                Restoring::Upright { .. } => Restoring::Upright { gm_m },
+            };
+            r.hull_depth_below_g_m -= dg;
+            r.rudder_depth_below_g_m -= dg;
+        }
+        if let Some(sn) = v.son_nomoto.as_mut() {
+            sn.gm_m = gm_m;
+        }
+        Ok(v)
+    }
+}
+
 /// Transverse stability of a loading condition (`[roll]`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct RollStability {
@@ -325,6 +365,11 @@ pub struct Vessel {
     pub son_nomoto: Option<Box<crate::physics::son_nomoto::SonNomoto>>,
     /// Transverse stability from `[roll]`, for the heel-on-turning criterion.
     pub roll_stability: Option<RollStability>,
+    /// The roll equation of an MMG ship whose `[roll]` gives its roll inertia (docs/methods.md
+    /// §A2); `None`: the MMG ship does not roll.
+    pub mmg_roll: Option<crate::physics::mmg_roll::MmgRoll>,
+    /// How each roll input was obtained (given, default, assumed), for the form.
+    pub roll_basis: Vec<String>,
     /// The propeller (of a twin screw: the starboard unit).
     pub propeller: Propeller,
     /// The rudder (of twin rudders: the starboard one).

@@ -126,3 +126,210 @@ pub(super) fn stability(f: &VesselFile, c: &mut Checker, warnings: &mut Vec<Stri
         gz_curve: gz,
     })
 }
+
+/// The `[roll]` fields that make an MMG ship roll.
+fn dynamic_fields(r: &super::schema::RollSection) -> [(&'static str, bool); 9] {
+    [
+        ("roll_radius_of_gyration_B", r.roll_radius_of_gyration_b.is_some()),
+        ("roll_period_s", r.roll_period_s.is_some()),
+        ("hull_force_depth_m", r.hull_force_depth_m.is_some()),
+        ("rudder_force_height_m", r.rudder_force_height_m.is_some()),
+        ("extinction_a", r.extinction_a.is_some()),
+        ("extinction_b", r.extinction_b.is_some()),
+        ("damping_fraction_of_critical", r.damping_fraction_of_critical.is_some()),
+        ("Y_phi", r.Y_phi.is_some()),
+        ("N_phi", r.N_phi.is_some()),
+    ]
+}
+
+/// Refuse the roll-equation fields on a model that has its own roll (Son & Nomoto) or none
+/// (the low-speed hull).
+pub(super) fn refuse_dynamics(f: &VesselFile, c: &mut Checker, why: &str) {
+    let Some(r) = &f.roll else { return };
+    for (name, given) in dynamic_fields(r) {
+        if given {
+            c.error(
+                &format!("roll.{name}"),
+                format!("expected no roll-equation field here: {why}"),
+            );
+        }
+    }
+}
+
+/// The roll equation of an MMG ship (docs/methods.md §A2) when `[roll]` gives the roll
+/// inertia, and how each input was obtained. `None` when an input is refused.
+pub(super) fn dynamics(
+    f: &VesselFile,
+    c: &mut Checker,
+    stability: Option<&RollStability>,
+    displacement_m3: Option<f64>,
+) -> Option<(Option<crate::physics::mmg_roll::MmgRoll>, Vec<String>)> {
+    use crate::physics::mmg_roll::{GRAVITY_M_S2, MmgRoll, Restoring};
+    use Bound::{Closed, Open};
+    let Some(r) = &f.roll else {
+        return Some((None, Vec::new()));
+    };
+    let rolls = r.roll_radius_of_gyration_b.is_some() || r.roll_period_s.is_some();
+    if !rolls {
+        for (name, given) in dynamic_fields(r) {
+            if given {
+                c.error(
+                    &format!("roll.{name}"),
+                    "expected `roll_radius_of_gyration_B` or `roll_period_s` beside it (they make the ship roll), found neither",
+                );
+            }
+        }
+        return Some((None, Vec::new()));
+    }
+    if f.hull.model == super::schema::HullModelName::LowSpeed {
+        refuse_dynamics(f, c, "the low-speed hull (model = \"low-speed\") has no roll equation");
+        return None;
+    }
+    let p = &f.particulars;
+    let mut basis = Vec::new();
+    let (Some(s), Some(vol)) = (stability, displacement_m3) else {
+        return None;
+    };
+    let Some(kg) = s.kg_m else {
+        c.error(
+            "roll.kg_m",
+            "expected KG for the roll equation (the forces' heights below G), found none",
+        );
+        return None;
+    };
+    let rho = p.water_density_kg_m3;
+    let mass = rho * vol;
+    let weight = mass * GRAVITY_M_S2;
+    let inertia = match (r.roll_radius_of_gyration_b, r.roll_period_s) {
+        (Some(_), Some(_)) => {
+            c.error(
+                "roll.roll_period_s",
+                "expected `roll_radius_of_gyration_B` or `roll_period_s`, found both",
+            );
+            return None;
+        }
+        (Some(k), None) => {
+            if !c.range("roll.roll_radius_of_gyration_B", k, Open(0.0), Open(1.0), "") {
+                return None;
+            }
+            basis.push(format!("k_xx = {k} B including the added inertia (given)"));
+            mass * (k * p.beam_m).powi(2)
+        }
+        (None, Some(t)) => {
+            if !c.range("roll.roll_period_s", t, Open(0.0), Open(600.0), "s") {
+                return None;
+            }
+            basis.push(format!("I_xx + J_xx from the roll period {t} s (given)"));
+            weight * s.gm_m * (t / (2.0 * std::f64::consts::PI)).powi(2)
+        }
+        (None, None) => unreachable!("rolls"),
+    };
+    let restoring = match (&s.gz_curve, s.kb_m) {
+        (Some(curve), _) => {
+            basis.push("GZ from the file's curve".into());
+            Restoring::Curve(curve.clone())
+        }
+        (None, Some(kb)) => {
+            basis.push("wall-sided GZ (BM = KG + GM − KB)".into());
+            Restoring::WallSided {
+                gm_m: s.gm_m,
+                bm_m: kg + s.gm_m - kb,
+            }
+        }
+        (None, None) => {
+            basis.push("GZ = GM sin φ (no GZ curve or KB)".into());
+            Restoring::Upright { gm_m: s.gm_m }
+        }
+    };
+    let depth_h = match r.hull_force_depth_m {
+        Some(z) => {
+            if !c.range("roll.hull_force_depth_m", z, Closed(0.0), Closed(p.draught_m), "m") {
+                return None;
+            }
+            basis.push(format!("hull lateral force {z} m below the waterline (given)"));
+            z
+        }
+        None => {
+            basis.push("hull lateral force at half the draught below the waterline (assumed)".into());
+            p.draught_m / 2.0
+        }
+    };
+    let span = f.rudder.first().map_or(0.0, |ru| ru.span_m);
+    let height_r = match r.rudder_force_height_m {
+        Some(h) => {
+            if !c.range(
+                "roll.rudder_force_height_m",
+                h,
+                Closed(0.0),
+                Open(kg + p.draught_m),
+                "m",
+            ) {
+                return None;
+            }
+            basis.push(format!("rudder force {h} m above the keel (given)"));
+            h
+        }
+        None => {
+            basis.push("rudder force at half its span above the keel (assumed)".into());
+            span / 2.0
+        }
+    };
+    let (b1, b2) = match (r.extinction_a, r.extinction_b, r.damping_fraction_of_critical) {
+        (None, None, Some(zeta)) => {
+            if !c.range("roll.damping_fraction_of_critical", zeta, Closed(0.0), Open(1.0), "") {
+                return None;
+            }
+            basis.push(format!("damping {zeta} of critical (given)"));
+            (MmgRoll::damping_from_fraction(zeta, inertia, weight, s.gm_m), 0.0)
+        }
+        (a, b, None) if a.is_some() || b.is_some() => {
+            let (a, b) = (a.unwrap_or(0.0), b.unwrap_or(0.0));
+            let ok_a = c.range("roll.extinction_a", a, Closed(0.0), Open(1.0), "");
+            let ok_b = c.range("roll.extinction_b", b, Closed(0.0), Open(10.0), "");
+            if !(ok_a && ok_b) {
+                return None;
+            }
+            basis.push(format!("damping from the extinction curve a = {a}, b = {b} (given)"));
+            MmgRoll::damping_from_extinction(a, b, inertia, weight, s.gm_m)
+        }
+        (None, None, None) => {
+            c.error(
+                "roll",
+                "expected the roll damping: `extinction_a` and `extinction_b`, or `damping_fraction_of_critical`, found none",
+            );
+            return None;
+        }
+        _ => {
+            c.error(
+                "roll.damping_fraction_of_critical",
+                "expected the extinction coefficients or a fraction of critical damping, found both",
+            );
+            return None;
+        }
+    };
+    let (y_phi, n_phi) = (r.Y_phi.unwrap_or(0.0), r.N_phi.unwrap_or(0.0));
+    for (name, v) in [("Y_phi", r.Y_phi), ("N_phi", r.N_phi)] {
+        if let Some(v) = v
+            && !c.range(&format!("roll.{name}"), v, Open(-10.0), Open(10.0), "")
+        {
+            return None;
+        }
+    }
+    if r.Y_phi.is_none() && r.N_phi.is_none() {
+        basis.push("no heel derivatives: the heel acts on sway and yaw through the kinematics only".into());
+    }
+    Some((
+        Some(MmgRoll {
+            inertia_kg_m2: inertia,
+            linear_damping: b1,
+            quadratic_damping: b2,
+            weight_n: weight,
+            restoring,
+            hull_depth_below_g_m: kg - p.draught_m + depth_h,
+            rudder_depth_below_g_m: kg - height_r,
+            y_phi,
+            n_phi,
+        }),
+        basis,
+    ))
+}

@@ -31,6 +31,7 @@ pub struct VesselFile {
 }
 
 /// `[roll]`: stability data of a roll-coupled model.
+#[allow(non_snake_case)]
 #[derive(Debug, Clone, Deserialize, Serialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct RollSection {
@@ -49,6 +50,26 @@ pub struct RollSection {
     pub waterline_length_m: Option<f64>,
     /// Righting-lever curve as [heel deg, GZ m] pairs from (0, 0), angles increasing.
     pub gz_curve: Option<Vec<[f64; 2]>>,
+    /// Roll radius of gyration k_xx / B about G, including the roll added inertia (as a roll
+    /// period gives it). With this or `roll_period_s` an MMG ship rolls.
+    #[serde(rename = "roll_radius_of_gyration_B")]
+    pub roll_radius_of_gyration_b: Option<f64>,
+    /// Natural roll period T_φ [s] at this GM (instead of the radius of gyration).
+    pub roll_period_s: Option<f64>,
+    /// Depth of the hull's lateral force below the waterline [m] (default half the draught).
+    pub hull_force_depth_m: Option<f64>,
+    /// Height of the rudders' lateral force above the keel [m] (default half the rudder span).
+    pub rudder_force_height_m: Option<f64>,
+    /// Roll-extinction coefficient a of Δφ = a φ_m + b φ_m² (per half swing, radians).
+    pub extinction_a: Option<f64>,
+    /// Roll-extinction coefficient b.
+    pub extinction_b: Option<f64>,
+    /// Linear roll damping as a fraction of critical (instead of `extinction_a`, `extinction_b`).
+    pub damping_fraction_of_critical: Option<f64>,
+    /// Heel derivative Y'_φ of the hull's sway force (by ½ρLdU² per radian; default 0).
+    pub Y_phi: Option<f64>,
+    /// Heel derivative N'_φ of the hull's yaw moment (by ½ρL²dU² per radian; default 0).
+    pub N_phi: Option<f64>,
 }
 
 /// `[windage]`: projected areas above water and the Blendermann ship type.

@@ -98,6 +98,11 @@ pub(super) fn vessel(
     c.range("hull.son_nomoto.I_x", k.I_x, Open(0.0), Bound::None, "");
     c.range("hull.son_nomoto.I_z", k.I_z, Open(0.0), Bound::None, "");
     let roll_stability = super::roll::stability(f, c, &mut warnings);
+    super::roll::refuse_dynamics(
+        f,
+        c,
+        "the Son & Nomoto model has its own roll coefficients in [hull.son_nomoto]",
+    );
     let gm = match &f.roll {
         Some(r) => {
             if r.metacentric_height_m > 0.0 {
@@ -233,6 +238,8 @@ pub(super) fn vessel(
         },
         son_nomoto: Some(Box::new(model)),
         roll_stability,
+        mmg_roll: None,
+        roll_basis: Vec::new(),
         propeller: Propeller {
             diameter_m: pr.diameter_m,
             x_l: k.x_P,

@@ -180,6 +180,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     // [roll] on an MMG hull: its stability data for the heel-on-turning criterion (the 3-DOF
     // model does not roll).
     let roll_stability = super::roll::stability(f, c, &mut warnings);
+    let (mmg_roll, roll_basis) = super::roll::dynamics(f, c, roll_stability.as_ref(), displacement).unwrap_or_default();
     let h = &f.hull;
     for (name, v) in [
         ("added_mass_x", g(h.added_mass_x)),
@@ -653,6 +654,8 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         low_speed_only: f.hull.model == super::schema::HullModelName::LowSpeed,
         son_nomoto: None,
         roll_stability,
+        mmg_roll,
+        roll_basis,
     })
 }
 

@@ -1,0 +1,89 @@
+//! `seatrial gm-sweep`: the standard programme against GM.
+
+use super::*;
+
+pub(super) fn gm_sweep(
+    path: &Path,
+    values: &[f64],
+    format: Format,
+    json: Option<&Path>,
+    svg: Option<&Path>,
+    jobs: Option<usize>,
+    numerics_args: &NumericsArgs,
+) -> u8 {
+    let Some((step, tolerance)) = numerics(numerics_args) else {
+        return EXIT_ERROR;
+    };
+    if format == Format::Markdown {
+        crate::errln!("error: --format: gm-sweep writes text or json, found markdown");
+        return EXIT_ERROR;
+    }
+    if let Some(bad) = values.iter().find(|g| !(g.is_finite() && **g > 0.0)) {
+        crate::errln!("error: --gm-m: expected GM values above 0 m, found {bad}");
+        return EXIT_ERROR;
+    }
+    let v = match Vessel::load(path) {
+        Ok(v) => v,
+        Err(e) => {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    };
+    if v.roll_stability.is_none() {
+        crate::errln!(
+            "error: {}: `roll`: expected a [roll] section with the GM to sweep from, found none",
+            v.file
+        );
+        return EXIT_ERROR;
+    }
+    if !(v.son_nomoto.is_some() || v.mmg_roll.is_some()) {
+        crate::errln!(
+            "note: {}: the ship does not roll (give `[roll] roll_period_s` or `roll_radius_of_gyration_B`): \
+             only the static heel moves with GM",
+            v.file
+        );
+    }
+    for w in &v.warnings {
+        crate::errln!("warning: {}: {w}", v.file);
+    }
+    let opts = Options {
+        step_l_over_u: step,
+        tolerance,
+        standards: Selection::Both,
+        keep_tracks: false,
+    };
+    let Some(threads) = worker_threads(jobs) else {
+        return EXIT_ERROR;
+    };
+    let points = crate::sweep::gm(&v, values, &opts, threads);
+    let doc = report::gm_sweep::json(&v.name, &v.file, &points);
+    let text = serde_json::to_string_pretty(&doc).unwrap_or_default() + "\n";
+    if let Some(p) = json
+        && let Err(e) = report::atomic::write(p, text.as_bytes(), report::atomic::Durability::Synced)
+    {
+        print_error(&e);
+        return EXIT_ERROR;
+    }
+    if let Some(p) = svg {
+        let figure = match report::gm_sweep::svg(&format!("{} — against GM", v.name), &points) {
+            Ok(s) => s,
+            Err(m) => {
+                crate::errln!("error: {}: {m}", p.display());
+                return EXIT_ERROR;
+            }
+        };
+        if let Err(e) = report::atomic::write(p, figure.as_bytes(), report::atomic::Durability::Renamed) {
+            print_error(&e);
+            return EXIT_ERROR;
+        }
+    }
+    let status = if points.iter().any(|p| p.error.is_some()) {
+        EXIT_ERROR
+    } else {
+        EXIT_PASS
+    };
+    match format {
+        Format::Json => print_status(&text, status),
+        _ => print_status(&report::gm_sweep::text(&v.name, &v.file, &points), status),
+    }
+}

@@ -1,0 +1,206 @@
+//! A GM sweep (`seatrial gm-sweep`): the table, its JSON, and one figure of tactical diameter,
+//! overshoots and heel against GM.
+
+use crate::sweep::GmPoint;
+use plotters::prelude::*;
+
+fn cell(v: Option<f64>) -> String {
+    v.map_or("n/d".to_string(), super::form::num)
+}
+
+/// The table as text.
+pub fn text(vessel: &str, file: &str, points: &[GmPoint]) -> String {
+    let mut o =
+        format!("{vessel} — {file}: the standard programme against GM (KM held; starboard runs; heel outward)\n");
+    o.push_str(&format!(
+        "  {:>7} {:>7} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
+        "GM m",
+        "KG m",
+        "T_roll s",
+        "adv L",
+        "TD L",
+        "10/10 1st",
+        "10/10 2nd",
+        "20/20 1st",
+        "steady °",
+        "peak °",
+        "IS Code °"
+    ));
+    for p in points {
+        if let Some(e) = &p.error {
+            o.push_str(&format!("  {:>7} error: {e}\n", super::form::num(p.gm_m)));
+            continue;
+        }
+        o.push_str(&format!(
+            "  {:>7} {:>7} {:>8} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}\n",
+            super::form::num(p.gm_m),
+            cell(p.kg_m),
+            cell(p.roll_period_s),
+            cell(p.advance_l),
+            cell(p.tactical_diameter_l),
+            cell(p.first_overshoot_10_deg),
+            cell(p.second_overshoot_10_deg),
+            cell(p.first_overshoot_20_deg),
+            cell(p.steady_heel_deg),
+            cell(p.peak_heel_deg),
+            cell(p.static_heel_deg),
+        ));
+    }
+    o
+}
+
+/// The sweep as JSON.
+pub fn json(vessel: &str, file: &str, points: &[GmPoint]) -> serde_json::Value {
+    serde_json::json!({
+        "vessel": vessel,
+        "file": file,
+        "seatrial_version": env!("CARGO_PKG_VERSION"),
+        "gm_sweep": points.iter().map(|p| serde_json::json!({
+            "gm_m": p.gm_m,
+            "kg_m": p.kg_m,
+            "roll_period_s": p.roll_period_s,
+            "advance_L": p.advance_l,
+            "tactical_diameter_L": p.tactical_diameter_l,
+            "first_overshoot_10_10_deg": p.first_overshoot_10_deg,
+            "second_overshoot_10_10_deg": p.second_overshoot_10_deg,
+            "first_overshoot_20_20_deg": p.first_overshoot_20_deg,
+            "steady_heel_deg": p.steady_heel_deg,
+            "largest_outward_heel_deg": p.peak_heel_deg,
+            "static_heel_is_code_deg": p.static_heel_deg,
+            "error": p.error,
+        })).collect::<Vec<_>>(),
+    })
+}
+
+/// A named, coloured line of points.
+type Series = (&'static str, Vec<(f64, f64)>, RGBColor);
+
+fn fail<E: std::fmt::Debug>(e: E) -> String {
+    format!("plot error: {e:?}")
+}
+
+/// One figure: tactical diameter above, heel and overshoots below, against GM.
+pub fn svg(title: &str, points: &[GmPoint]) -> Result<String, String> {
+    let ok: Vec<&GmPoint> = points.iter().filter(|p| p.error.is_none()).collect();
+    if ok.is_empty() {
+        return Err("no GM point was run".into());
+    }
+    let gx = |p: &&GmPoint| p.gm_m;
+    let (x0, x1) = ok
+        .iter()
+        .map(gx)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+    let pad = ((x1 - x0) * 0.05).max(0.05);
+    let series = |f: fn(&GmPoint) -> Option<f64>| -> Vec<(f64, f64)> {
+        ok.iter().filter_map(|p| f(p).map(|y| (p.gm_m, y))).collect()
+    };
+    let td = series(|p| p.tactical_diameter_l);
+    let adv = series(|p| p.advance_l);
+    let lower: [Series; 5] = [
+        (
+            "steady heel (35°)",
+            series(|p| p.steady_heel_deg),
+            RGBColor(200, 30, 30),
+        ),
+        (
+            "outward peak heel (35°)",
+            series(|p| p.peak_heel_deg),
+            RGBColor(230, 120, 0),
+        ),
+        (
+            "IS Code static heel",
+            series(|p| p.static_heel_deg),
+            RGBColor(120, 120, 120),
+        ),
+        (
+            "10°/10° first overshoot",
+            series(|p| p.first_overshoot_10_deg),
+            RGBColor(30, 90, 200),
+        ),
+        (
+            "20°/20° first overshoot",
+            series(|p| p.first_overshoot_20_deg),
+            RGBColor(20, 140, 60),
+        ),
+    ];
+    let range = |pts: &[&Vec<(f64, f64)>]| {
+        let (lo, hi) = pts
+            .iter()
+            .flat_map(|v| v.iter().map(|p| p.1))
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
+        if lo.is_finite() {
+            let m = ((hi - lo) * 0.15).max(0.05);
+            lo - m..hi + m
+        } else {
+            0.0..1.0
+        }
+    };
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (900, 800)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let root = root.titled(title, ("sans-serif", 22)).map_err(fail)?;
+        let (top, bottom) = root.split_vertically(340);
+        let mut c = ChartBuilder::on(&top)
+            .margin(15)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x0 - pad..x1 + pad, range(&[&td, &adv]))
+            .map_err(fail)?;
+        c.configure_mesh()
+            .x_desc("GM [m]")
+            .y_desc("35° turn [L]")
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(fail)?;
+        for (name, pts, colour) in [
+            ("tactical diameter", &td, BLACK),
+            ("advance", &adv, RGBColor(100, 100, 100)),
+        ] {
+            c.draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
+                .map_err(fail)?
+                .label(name)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+            c.draw_series(pts.iter().map(|&p| Circle::new(p, 4, colour.filled())))
+                .map_err(fail)?;
+        }
+        c.configure_series_labels()
+            .border_style(BLACK)
+            .background_style(WHITE.mix(0.9))
+            .draw()
+            .map_err(fail)?;
+        let refs: Vec<&Vec<(f64, f64)>> = lower.iter().map(|l| &l.1).collect();
+        let mut c = ChartBuilder::on(&bottom)
+            .margin(15)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(x0 - pad..x1 + pad, range(&refs))
+            .map_err(fail)?;
+        c.configure_mesh()
+            .x_desc("GM [m]")
+            .y_desc("angle [deg]")
+            .light_line_style(RGBColor(235, 235, 235))
+            .draw()
+            .map_err(fail)?;
+        for (name, pts, colour) in lower.iter() {
+            if pts.is_empty() {
+                continue;
+            }
+            let colour = *colour;
+            c.draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
+                .map_err(fail)?
+                .label(*name)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+            c.draw_series(pts.iter().map(|&p| Circle::new(p, 4, colour.filled())))
+                .map_err(fail)?;
+        }
+        c.configure_series_labels()
+            .border_style(BLACK)
+            .background_style(WHITE.mix(0.9))
+            .position(SeriesLabelPosition::MiddleRight)
+            .draw()
+            .map_err(fail)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(out)
+}
