@@ -162,6 +162,15 @@ fn bad_roll_equation_input_is_refused_with_file_line_and_field() {
         let (_d, f) = ferry_with(extra);
         common::refused_by_binary(&["validate".as_ref(), f.as_os_str()], &["v.toml:", field]);
     }
+    // The low-speed hull has no roll equation.
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(format!("trials/vessels/{FILE}.toml")).unwrap();
+    let f = dir.path().join("ls.toml");
+    std::fs::write(&f, text.replacen("model = \"estimate\"", "model = \"low-speed\"", 1)).unwrap();
+    common::refused_by_binary(
+        &["validate".as_ref(), f.as_os_str()],
+        &["ls.toml:", "roll.roll_period_s", "low-speed"],
+    );
     // The Son & Nomoto model has its own roll: the roll-equation fields are refused there.
     let dir = tempfile::tempdir().unwrap();
     let text = std::fs::read_to_string("trials/vessels/container-son-nomoto.toml").unwrap();

@@ -139,12 +139,17 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
             ("speed at 360°", "kn", Value("speed_at_360_kn")),
         ],
     ));
-    if let Some(sn) = &ves.son_nomoto {
+    let rolling_gm = ves
+        .son_nomoto
+        .as_ref()
+        .map(|sn| sn.gm_m)
+        .or(ves.mmg_roll.as_ref().map(|r| r.restoring.gm_m()));
+    if let Some(gm) = rolling_gm {
         // A rolling ship's heel in the same turns: what a master wants before putting it over.
         out.extend(sided(
             v,
             names::TURNING,
-            format!("Heel in those turns at full sea speed (outward +; GM {} m)", sn.gm_m),
+            format!("Heel in those turns at full sea speed (outward +; GM {gm} m)"),
             &[
                 ("first heel, inward", "deg", Value("largest_inward_heel_deg")),
                 ("largest heel, outward", "deg", Value("largest_outward_heel_deg")),
