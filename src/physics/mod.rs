@@ -475,23 +475,12 @@ impl ShipModel {
         }
         let (sp, cp) = s.psi.sin_cos();
         let (c_north, c_east) = self.env.current_m_s;
-        if let (Some(w), Some((v_true, from))) = (&self.vessel.windage, self.env.wind) {
-            // Apparent wind from the velocity over ground (water-relative + current).
-            let u_g = s.u + c_north * cp + c_east * sp;
-            let v_g = s.v - c_north * sp + c_east * cp;
-            let (sr, cr) = (from - s.psi).sin_cos();
-            let (xa, ya, na) = w.forces(u_g + v_true * cr, v_g + v_true * sr);
-            f.x += xa;
-            f.y += ya;
-            f.n += na;
-        }
-        let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) / self.m_plus_mx;
-        let rhs = Vector2::new(f.y - self.m_plus_mx * s.u * s.r, f.n - self.xg_m * s.u * s.r);
-        let acc = self.inv_sway_yaw * rhs;
+        self.add_wind(s, sp, cp, &mut f);
+        let [u_dot, v_dot, r_dot] = self.accelerations(s, &f);
         State {
             u: u_dot,
-            v: acc[0],
-            r: acc[1],
+            v: v_dot,
+            r: r_dot,
             x: s.u * cp - s.v * sp + c_north,
             y: s.u * sp + s.v * cp + c_east,
             psi: s.r,
@@ -512,7 +501,27 @@ impl ShipModel {
         f.n += self.half_rho_l2_d * q * roll.n_phi * s.phi;
         let (sp, cp) = s.psi.sin_cos();
         let (c_north, c_east) = self.env.current_m_s;
+        self.add_wind(s, sp, cp, &mut f);
+        let [u_dot, v_dot, r_dot] = self.accelerations(s, &f);
+        let cphi = s.phi.cos();
+        State {
+            u: u_dot,
+            v: v_dot,
+            r: r_dot,
+            x: s.u * cp - s.v * sp * cphi + c_north,
+            y: s.u * sp + s.v * cp * cphi + c_east,
+            psi: s.r * cphi,
+            p: p_dot,
+            phi: s.p,
+        }
+    }
+
+    /// Add the wind's forces to `f`: the apparent wind from the velocity over ground
+    /// (water-relative + current); `sp`, `cp` the sine and cosine of the heading.
+    #[inline]
+    fn add_wind(&self, s: &State, sp: f64, cp: f64, f: &mut Forces) {
         if let (Some(w), Some((v_true, from))) = (&self.vessel.windage, self.env.wind) {
+            let (c_north, c_east) = self.env.current_m_s;
             let u_g = s.u + c_north * cp + c_east * sp;
             let v_g = s.v - c_north * sp + c_east * cp;
             let (sr, cr) = (from - s.psi).sin_cos();
@@ -521,20 +530,16 @@ impl ShipModel {
             f.y += ya;
             f.n += na;
         }
+    }
+
+    /// u̇, v̇, ṙ from the forces (MMG eq. 4: surge alone, sway and yaw through their constant
+    /// inverted mass matrix).
+    #[inline]
+    fn accelerations(&self, s: &State, f: &Forces) -> [f64; 3] {
         let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) / self.m_plus_mx;
         let rhs = Vector2::new(f.y - self.m_plus_mx * s.u * s.r, f.n - self.xg_m * s.u * s.r);
         let acc = self.inv_sway_yaw * rhs;
-        let cphi = s.phi.cos();
-        State {
-            u: u_dot,
-            v: acc[0],
-            r: acc[1],
-            x: s.u * cp - s.v * sp * cphi + c_north,
-            y: s.u * sp + s.v * cp * cphi + c_east,
-            psi: s.r * cphi,
-            p: p_dot,
-            phi: s.p,
-        }
+        [u_dot, acc[0], acc[1]]
     }
 
     /// Whether the ship rolls in this model (p and φ move): the Son & Nomoto model, or an MMG

@@ -123,84 +123,73 @@ pub fn svg(title: &str, points: &[GmPoint]) -> Result<String, String> {
             RGBColor(20, 140, 60),
         ),
     ];
-    let range = |pts: &[&Vec<(f64, f64)>]| {
-        let (lo, hi) = pts
-            .iter()
-            .flat_map(|v| v.iter().map(|p| p.1))
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
-        if lo.is_finite() {
-            let m = ((hi - lo) * 0.15).max(0.05);
-            lo - m..hi + m
-        } else {
-            0.0..1.0
-        }
-    };
     let mut out = String::new();
     {
         let root = SVGBackend::with_string(&mut out, (900, 800)).into_drawing_area();
         root.fill(&WHITE).map_err(fail)?;
         let root = root.titled(title, ("sans-serif", 22)).map_err(fail)?;
         let (top, bottom) = root.split_vertically(340);
-        let mut c = ChartBuilder::on(&top)
-            .margin(15)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0 - pad..x1 + pad, range(&[&td, &adv]))
-            .map_err(fail)?;
-        c.configure_mesh()
-            .x_desc("GM [m]")
-            .y_desc("35° turn [L]")
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(fail)?;
-        for (name, pts, colour) in [
-            ("tactical diameter", &td, BLACK),
-            ("advance", &adv, RGBColor(100, 100, 100)),
-        ] {
-            c.draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
-                .map_err(fail)?
-                .label(name)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
-            c.draw_series(pts.iter().map(|&p| Circle::new(p, 4, colour.filled())))
-                .map_err(fail)?;
-        }
-        c.configure_series_labels()
-            .border_style(BLACK)
-            .background_style(WHITE.mix(0.9))
-            .draw()
-            .map_err(fail)?;
-        let refs: Vec<&Vec<(f64, f64)>> = lower.iter().map(|l| &l.1).collect();
-        let mut c = ChartBuilder::on(&bottom)
-            .margin(15)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
-            .build_cartesian_2d(x0 - pad..x1 + pad, range(&refs))
-            .map_err(fail)?;
-        c.configure_mesh()
-            .x_desc("GM [m]")
-            .y_desc("angle [deg]")
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(fail)?;
-        for (name, pts, colour) in lower.iter() {
-            if pts.is_empty() {
-                continue;
-            }
-            let colour = *colour;
-            c.draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
-                .map_err(fail)?
-                .label(*name)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
-            c.draw_series(pts.iter().map(|&p| Circle::new(p, 4, colour.filled())))
-                .map_err(fail)?;
-        }
-        c.configure_series_labels()
-            .border_style(BLACK)
-            .background_style(WHITE.mix(0.9))
-            .position(SeriesLabelPosition::MiddleRight)
-            .draw()
-            .map_err(fail)?;
+        let upper: [Series; 2] = [
+            ("tactical diameter", td, BLACK),
+            ("advance", adv, RGBColor(100, 100, 100)),
+        ];
+        let x = x0 - pad..x1 + pad;
+        panel(&top, x.clone(), &upper, "35° turn [L]", 0.15)?;
+        // Room above the curves for the five-line legend.
+        panel(&bottom, x, &lower, "angle [deg]", 0.8)?;
         root.present().map_err(fail)?;
     }
     Ok(out)
+}
+
+/// One panel of the figure: `series` against GM, the legend at the upper right in `headroom`
+/// (a fraction of the data's range) above the curves.
+fn panel(
+    area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    x: std::ops::Range<f64>,
+    series: &[Series],
+    y_desc: &str,
+    headroom: f64,
+) -> Result<(), String> {
+    let (lo, hi) = series
+        .iter()
+        .flat_map(|s| s.1.iter().map(|p| p.1))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| (a.min(y), b.max(y)));
+    let y = if lo.is_finite() {
+        let m = ((hi - lo) * 0.15).max(0.05);
+        lo - m..hi + ((hi - lo) * headroom).max(m)
+    } else {
+        0.0..1.0
+    };
+    let mut c = ChartBuilder::on(area)
+        .margin(15)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .build_cartesian_2d(x, y)
+        .map_err(fail)?;
+    c.configure_mesh()
+        .x_desc("GM [m]")
+        .y_desc(y_desc)
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(fail)?;
+    for (name, pts, colour) in series {
+        if pts.is_empty() {
+            continue;
+        }
+        let colour = *colour;
+        c.draw_series(LineSeries::new(pts.clone(), colour.stroke_width(2)))
+            .map_err(fail)?
+            .label(*name)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+        c.draw_series(pts.iter().map(|&p| Circle::new(p, 4, colour.filled())))
+            .map_err(fail)?;
+    }
+    c.configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE.mix(0.9))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(fail)?;
+    Ok(())
 }
