@@ -24,6 +24,9 @@ pub struct Options {
     pub standards: Selection,
     /// Keep each trial's track (for CSV output and plots).
     pub keep_tracks: bool,
+    /// Measure each trial's wall-clock time (`--junit-times`; the JSON and JUnit then differ
+    /// from run to run).
+    pub time_trials: bool,
 }
 
 impl Default for Options {
@@ -33,6 +36,7 @@ impl Default for Options {
             tolerance: Some(sim::DEFAULT_TOLERANCE),
             standards: Selection::Both,
             keep_tracks: true,
+            time_trials: false,
         }
     }
 }
@@ -84,6 +88,8 @@ pub struct TrialResult {
     pub force_model: &'static str,
     /// Wind and current of the run.
     pub environment: crate::physics::environment::Environment,
+    /// Wall-clock seconds the trial took, when measured ([`Options::time_trials`]).
+    pub elapsed_s: Option<f64>,
 }
 
 /// Everything known about one vessel after its trials.
@@ -210,6 +216,7 @@ pub fn run_trial(
             "mmg"
         },
         environment: *model.environment(),
+        elapsed_s: None,
     })
 }
 
@@ -319,8 +326,12 @@ pub fn run_specs(
         stability,
     };
     for spec in specs {
+        let started = opts.time_trials.then(std::time::Instant::now);
         match run_trial(&model, spec, speed_m_s, propeller_rps, opts) {
-            Ok(r) => out.trials.push(r),
+            Ok(mut r) => {
+                r.elapsed_s = started.map(|t| t.elapsed().as_secs_f64());
+                out.trials.push(r)
+            }
             Err(e) => {
                 out.error = Some(error_record(&e, &vessel.file, &spec.name));
                 return out;

@@ -65,6 +65,7 @@ fn merged_shards_equal_the_unsharded_run() {
     let d = tempfile::tempdir().unwrap();
     let whole = d.path().join("whole.json");
     let whole_xml = d.path().join("whole.xml");
+    let whole_md = d.path().join("whole.md");
     seatrial()
         .arg("check")
         .arg(fleet.path())
@@ -72,6 +73,8 @@ fn merged_shards_equal_the_unsharded_run() {
         .arg(&whole)
         .arg("--junit")
         .arg(&whole_xml)
+        .arg("--report")
+        .arg(&whole_md)
         .assert()
         .code(1);
     let mut parts = Vec::new();
@@ -86,7 +89,7 @@ fn merged_shards_equal_the_unsharded_run() {
             .code(predicate::in_iter([0, 1]));
         parts.push(p);
     }
-    let (mj, mx) = (d.path().join("m.json"), d.path().join("m.xml"));
+    let (mj, mx, mm) = (d.path().join("m.json"), d.path().join("m.xml"), d.path().join("m.md"));
     // Parts in a scrambled order: the merge restores the input order from the indices.
     seatrial()
         .arg("merge")
@@ -96,10 +99,20 @@ fn merged_shards_equal_the_unsharded_run() {
         .arg(&mj)
         .arg("--junit")
         .arg(&mx)
+        .arg("--report")
+        .arg(&mm)
         .assert()
         .code(1);
     assert_eq!(read(&mj), read(&whole));
     assert_eq!(read(&mx), read(&whole_xml));
+    // The forms travel in the parts: the merged report is the unsharded one, byte for byte.
+    assert!(read(&whole_md).contains("## IMO criteria"));
+    assert_eq!(read(&mm), read(&whole_md));
+    assert!(!read(&mj).contains("form_markdown"));
+    // A part whose forms were removed cannot give the report (its digest no longer matches).
+    let text = read(&parts[0]);
+    let j: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert!(j["vessels"][0]["form_markdown"].is_string());
 }
 
 #[test]
@@ -391,4 +404,52 @@ fn merge_refuses_parts_that_do_not_make_the_fleet() {
     let relabelled = d.path().join("relabelled.json");
     std::fs::write(&relabelled, text.replace("\"shard\": \"2/3\"", "\"shard\": \"3/3\"")).unwrap();
     refused(&[&p[0], &relabelled], "holds indices");
+}
+
+#[test]
+fn junit_times_are_measured_only_when_asked() {
+    let d = tempfile::tempdir().unwrap();
+    let (j0, x0, j1, x1) = (
+        d.path().join("a.json"),
+        d.path().join("a.xml"),
+        d.path().join("b.json"),
+        d.path().join("b.xml"),
+    );
+    for (json, xml, timed) in [(&j0, &x0, false), (&j1, &x1, true)] {
+        let mut c = seatrial();
+        c.args(["check", "trials/vessels/kvlcc2-model.toml", "--quiet", "--json"])
+            .arg(json)
+            .arg("--junit")
+            .arg(xml);
+        if timed {
+            c.arg("--junit-times");
+        }
+        c.assert().code(predicate::in_iter([0, 1]));
+    }
+    let untimed: serde_json::Value = serde_json::from_str(&read(&j0)).unwrap();
+    let timed: serde_json::Value = serde_json::from_str(&read(&j1)).unwrap();
+    let trials = |j: &serde_json::Value| j["vessels"][0]["trials"].as_array().unwrap().clone();
+    assert!(trials(&untimed).iter().all(|t| t.get("elapsed_s").is_none()));
+    assert!(
+        trials(&timed)
+            .iter()
+            .all(|t| t["elapsed_s"].as_f64().is_some_and(|s| s >= 0.0))
+    );
+    let total: f64 = trials(&timed).iter().map(|t| t["elapsed_s"].as_f64().unwrap()).sum();
+    assert!(total > 0.0);
+    // Untimed JUnit: every time is 0; timed: the suite's time is the trials' sum, to the ms.
+    let times = |x: &str| {
+        x.match_indices("time=\"")
+            .map(|(i, _)| x[i + 6..].split('"').next().unwrap().parse::<f64>().unwrap())
+            .collect::<Vec<f64>>()
+    };
+    assert!(times(&read(&x0)).iter().all(|&t| t == 0.0));
+    let t = times(&read(&x1));
+    // (Written to the millisecond: these trials take well under one, so most read 0.000.)
+    assert!(t.iter().all(|&s| s >= 0.0), "{t:?}");
+    assert!(
+        t.iter().any(|&s| (s - total).abs() <= 0.0005 + 1e-9),
+        "suite time {total} not in {t:?}"
+    );
+    assert!(read(&x1).contains("time=") && !read(&x1).contains("timestamp"));
 }

@@ -68,6 +68,8 @@ pub(super) fn check(
             ..targets(output)
         })?;
         let forms = sink.wants_forms();
+        // A shard's part carries its vessels' forms, so that `merge --report` can write them.
+        let embed = shard.is_some();
         let chunk = 64 * jobs.max(1);
         for start in range.clone().step_by(chunk) {
             let end = (start + chunk).min(range.end);
@@ -78,7 +80,7 @@ pub(super) fn check(
                 jobs,
                 track_out.as_ref(),
                 &|| bar.inc(1),
-                &|r| Prepared::new(r, forms),
+                &|r| Prepared::with_embedded_form(r, forms, embed),
             );
             for p in prepared {
                 sink.push_prepared(p)?;

@@ -51,6 +51,7 @@ pub(super) fn gm_sweep(
         tolerance,
         standards: Selection::Both,
         keep_tracks: false,
+        time_trials: false,
     };
     let Some(threads) = worker_threads(jobs) else {
         return EXIT_ERROR;

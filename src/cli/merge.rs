@@ -36,8 +36,25 @@ pub(super) fn merge(
     };
     let outcome = (|| {
         let mut sink = Sink::new(targets)?;
-        for v in &vessels {
-            sink.push_value(v)?;
+        let wants_forms = sink.wants_forms();
+        for mut v in vessels {
+            // The forms the shards carried go to the report, not into the merged JSON.
+            let form = v
+                .as_object_mut()
+                .and_then(|o| o.remove(crate::report::sink::FORM_FIELD));
+            match (wants_forms, form) {
+                (true, Some(serde_json::Value::String(f))) => sink.push_value_with_form(&v, &f)?,
+                (true, _) => {
+                    return Err(Error::input(
+                        v["file"].as_str().unwrap_or("part").to_string(),
+                        crate::report::sink::FORM_FIELD.to_string(),
+                        "expected the vessel's Markdown form in its part (as `check --shard K/N` writes it), \
+                         found none: re-run that shard with this version of seatrial"
+                            .to_string(),
+                    ));
+                }
+                (false, _) => sink.push_value(&v)?,
+            }
         }
         sink.finish()
     })();

@@ -138,6 +138,11 @@ pub struct OutputArgs {
     /// Also write JUnit XML (one testsuite per vessel, one testcase per criterion).
     #[arg(long, value_name = "FILE")]
     pub junit: Option<PathBuf>,
+    /// Measure each trial's wall-clock time: JUnit testcases carry it as `time` (the trial that
+    /// defines the criterion) and the JSON as each trial's `elapsed_s`. Without it every time
+    /// is 0, so the files are byte-identical from run to run; with it they are not.
+    #[arg(long)]
+    pub junit_times: bool,
     /// Which standard(s) to judge.
     #[arg(long, value_enum, default_value_t = StandardArg::Both)]
     pub standard: StandardArg,
@@ -527,6 +532,7 @@ fn options(output: &OutputArgs, keep_tracks: bool) -> Option<Options> {
         tolerance,
         standards,
         keep_tracks,
+        time_trials: output.junit_times,
     })
 }
 

@@ -132,6 +132,9 @@ struct TrialJson<'a> {
     track_csv: Option<&'a str>,
     #[serde(skip_serializing_if = "Option::is_none")]
     spiral_points: Option<&'a [SpiralPoint]>,
+    /// Wall-clock seconds of the trial, only with `--junit-times`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    elapsed_s: Option<f64>,
 }
 
 /// One vessel's entry of the document, as a JSON value (field order kept). Every map key is a
@@ -371,6 +374,7 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
                     undetermined,
                     track_csv: t.track_csv.as_deref(),
                     spiral_points: t.spiral.as_deref(),
+                    elapsed_s: t.elapsed_s,
                 }
             })
             .collect(),

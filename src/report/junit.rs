@@ -190,12 +190,41 @@ pub fn suite(v: &Value) -> TestSuite {
             };
             let mut case = TestCase::new(case_name, status);
             case.set_classname(classname(c["standard"].as_str().unwrap_or("")));
-            // No wall-clock time: the report is byte-identical whatever the machine.
-            case.set_time(std::time::Duration::ZERO);
+            // No wall-clock time unless `--junit-times` measured it: without, the report is
+            // byte-identical whatever the machine; with, a testcase takes its trial's time.
+            case.set_time(trial_time(v, c).unwrap_or(std::time::Duration::ZERO));
             suite.add_test_case(case);
+        }
+        if let Some(total) = v["trials"]
+            .as_array()
+            .map(|ts| ts.iter().filter_map(|t| t["elapsed_s"].as_f64()).sum::<f64>())
+            .filter(|_| {
+                v["trials"]
+                    .as_array()
+                    .is_some_and(|ts| ts.iter().any(|t| t["elapsed_s"].is_number()))
+            })
+        {
+            suite.set_time(std::time::Duration::from_secs_f64(total.max(0.0)));
         }
         suite
     }
+}
+
+/// The measured wall-clock time of the trial that defines criterion `c` (`trial`, or
+/// `trial-side` for a sided one), when `--junit-times` measured it.
+fn trial_time(v: &Value, c: &Value) -> Option<std::time::Duration> {
+    let base = c["trial"].as_str()?;
+    let name = match c["side"].as_str() {
+        Some(side) => format!("{base}-{side}"),
+        None => base.to_string(),
+    };
+    let t = v["trials"]
+        .as_array()?
+        .iter()
+        .find(|t| t["name"].as_str() == Some(name.as_str()) || t["name"].as_str() == Some(base))?;
+    t["elapsed_s"]
+        .as_f64()
+        .map(|s| std::time::Duration::from_secs_f64(s.max(0.0)))
 }
 
 #[cfg(test)]

@@ -50,12 +50,31 @@ pub struct Prepared {
     form: Option<String>,
 }
 
+/// The field of a shard's JSON entry that carries the vessel's Markdown form, so that `merge
+/// --report` writes what the unsharded `--report` writes; `merge` removes it from its JSON.
+pub const FORM_FIELD: &str = "form_markdown";
+
 impl Prepared {
     /// Render a result's JSON entry (and its Markdown form when `forms`).
     pub fn new(result: VesselResult, forms: bool) -> Prepared {
-        let json = vessel_value(&result).and_then(|v| serde_json::to_string_pretty(&v).map(|t| (v, t)));
-        let form = forms.then(|| markdown::vessel(&result));
-        Prepared { result, json, form }
+        Prepared::with_embedded_form(result, forms, false)
+    }
+
+    /// As [`Prepared::new`]; `embed`: the JSON entry also carries the form ([`FORM_FIELD`]), as
+    /// the part of a shard does.
+    pub fn with_embedded_form(result: VesselResult, forms: bool, embed: bool) -> Prepared {
+        let form = (forms || embed).then(|| markdown::vessel(&result));
+        let json = vessel_value(&result).and_then(|mut v| {
+            if embed && let (Some(obj), Some(f)) = (v.as_object_mut(), &form) {
+                obj.insert(FORM_FIELD.to_string(), serde_json::Value::String(f.clone()));
+            }
+            serde_json::to_string_pretty(&v).map(|t| (v, t))
+        });
+        Prepared {
+            result,
+            json,
+            form: if forms { form } else { None },
+        }
     }
 }
 
@@ -152,16 +171,8 @@ impl<'a> Sink<'a> {
         if let Some(e) = &p.result.error {
             crate::errln!("error: {e}");
         }
-        if let (Some(form), Some(w)) = (&p.form, self.forms.as_mut()) {
-            let spool_err = |e| Error::Output {
-                path: "temporary Markdown spool".into(),
-                source: e,
-            };
-            if self.count > 0 {
-                w.write_all(markdown::SEPARATOR.as_bytes()).map_err(spool_err)?;
-            }
-            w.write_all(form.as_bytes()).map_err(spool_err)?;
-            self.forms_written = true;
+        if let Some(form) = &p.form {
+            self.spool_form(form)?;
         }
         let (value, pretty) = p.json.map_err(json_err)?;
         self.push_entry(&value, Some(&pretty))?;
@@ -172,6 +183,28 @@ impl<'a> Sink<'a> {
     /// Add one vessel's JSON entry (from a merged report).
     pub fn push_value(&mut self, v: &serde_json::Value) -> Result<(), Error> {
         self.push_entry(v, None)
+    }
+
+    /// Add one vessel's JSON entry with the Markdown form its shard carried.
+    pub fn push_value_with_form(&mut self, v: &serde_json::Value, form: &str) -> Result<(), Error> {
+        self.spool_form(form)?;
+        self.push_entry(v, None)
+    }
+
+    /// Append a vessel's form to the Markdown spool (when a report is written).
+    fn spool_form(&mut self, form: &str) -> Result<(), Error> {
+        if let Some(w) = self.forms.as_mut() {
+            let spool_err = |e| Error::Output {
+                path: "temporary Markdown spool".into(),
+                source: e,
+            };
+            if self.count > 0 {
+                w.write_all(markdown::SEPARATOR.as_bytes()).map_err(spool_err)?;
+            }
+            w.write_all(form.as_bytes()).map_err(spool_err)?;
+            self.forms_written = true;
+        }
+        Ok(())
     }
 
     fn push_entry(&mut self, v: &serde_json::Value, pretty: Option<&str>) -> Result<(), Error> {
