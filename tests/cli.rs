@@ -926,6 +926,23 @@ fn poster_of_the_manoeuvring_information() {
         0,
     );
     insta::assert_snapshot!("kvlcc2_ship_poster_markdown", String::from_utf8(md).unwrap());
+    // The two loading conditions A.601 asks for: the ballast page (estimated) after the loaded one.
+    let out = seatrial()
+        .args([
+            "poster",
+            "trials/vessels/kvlcc2.toml",
+            "trials/vessels/kvlcc2-ballast.toml",
+            "--format",
+            "markdown",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("one loading condition given"));
+    let both = String::from_utf8(out.stdout).unwrap();
+    let ballast = both.find("KVLCC2 (ballast, estimated)").expect("the ballast page");
+    assert!(both[..ballast].contains("— KVLCC2"));
+    insta::assert_snapshot!("kvlcc2_ballast_poster_markdown", &both[ballast..]);
     let j = json_of(&stdout_of(
         seatrial().args(["poster", "trials/vessels/twin-screw-ferry.toml", "--format", "json"]),
         0,
@@ -1090,4 +1107,18 @@ fn implausible_inputs_warn_and_abbreviations_are_understood() {
     let out = seatrial().arg("validate").arg(&t).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("did you mean `starboard`?"));
+}
+
+/// Barrass's squat on the poster against a hand calculation: C_b 0.810 at 10 kn gives
+/// 0.81 × 100 / 100 = 0.810 m in open water and twice that, 1.620 m, in a confined channel.
+#[test]
+fn the_poster_squat_table_is_barrass_by_hand() {
+    assert!((seatrial::report::poster::barrass_squat_m(0.81, 10.0, false) - 0.810).abs() < 1e-12);
+    assert!((seatrial::report::poster::barrass_squat_m(0.81, 10.0, true) - 1.620).abs() < 1e-12);
+    let text = String::from_utf8(stdout_of(seatrial().args(["poster", "trials/vessels/kvlcc2.toml"]), 0)).unwrap();
+    let line = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("at 10 kn"))
+        .expect("a 10 kn row");
+    assert!(line.contains("0.810") && line.contains("1.619"), "{line}");
 }

@@ -89,13 +89,19 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
     let kn = to_kn(ves.test_speed_m_s);
     let header = vec![
         format!(
-            "Loading condition of the file{}: L_pp {} m, B {} m, draught {} m, displacement {} m³; full sea speed {} kn (the test speed); calm, deep water.",
+            "Loading condition of the file{}: L_pp {} m, B {} m, draught {} m{}, displacement {} m³; full sea speed {} kn (the test speed); calm, deep water.",
             ves.loading_condition
                 .as_deref()
                 .map_or_else(String::new, |c| format!(" ({})", c.replace('-', " "))),
             super::form::num(ves.length_pp_m),
             super::form::num(ves.beam_m),
             super::form::num(ves.draught_m),
+            // Forward and aft draughts when the file gives the trim (by the stern +).
+            ves.trim_m.filter(|t| *t != 0.0).map_or_else(String::new, |t| format!(
+                " mean (aft {} m, fore {} m)",
+                super::form::num(ves.draught_m + t / 2.0),
+                super::form::num(ves.draught_m - t / 2.0)
+            )),
             super::form::num(ves.displacement_m3),
             super::form::num(kn)
         ),
@@ -229,7 +235,58 @@ fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
         ],
     ));
     out.extend(telegraph(ves, v));
+    out.extend(squat(ves));
     (ves.name.clone(), header, out)
+}
+
+/// Speeds of the squat table \[kn\], below the full sea speed.
+const SQUAT_SPEEDS_KN: [(f64, &str); 6] = [
+    (4.0, "at 4 kn"),
+    (6.0, "at 6 kn"),
+    (8.0, "at 8 kn"),
+    (10.0, "at 10 kn"),
+    (12.0, "at 12 kn"),
+    (14.0, "at 14 kn"),
+];
+
+/// Barrass's maximum squat \[m\] at `speed_kn`: C_b V²/100 in open water, C_b V²/50 in a
+/// confined channel (Barrass 2004; V in knots, the squat at the bow or the stern, whichever the
+/// block coefficient puts it at).
+pub fn barrass_squat_m(block_coefficient: f64, speed_kn: f64, confined: bool) -> f64 {
+    block_coefficient * speed_kn * speed_kn / if confined { 50.0 } else { 100.0 }
+}
+
+/// The squat table of A.601's shallow-water information, from Barrass's formula: ship scale only.
+fn squat(ves: &crate::vessel::Vessel) -> Option<Section> {
+    if ves.scale_ratio != 1.0 {
+        return None;
+    }
+    let cb = ves.displacement_m3 / (ves.length_pp_m * ves.beam_m * ves.draught_m);
+    let full = to_kn(ves.test_speed_m_s);
+    let row = |label: &'static str, kn: f64| {
+        (
+            label,
+            "m",
+            vec![
+                super::form::num(barrass_squat_m(cb, kn, false)),
+                super::form::num(barrass_squat_m(cb, kn, true)),
+            ],
+        )
+    };
+    let mut rows: Vec<_> = SQUAT_SPEEDS_KN
+        .iter()
+        .filter(|(kn, _)| *kn < full)
+        .map(|&(kn, label)| row(label, kn))
+        .collect();
+    rows.push(row("at full sea speed", full));
+    Some(Section {
+        title: format!("Squat in shallow water (C_b {cb:.3}; Barrass: C_b V²/100 m in open water, C_b V²/50 m in a confined channel, V in kn)"),
+        columns: vec!["open water", "confined channel"],
+        rows,
+        notes: vec![
+            "The maximum squat, at the bow for a full ship (C_b above about 0.7) and at the stern for a fine one; an empirical estimate (Barrass 2004), not a simulation: keep the under-keel clearance above it.".into(),
+        ],
+    })
 }
 
 /// The telegraph table of A.601: each order's revolutions (equivalent revolutions, pitch fraction
