@@ -327,3 +327,51 @@ fn track_paths_on_the_terminal_are_where_the_files_are() {
         "kvlcc2-crash-stop/crash-stop.csv"
     );
 }
+
+/// The one-page poster (`poster --plots`): well-formed SVG, the turning circles, the crash stop
+/// and the tables on one page, and no two text boxes overlapping — for the loaded and the ballast
+/// KVLCC2 and the rolling ferry.
+#[test]
+fn the_poster_page_is_one_clean_sheet() {
+    let d = tempfile::tempdir().unwrap();
+    for (file, stem) in [
+        ("trials/vessels/kvlcc2.toml", "kvlcc2"),
+        ("trials/vessels/kvlcc2-ballast.toml", "kvlcc2-ballast"),
+        ("trials/vessels/ropax-ferry-roll.toml", "ropax-ferry-roll"),
+    ] {
+        seatrial()
+            .args(["poster", file, "--plots", "--quiet", "--out"])
+            .arg(d.path())
+            .assert()
+            .code(0);
+        let path = d.path().join(stem).join("poster.svg");
+        let text = std::fs::read_to_string(&path).unwrap();
+        roxmltree::Document::parse(&text).unwrap_or_else(|e| panic!("{}: not well-formed SVG: {e}", path.display()));
+        for needle in [
+            "MANOEUVRING INFORMATION (IMO A.601(15))",
+            "Turning circles at full sea speed, hard over",
+            "Crash stop: full astern from full sea speed",
+            "tactical diameter",
+            "Telegraph",
+            "Squat in shallow water",
+            "Predicted by seatrial",
+        ] {
+            assert!(text.contains(needle), "{}: {needle}", path.display());
+        }
+        let boxes = text_boxes(&text);
+        for (i, a) in boxes.iter().enumerate() {
+            for b in &boxes[i + 1..] {
+                let overlap = a.0 < b.2 && b.0 < a.2 && a.1 < b.3 && b.1 < a.3;
+                assert!(!overlap, "{}: \"{}\" overlaps \"{}\"", path.display(), a.4, b.4);
+            }
+        }
+        // Inside the page.
+        assert!(
+            boxes
+                .iter()
+                .all(|b| b.0 >= 0.0 && b.2 <= 1400.0 && b.1 >= 0.0 && b.3 <= 1980.0),
+            "{}",
+            path.display()
+        );
+    }
+}

@@ -46,7 +46,12 @@ pub(super) fn poster(
         // that the vessel was evaluated without an error).
         r.criteria.clear();
         if let Some(out) = plots {
-            match report::svg::write_plots(&r, out, &stem(path)) {
+            match report::svg::write_plots(&r, out, &stem(path)).and_then(|mut files| {
+                report::svg::write_poster_page(&r, out, &stem(path)).map(|p| {
+                    files.push(p);
+                    files
+                })
+            }) {
                 Ok(files) => {
                     for f in files {
                         crate::errln!("wrote {}", out.join(f).display());

@@ -9,11 +9,11 @@ use Figure::{Magnitude, Value};
 use std::fmt::Write;
 
 /// One section: a title, column heads, rows of (label, unit, cells), notes.
-struct Section {
-    title: String,
-    columns: Vec<&'static str>,
-    rows: Vec<(&'static str, &'static str, Vec<String>)>,
-    notes: Vec<String>,
+pub(crate) struct Section {
+    pub(crate) title: String,
+    pub(crate) columns: Vec<&'static str>,
+    pub(crate) rows: Vec<(&'static str, &'static str, Vec<String>)>,
+    pub(crate) notes: Vec<String>,
 }
 
 /// Which figure of a trial a row shows.
@@ -82,7 +82,8 @@ fn single(runs: &[(&'static str, Option<&TrialResult>)], title: String, rows: &[
     })
 }
 
-fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
+/// The page's name, header lines and sections.
+pub(crate) fn sections(v: &VesselResult) -> (String, Vec<String>, Vec<Section>) {
     let Some(ves) = &v.vessel else {
         return (v.file.clone(), Vec::new(), Vec::new());
     };
