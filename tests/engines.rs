@@ -456,3 +456,39 @@ fn the_cpp_is_named_on_the_form_and_in_the_json() {
     let s = String::from_utf8_lossy(&out.stdout);
     assert!(s.contains("Controllable-pitch propeller"), "{s}");
 }
+
+/// A rating given at the revolutions of full ahead reproduces the defaulted rating; a rating at
+/// higher revolutions than full ahead's gives less torque (the rated torque is P/(2π n_rated));
+/// `rated_rps` alone is refused.
+#[test]
+fn the_rated_revolutions_set_the_rated_torque() {
+    let base = load(&kvlcc2_with_engine("type = \"direct-reversing-diesel\"")).unwrap();
+    let (_, spec0, n_full) = drive(&base);
+    let given = load(&kvlcc2_with_engine(&format!(
+        "type = \"direct-reversing-diesel\"\nrated_power_kw = {}\nrated_rps = {n_full}",
+        spec0.power_ahead_w / 1e3
+    )))
+    .unwrap();
+    let (_, spec1, _) = drive(&given);
+    assert!((spec1.torque_ahead_nm / spec0.torque_ahead_nm - 1.0).abs() < 1e-12);
+    let (m0, _) = crash(&base, 0.2);
+    let (m1, _) = crash(&given, 0.2);
+    assert!((get(&m0, "track_reach_L") - get(&m1, "track_reach_L")).abs() < 1e-9);
+    let higher = load(&kvlcc2_with_engine(&format!(
+        "type = \"direct-reversing-diesel\"\nrated_power_kw = {}\nrated_rps = {}",
+        spec0.power_ahead_w / 1e3,
+        1.25 * n_full
+    )))
+    .unwrap();
+    let (_, spec2, _) = drive(&higher);
+    assert!((spec2.torque_ahead_nm / spec0.torque_ahead_nm - 0.8).abs() < 1e-9);
+    let err = load(&kvlcc2_with_engine(
+        "type = \"direct-reversing-diesel\"\nrated_rps = 1.2",
+    ))
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("engine.rated_rps") && err.contains("rated_power_kw"),
+        "{err}"
+    );
+}

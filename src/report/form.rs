@@ -257,7 +257,10 @@ pub fn build(v: &VesselResult) -> Form {
                     Some(e) => match &e.typed {
                         None => "engine type not given".to_string(),
                         Some(d) => match d.rated_power_w {
-                            Some(p) => format!("{} of {} kW", d.kind.name(), num(p / 1e3)),
+                            Some(p) => match d.rated_rps {
+                                Some(n) => format!("{} of {} kW at {} rps", d.kind.name(), num(p / 1e3), num(n)),
+                                None => format!("{} of {} kW", d.kind.name(), num(p / 1e3)),
+                            },
                             None => d.kind.name().to_string(),
                         },
                     },

@@ -113,7 +113,7 @@ pub fn drive_spec(
     };
     let q_prop = curve.torque_nm(model.propeller_inflow(&approach, 0), n_full);
     let (torque, power) = match d.rated_power_w {
-        Some(p) => (p / (2.0 * PI * n_full), p),
+        Some(p) => (p / (2.0 * PI * d.rated_rps.unwrap_or(n_full)), p),
         None => {
             let q = q_prop / d.shaft_efficiency;
             (q, 2.0 * PI * n_full * q)

@@ -152,6 +152,8 @@ pub struct EngineData {
     pub kind: EngineKind,
     /// Rated power \[W\]; `None`: the power of full ahead at the test speed.
     pub rated_power_w: Option<f64>,
+    /// Revolutions at the rated power \[1/s\]; `None`: full ahead's.
+    pub rated_rps: Option<f64>,
     /// Astern power / rated power.
     pub astern_power_fraction: f64,
     /// Brake-air threshold / full-ahead revolutions (direct-reversing diesel).

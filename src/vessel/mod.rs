@@ -451,6 +451,7 @@ impl Vessel {
                 d.air_start_s *= sk;
                 // Power × k^3.5 under Froude scaling.
                 d.rated_power_w = d.rated_power_w.map(|p| p * k.powf(3.5));
+                d.rated_rps = d.rated_rps.map(|n| n / sk);
             }
             for r in [
                 Some(&mut e.full_ahead),

@@ -380,6 +380,10 @@ pub struct EngineSection {
     /// Rated (maximum continuous) power [kW] of a typed engine; default: the power of full
     /// ahead at the test speed.
     pub rated_power_kw: Option<f64>,
+    /// Revolutions [1/s] at the rated power (with `rated_power_kw`): the rated torque is the
+    /// power over 2π times them. Default: full ahead's. Needed where full ahead is not the
+    /// engine's rating, e.g. a ballast condition of a ship whose rating is its loaded one.
+    pub rated_rps: Option<f64>,
     /// Astern power as a fraction of the rated power, 0–1 (typed engines; default by type).
     pub astern_power_fraction: Option<f64>,
     /// Direct-reversing diesel: brake air once windmilling has fallen to this fraction of the

@@ -1128,6 +1128,7 @@ fn typed_engine(e: &super::schema::EngineSection, c: &mut Checker) -> Option<Opt
     use super::engine_kind::{self as ek, EngineKind};
     let only_typed = [
         ("rated_power_kw", e.rated_power_kw.is_some()),
+        ("rated_rps", e.rated_rps.is_some()),
         ("astern_power_fraction", e.astern_power_fraction.is_some()),
         ("brake_air_fraction", e.brake_air_fraction.is_some()),
         ("air_start_s", e.air_start_s.is_some()),
@@ -1164,6 +1165,17 @@ fn typed_engine(e: &super::schema::EngineSection, c: &mut Checker) -> Option<Opt
         ok &= c.range("engine.rated_power_kw", p, Open(0.0), Open(1e6), "kW");
     } else {
         assumptions.push("rated power: that of full ahead at the test speed".to_string());
+    }
+    match (e.rated_rps, e.rated_power_kw) {
+        (Some(n), Some(_)) => ok &= c.range("engine.rated_rps", n, Open(0.0), Open(100.0), "1/s"),
+        (Some(_), None) => {
+            c.error(
+                "engine.rated_rps",
+                "expected `rated_power_kw` beside it (the rating is a power at revolutions), found none",
+            );
+            ok = false;
+        }
+        _ => {}
     }
     let astern = match e.astern_power_fraction {
         Some(f) => {
@@ -1249,6 +1261,7 @@ fn typed_engine(e: &super::schema::EngineSection, c: &mut Checker) -> Option<Opt
     Some(Some(ek::EngineData {
         kind,
         rated_power_w: e.rated_power_kw.map(|p| p * 1e3),
+        rated_rps: e.rated_rps,
         astern_power_fraction: astern,
         brake_air_fraction: brake,
         air_start_s: air,
