@@ -79,6 +79,31 @@ pub fn root_near(mut f: impl FnMut(f64) -> f64, guess: f64, a: f64, b: f64, x_to
     bisect_secant(f, a, b, x_tol)
 }
 
+/// Root of `f` in `[a, b]` by Newton's method from `guess`, `f_df` giving the value and the
+/// slope; steps that leave the bracket, a zero slope or eight steps without settling to `x_tol`
+/// hand over to the bracketed [`bisect_secant`] on the value alone.
+pub fn newton_near(mut f_df: impl FnMut(f64) -> (f64, f64), guess: f64, a: f64, b: f64, x_tol: f64) -> Option<f64> {
+    let (lo, hi) = (a.min(b), a.max(b));
+    if guess.is_finite() && guess > lo && guess < hi {
+        let mut x = guess;
+        for _ in 0..8 {
+            let (f, df) = f_df(x);
+            if f == 0.0 {
+                return Some(x);
+            }
+            let next = x - f / df;
+            if !(next.is_finite() && next > lo && next < hi) {
+                break;
+            }
+            if (next - x).abs() < x_tol {
+                return Some(next);
+            }
+            x = next;
+        }
+    }
+    bisect_secant(|x| f_df(x).0, a, b, x_tol)
+}
+
 /// A cubic Hermite segment on `[0, h]` through (y0, y0') and (y1, y1').
 #[derive(Debug, Clone, Copy)]
 pub struct Hermite {
@@ -176,6 +201,33 @@ mod tests {
         // A guess whose secant leaves the bracket still ends on its root.
         let g = |x: f64| (x - 0.3).tanh();
         assert!((root_near(g, 2.9, -1.0, 3.0, 1e-13).unwrap() - 0.3).abs() < 1e-12);
+    }
+
+    #[test]
+    fn newton_from_a_near_guess_agrees_with_the_bracket_and_falls_back() {
+        let f = |x: f64| (x * x * x - 2.0 * x - 5.0, 3.0 * x * x - 2.0);
+        let exact = bisect_secant(|x| f(x).0, 2.0, 3.0, 1e-14).unwrap();
+        let mut calls = 0;
+        let near = newton_near(
+            |x| {
+                calls += 1;
+                f(x)
+            },
+            2.09,
+            2.0,
+            3.0,
+            1e-14,
+        )
+        .unwrap();
+        assert!((near - exact).abs() < 1e-13, "{near} {exact}");
+        assert!(calls <= 4, "{calls} evaluations from a near guess");
+        // A slope that sends the step out of the bracket: the bracketed solver decides.
+        let g = |x: f64| ((x - 0.3).tanh(), 1.0 / (x - 0.3).cosh().powi(2));
+        assert!((newton_near(g, 2.9, -1.0, 3.0, 1e-13).unwrap() - 0.3).abs() < 1e-12);
+        assert_eq!(
+            newton_near(f, f64::NAN, 2.0, 3.0, 1e-14),
+            bisect_secant(|x| f(x).0, 2.0, 3.0, 1e-14)
+        );
     }
 
     #[test]

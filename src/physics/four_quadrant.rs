@@ -85,6 +85,36 @@ pub fn torque(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> f64 {
     scale * cq_star(v_a.atan2(vr)) * 0.5 * rho * (v_a * v_a + vr * vr) * 0.25 * PI * d * d * d
 }
 
+/// The series and its slope, Σ a_k cos kβ + b_k sin kβ and Σ k(b_k cos kβ − a_k sin kβ), in
+/// one pass of the recurrence.
+#[inline]
+fn fourier_and_slope(a: &[f64; 21], b: &[f64; 21], beta: f64) -> (f64, f64) {
+    let (s1, c1) = beta.sin_cos();
+    let (mut c, mut s) = (1.0_f64, 0.0_f64);
+    let (mut sum, mut slope) = (0.0, 0.0);
+    for k in 0..21 {
+        sum += a[k] * c + b[k] * s;
+        slope += k as f64 * (b[k] * c - a[k] * s);
+        let (cn, sn) = (c * c1 - s * s1, s * c1 + c * s1);
+        c = cn;
+        s = sn;
+    }
+    (sum, slope)
+}
+
+/// [`torque`] and its derivative dQ/dn \[N·m·s\] at fixed inflow: with v_r = 0.7πnD,
+/// R² = V_A² + v_r² and β = atan2(V_A, v_r), dβ/dn = −V_A·0.7πD/R², so
+/// dQ/dn = K (C_Q*'(β) dβ/dn R² + C_Q* · 2 v_r 0.7πD), K = scale·½ρ(π/4)D³.
+#[inline]
+pub fn torque_and_slope(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> (f64, f64) {
+    let w = 0.7 * PI * d;
+    let vr = w * n;
+    let r2 = v_a * v_a + vr * vr;
+    let (cq, dcq) = fourier_and_slope(&A_Q, &B_Q, v_a.atan2(vr));
+    let k = scale * 0.5 * rho * 0.25 * PI * d * d * d;
+    (k * cq * r2, k * (-dcq * v_a * w + cq * 2.0 * vr * w))
+}
+
 /// K_Q of the Fourier model at advance ratio J = V_A/(nD) for n > 0.
 pub fn kq(j: f64) -> f64 {
     cq_star(j.atan2(0.7 * PI)) * PI / 8.0 * (j * j + 0.49 * PI * PI)
@@ -106,6 +136,28 @@ pub fn scale_to(kt_ship_at_j0: f64, j0: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_torque_slope_is_the_derivative_of_the_torque() {
+        for (v_a, n) in [
+            (5.3, 1.4),
+            (5.3, -1.2),
+            (0.0, 1.0),
+            (-2.0, 0.7),
+            (4.0, 0.05),
+            (3.0, -0.02),
+        ] {
+            let (q, dq) = torque_and_slope(v_a, n, 9.86, 1025.0, 0.93);
+            let q0 = torque(v_a, n, 9.86, 1025.0, 0.93);
+            assert!((q - q0).abs() <= 1e-14 * q0.abs().max(1.0), "{q} against {q0}");
+            let h = 1e-6;
+            let fd = (torque(v_a, n + h, 9.86, 1025.0, 0.93) - torque(v_a, n - h, 9.86, 1025.0, 0.93)) / (2.0 * h);
+            assert!(
+                (dq - fd).abs() <= 1e-6 * fd.abs().max(1.0),
+                "V_A {v_a}, n {n}: {dq} against {fd}"
+            );
+        }
+    }
 
     // "Test this" values of the docs/methods.md §1a.
     #[test]

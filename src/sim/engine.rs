@@ -46,6 +46,12 @@ impl TorqueCurve {
     pub fn torque_nm(&self, v_a: f64, n: f64) -> f64 {
         four_quadrant::torque(v_a, n, self.diameter_m, self.rho_kg_m3, self.scale)
     }
+
+    /// The torque and its slope dQ/dn at inflow `v_a`.
+    #[inline]
+    fn torque_and_slope(&self, v_a: f64, n: f64) -> (f64, f64) {
+        four_quadrant::torque_and_slope(v_a, n, self.diameter_m, self.rho_kg_m3, self.scale)
+    }
 }
 
 /// What a typed engine can do: its sequence, rates and limits, resolved for one run.
@@ -92,6 +98,26 @@ impl DriveSpec {
         (load / q_max).max(load * 2.0 * PI * n.abs() / p_max)
     }
 
+    /// [`DriveSpec::excess`] − 1 and its slope in n (of the limit that binds).
+    #[inline]
+    fn excess_and_slope(&self, v_a: f64, n: f64) -> (f64, f64) {
+        let (q_max, p_max) = if n > 0.0 {
+            (self.torque_ahead_nm, self.power_ahead_w)
+        } else {
+            (self.torque_astern_nm, self.power_astern_w)
+        };
+        let (q, dq) = self.curve.torque_and_slope(v_a, n);
+        let sign = n.signum();
+        let (load, dload) = (sign * q + self.friction_nm, sign * dq);
+        let by_torque = load / q_max;
+        let by_power = load * 2.0 * PI * n.abs() / p_max;
+        if by_torque >= by_power {
+            (by_torque - 1.0, dload / q_max)
+        } else {
+            (by_power - 1.0, 2.0 * PI / p_max * (dload * n.abs() + load * sign))
+        }
+    }
+
     /// Revolutions of a fuelled engine commanded to `n_cmd` at inflow `v_a`: the command, or
     /// where the load meets the limit.
     pub fn fuelled_rps(&self, v_a: f64, n_cmd: f64) -> f64 {
@@ -108,7 +134,14 @@ impl DriveSpec {
         if self.excess(v_a, tiny) >= 1.0 {
             return 0.0;
         }
-        crate::numeric::root_near(|n| self.excess(v_a, n) - 1.0, guess, tiny, n_cmd, 1e-12 * n_cmd.abs()).unwrap_or(0.0)
+        crate::numeric::newton_near(
+            |n| self.excess_and_slope(v_a, n),
+            guess,
+            tiny,
+            n_cmd,
+            1e-12 * n_cmd.abs(),
+        )
+        .unwrap_or(0.0)
     }
 
     /// Revolutions of a windmilling shaft (no engine torque) at inflow `v_a`: where the flow's
@@ -131,7 +164,11 @@ impl DriveSpec {
         }
         // K_Q > 0 below J ≈ 1.1: at J = 0.3 the propeller absorbs torque.
         let hi = v_a / (0.3 * d);
-        crate::numeric::root_near(f, guess, lo, hi, 1e-12 * hi).unwrap_or(0.0)
+        let f_df = |n: f64| {
+            let (q, dq) = self.curve.torque_and_slope(v_a, n);
+            (q + self.friction_nm, dq)
+        };
+        crate::numeric::newton_near(f_df, guess, lo, hi, 1e-12 * hi).unwrap_or(0.0)
     }
 
     /// The inflow \[m/s\] below which the windmilling shaft turns slower than `n_b`.
