@@ -193,6 +193,15 @@ fn figures_have_no_overlapping_labels_and_carry_the_limits() {
                     path.display()
                 );
             }
+            // Wind and current drawn as arrows where the run had them, and only there.
+            let windy = path.to_string_lossy().contains("kvlcc2-turning-wind");
+            assert_eq!(text.contains("wind 20 kn from 270°"), windy, "{}", path.display());
+            assert_eq!(
+                text.contains("current 1.0 kn towards 090°"),
+                windy,
+                "{}",
+                path.display()
+            );
             if name.starts_with("spin") {
                 for a in ["90° at", "180° at", "360° at"] {
                     assert!(text.contains(a), "{}: {a}", path.display());

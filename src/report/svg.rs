@@ -367,7 +367,85 @@ fn turning_on(
                 )?;
             }
         }
+        if let Some((t, track)) = tracks.first() {
+            draw_environment(
+                &mut chart,
+                &t.environment,
+                track.samples[0].state.psi,
+                (x0, x1),
+                (y0, y1),
+            )?;
+        }
         draw_legend(&mut chart, SeriesLabelPosition::LowerMiddle)?;
+    }
+    Ok(())
+}
+
+/// Wind and current of a run as arrows in the lower-left corner of a figure in the frame of
+/// the original heading `psi0` (ξ up, η to the right): where the wind blows to and the current
+/// sets, each labelled with its speed and the direction it is named by.
+fn draw_environment(
+    chart: &mut Chart,
+    env: &crate::physics::environment::Environment,
+    psi0: f64,
+    (x0, x1): (f64, f64),
+    (y0, y1): (f64, f64),
+) -> Result<(), String> {
+    let span = (x1 - x0).min(y1 - y0);
+    let arrow_l = 0.07 * span;
+    let mut arrows: Vec<((f64, f64), String)> = Vec::new();
+    if let Some((speed, from)) = env.wind
+        && speed > 0.0
+    {
+        // Blowing towards `from` + 180°, seen from the original heading.
+        let a = from + std::f64::consts::PI - psi0;
+        arrows.push((
+            (a.sin(), a.cos()),
+            format!(
+                "wind {:.0} kn from {:03.0}°",
+                crate::units::to_kn(speed),
+                from.to_degrees().rem_euclid(360.0)
+            ),
+        ));
+    }
+    let (cn, ce) = env.current_m_s;
+    let c = cn.hypot(ce);
+    if c > 0.0 {
+        let (sp, cp) = psi0.sin_cos();
+        let (xi, eta) = (cn * cp + ce * sp, -cn * sp + ce * cp);
+        let towards = ce.atan2(cn).to_degrees().rem_euclid(360.0);
+        arrows.push((
+            (eta / c, xi / c),
+            format!("current {:.1} kn towards {towards:03.0}°", crate::units::to_kn(c)),
+        ));
+    }
+    for (k, ((dx, dy), label)) in arrows.into_iter().enumerate() {
+        let centre = (x0 + 0.1 * span, y0 + (0.1 + 0.16 * k as f64) * span);
+        let tail = (centre.0 - 0.5 * arrow_l * dx, centre.1 - 0.5 * arrow_l * dy);
+        let head = (centre.0 + 0.5 * arrow_l * dx, centre.1 + 0.5 * arrow_l * dy);
+        // The head's two barbs, 25° either side of the shaft.
+        let barb = |turn: f64| {
+            let (s, c) = turn.sin_cos();
+            let (bx, by) = (-dx * c + dy * s, -dy * c - dx * s);
+            (head.0 + 0.3 * arrow_l * bx, head.1 + 0.3 * arrow_l * by)
+        };
+        let colour = RGBColor(60, 60, 60);
+        for seg in [vec![tail, head], vec![barb(0.44), head, barb(-0.44)]] {
+            chart
+                .draw_series(LineSeries::new(seg, colour.stroke_width(2)))
+                .map_err(fail)?;
+        }
+        let style = ("sans-serif", 13)
+            .into_font()
+            .color(&colour)
+            .pos(Pos::new(HPos::Left, VPos::Center));
+        chart
+            .draw_series(std::iter::once(Text::new(
+                label,
+                (centre.0 + 0.06 * span, centre.1),
+                style,
+            )))
+            .map_err(fail)?;
     }
     Ok(())
 }
