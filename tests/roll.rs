@@ -451,7 +451,7 @@ fn every_three_dof_model_keeps_its_roll_state_at_zero() {
 }
 
 #[test]
-fn plot_draws_heel_against_time_for_a_rolling_ship_only() {
+fn plot_draws_heel_against_time_under_a_rolling_ships_track_only() {
     let dir = tempfile::tempdir().unwrap();
     for file in [
         "trials/container-son-nomoto-turning.toml",
@@ -464,18 +464,24 @@ fn plot_draws_heel_against_time_for_a_rolling_ship_only() {
             .assert()
             .code(0);
     }
-    let svg = std::fs::read_to_string(dir.path().join("container-son-nomoto-turning/turning-35-heel.svg")).unwrap();
-    assert!(svg.contains("heel [deg] (outward +)") && svg.contains("outward peak") && svg.contains("steady heel"));
+    // The heel against time under the track, on the same figure.
+    let svg = std::fs::read_to_string(dir.path().join("container-son-nomoto-turning/turning-35.svg")).unwrap();
+    assert!(svg.contains("heel against time") && svg.contains("heel [deg] (outward +)"));
+    assert!(svg.contains("outward peak") && svg.contains("steady heel") && svg.contains("tactical diameter"));
     let zz = std::fs::read_to_string(
         dir.path()
-            .join("container-son-nomoto-turning/zigzag-10-10-starboard-heel.svg"),
+            .join("container-son-nomoto-turning/zigzag-10-10-starboard.svg"),
     )
     .unwrap();
-    assert!(zz.contains("largest heel"));
+    assert!(zz.contains("largest heel") && zz.contains("heading change"));
     let three_dof: Vec<_> = std::fs::read_dir(dir.path().join("kvlcc2-model-turning"))
         .unwrap()
         .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
         .collect();
+    for n in &three_dof {
+        let text = std::fs::read_to_string(dir.path().join("kvlcc2-model-turning").join(n)).unwrap();
+        assert!(!text.contains("heel against time"), "{n}");
+    }
     assert!(!three_dof.iter().any(|n| n.contains("heel")), "{three_dof:?}");
 }
 

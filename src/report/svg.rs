@@ -339,9 +339,34 @@ fn turning_on(
             // Labels run away from the centreline, on the side of the turn, so a port and a
             // starboard turn on one figure never write over each other.
             let outward = if sign > 0.0 { HPos::Left } else { HPos::Right };
+            let inward = if sign > 0.0 { HPos::Right } else { HPos::Left };
+            // A label's 14-point type is drawn 11.3 px high here, about 0.55 × 11.3 px a
+            // character; the plot is the figure less its margins and the axis label area (85 px),
+            // and a label may run into the 15 px margin beyond it.
+            let plot_px = (root.dim_in_pixel().0 as f64 - 85.0).max(100.0);
+            let per_px = (x1 - x0) / plot_px;
+            let fits_outward = |x: f64, text: &str| {
+                let w = per_px * 0.55 * 11.3 * text.chars().count() as f64;
+                let edge = 15.0 * per_px;
+                if sign > 0.0 {
+                    x + w < x1 + edge
+                } else {
+                    x - w > x0 - 55.0 * per_px
+                }
+            };
+            // Outward from the centreline when the label fits there, else back toward it.
+            let place = |p: (f64, f64), dy: f64, text: &str| {
+                let out = (p.0 + 0.15 * sign, p.1 + dy);
+                if fits_outward(out.0, text) {
+                    (out, outward)
+                } else {
+                    ((p.0 - 0.15 * sign, p.1 + dy), inward)
+                }
+            };
             if let (Some(adv), Some(tr)) = (mark("advance_L"), mark("transfer_L")) {
                 let p = (sign * tr, adv);
                 let text = format!("advance {adv:.2} L, transfer {tr:.2} L");
+                // Always outward: both sides' advance labels inward would meet on the centreline.
                 draw_mark_anchored(&mut chart, p, colour, text, (p.0 + 0.15 * sign, p.1 + 0.2), outward)?;
             }
             if let Some(td) = mark("tactical_diameter_L") {
@@ -356,15 +381,9 @@ fn turning_on(
                 chart
                     .draw_series(LineSeries::new(vec![(0.0, xi180), p], colour.stroke_width(1)))
                     .map_err(fail)?;
-                let at = (p.0 + 0.15 * sign, p.1 - 0.25);
-                draw_mark_anchored(
-                    &mut chart,
-                    p,
-                    colour,
-                    format!("tactical diameter {td:.2} L"),
-                    at,
-                    outward,
-                )?;
+                let text = format!("tactical diameter {td:.2} L");
+                let (at, anchor) = place(p, -0.25, &text);
+                draw_mark_anchored(&mut chart, p, colour, text, at, anchor)?;
             }
         }
         if let Some((t, track)) = tracks.first() {
@@ -452,6 +471,22 @@ fn draw_environment(
 
 /// A zig-zag: heading change and rudder angle against time, overshoots marked.
 pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, 500)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        zigzag_on(&root, t, title)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
+/// [`zigzag`] drawn on `root`.
+fn zigzag_on(
+    root: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    t: &TrialResult,
+    title: &str,
+) -> Result<(), String> {
     let track = t.track.as_ref().ok_or("no track kept")?;
     let psi0 = track.samples[0].state.psi;
     let heading: Vec<(f64, f64)> = track
@@ -469,12 +504,9 @@ pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
         // Headroom above the largest excursion keeps the legend clear of the overshoot labels.
         * 1.8
         + 1.0;
-    let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1000, 500)).into_drawing_area();
-        root.fill(&WHITE).map_err(fail)?;
         let mut chart = axes(
-            &root,
+            root,
             title,
             0.0..t1,
             -ymax..ymax,
@@ -519,9 +551,8 @@ pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
             }
         }
         draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
-        root.present().map_err(fail)?;
     }
-    Ok(svg)
+    Ok(())
 }
 
 /// A crash stop or stopping run: the track in ship lengths with the reaches marked.
@@ -717,8 +748,12 @@ pub fn acceleration(t: &TrialResult, title: &str) -> Result<String, String> {
 
 /// Heel against time of a roll-coupled ship's turns (positive outward, so both sides read alike)
 /// or zig-zag (positive to starboard), with the inward heel, the outward peak and the steady
-/// heel marked: the figure drawn beside the track's.
-pub fn heel(trials: &[&TrialResult], title: &str) -> Result<String, String> {
+/// heel marked, on `root` (under the track: [`turning_with_heel`], [`zigzag_with_heel`]).
+fn heel_on(
+    root: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+    trials: &[&TrialResult],
+    title: &str,
+) -> Result<(), String> {
     let runs: Vec<(&TrialResult, &Track)> = trials
         .iter()
         .filter_map(|t| t.track.as_ref().filter(|k| k.roll).map(|k| (*t, k)))
@@ -750,16 +785,13 @@ pub fn heel(trials: &[&TrialResult], title: &str) -> Result<String, String> {
         .flat_map(|(_, c)| c.iter().map(|p| p.1.abs()))
         .fold(0.1, f64::max)
         * 1.6;
-    let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1000, 420)).into_drawing_area();
-        root.fill(&WHITE).map_err(fail)?;
         let y_desc = if turn {
             "heel [deg] (outward +)"
         } else {
             "heel [deg] (to starboard +)"
         };
-        let mut chart = axes(&root, title, 0.0..t1, -ymax..ymax, "time [s]", y_desc)?;
+        let mut chart = axes(root, title, 0.0..t1, -ymax..ymax, "time [s]", y_desc)?;
         for (t, c) in &curves {
             draw_line(&mut chart, c.clone(), side_colour(t), legend_words(t))?;
         }
@@ -814,6 +846,33 @@ pub fn heel(trials: &[&TrialResult], title: &str) -> Result<String, String> {
             )?;
         }
         draw_legend(&mut chart, SeriesLabelPosition::UpperRight)?;
+    }
+    Ok(())
+}
+
+/// A rolling ship's turning circles with the heel against time under them, on one figure.
+pub fn turning_with_heel(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (800, 1160)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let (top, bottom) = root.split_vertically(800);
+        turning_on(&top, trials, l, b, title)?;
+        heel_on(&bottom, trials, "heel against time")?;
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
+/// A rolling ship's zig-zag with the heel against time under it, on one figure.
+pub fn zigzag_with_heel(t: &TrialResult, title: &str) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, 860)).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        let (top, bottom) = root.split_vertically(500);
+        zigzag_on(&top, t, title)?;
+        heel_on(&bottom, &[t], "heel against time")?;
         root.present().map_err(fail)?;
     }
     Ok(svg)
@@ -857,19 +916,19 @@ pub fn write_plots(
                 }
                 done.push(base);
                 let pair: Vec<&TrialResult> = r.trials.iter().filter(|x| super::group_name(x) == base).collect();
-                save(base, turning(&pair, l, b, &format!("{} — {base}", v.name)))?;
+                let title = format!("{} — {base}", v.name);
                 if pair.iter().any(|x| x.track.as_ref().is_some_and(|k| k.roll)) {
-                    save(
-                        &format!("{base}-heel"),
-                        heel(&pair, &format!("{} — {base}: heel", v.name)),
-                    )?;
+                    save(base, turning_with_heel(&pair, l, b, &title))?;
+                } else {
+                    save(base, turning(&pair, l, b, &title))?;
                 }
             }
             Manoeuvre::Zigzag { .. } => {
-                save(&t.spec.name, zigzag(t, &format!("{} — {}", v.name, t.spec.name)))?;
+                let title = format!("{} — {}", v.name, t.spec.name);
                 if t.track.as_ref().is_some_and(|k| k.roll) {
-                    let name = format!("{}-heel", t.spec.name);
-                    save(&name, heel(&[t], &format!("{} — {}: heel", v.name, t.spec.name)))?;
+                    save(&t.spec.name, zigzag_with_heel(t, &title))?;
+                } else {
+                    save(&t.spec.name, zigzag(t, &title))?;
                 }
             }
             Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } => save(
