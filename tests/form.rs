@@ -261,3 +261,16 @@ fn the_loading_condition_is_named() {
         .stderr(predicates::str::contains("`vessel.loading_condition`"))
         .stderr(predicates::str::contains("did you mean \"ballast\""));
 }
+
+/// The complete Appendix 5 form, as a surveyor reads it, for an estimated ship (the fleet's
+/// Panamax bulk carrier) and for a ship outside MSC.137(76)'s scope (the 85 m coaster, advisory):
+/// any change to either is a change to what is handed in.
+#[test]
+fn the_complete_form_of_an_estimated_ship_and_of_a_ship_outside_the_scope() {
+    let estimated = stdout(&["check", "trials/fleet/07-panamax-bulk.toml", "--format", "markdown"]);
+    assert!(estimated.contains("estimated"), "{estimated}");
+    insta::assert_snapshot!("form_estimated_panamax_bulk", estimated);
+    let coaster = stdout(&["check", "trials/fleet/18-coaster.toml", "--format", "markdown"]);
+    assert!(coaster.contains("advisory"), "{coaster}");
+    insta::assert_snapshot!("form_outside_scope_coaster", coaster);
+}
