@@ -47,38 +47,6 @@ pub fn bisect_secant(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64, x_to
     Some(b)
 }
 
-/// Root of `f` in `[a, b]` (signs of `f(a)` and `f(b)` opposite, or not yet known) started
-/// from `guess`: secant steps from `guess` and a point `1e-6` of the bracket away, kept inside
-/// the bracket; if they leave it, stall or do not settle to `x_tol` in eight steps, the
-/// bracketed [`bisect_secant`] decides. A warm start near the answer (the last solution of a
-/// slowly moving problem) settles in two or three evaluations instead of a dozen.
-pub fn root_near(mut f: impl FnMut(f64) -> f64, guess: f64, a: f64, b: f64, x_tol: f64) -> Option<f64> {
-    let (lo, hi) = (a.min(b), a.max(b));
-    if guess.is_finite() && guess > lo && guess < hi {
-        let mut x0 = guess;
-        let mut f0 = f(x0);
-        let step = 1e-6 * (hi - lo);
-        let mut x1 = if x0 + step < hi { x0 + step } else { x0 - step };
-        let mut f1 = f(x1);
-        for _ in 0..8 {
-            if f1 == 0.0 {
-                return Some(x1);
-            }
-            let x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
-            if !(x2.is_finite() && x2 > lo && x2 < hi) {
-                break;
-            }
-            if (x2 - x1).abs() < x_tol {
-                return Some(x2);
-            }
-            (x0, f0) = (x1, f1);
-            x1 = x2;
-            f1 = f(x1);
-        }
-    }
-    bisect_secant(f, a, b, x_tol)
-}
-
 /// Root of `f` in `[a, b]` by Newton's method from `guess`, `f_df` giving the value and the
 /// slope; steps that leave the bracket, a zero slope or eight steps without settling to `x_tol`
 /// hand over to the bracketed [`bisect_secant`] on the value alone.
@@ -172,35 +140,6 @@ mod tests {
     fn root_of_cubic() {
         let r = bisect_secant(|x| x * x * x - 2.0, 0.0, 2.0, 1e-14).unwrap();
         assert!((r - 2f64.cbrt()).abs() < 1e-12);
-    }
-
-    #[test]
-    fn warm_start_agrees_with_the_bracket_and_falls_back() {
-        let f = |x: f64| x * x * x - 2.0 * x - 5.0;
-        let exact = bisect_secant(f, 2.0, 3.0, 1e-14).unwrap();
-        let mut calls = 0;
-        let near = root_near(
-            |x| {
-                calls += 1;
-                f(x)
-            },
-            2.09,
-            2.0,
-            3.0,
-            1e-14,
-        )
-        .unwrap();
-        assert!((near - exact).abs() < 1e-13, "{near} {exact}");
-        assert!(calls <= 6, "{calls} evaluations from a near guess");
-        // No guess, or one outside the bracket: the bracketed solver.
-        assert_eq!(
-            root_near(f, f64::NAN, 2.0, 3.0, 1e-14),
-            bisect_secant(f, 2.0, 3.0, 1e-14)
-        );
-        assert_eq!(root_near(f, 7.0, 2.0, 3.0, 1e-14), bisect_secant(f, 2.0, 3.0, 1e-14));
-        // A guess whose secant leaves the bracket still ends on its root.
-        let g = |x: f64| (x - 0.3).tanh();
-        assert!((root_near(g, 2.9, -1.0, 3.0, 1e-13).unwrap() - 0.3).abs() < 1e-12);
     }
 
     #[test]
