@@ -71,11 +71,10 @@ fn point(v: &Vessel, index: usize, gm_m: f64, opts: &Options) -> GmPoint {
             .find(|t| t.spec.name == trial)
             .and_then(|t| t.metrics.value(key))
     };
-    let model = crate::physics::ShipModel::new(&w);
     GmPoint {
         gm_m,
         kg_m: w.roll_stability.as_ref().and_then(|s| s.kg_m),
-        roll_period_s: model.roll_period_s(),
+        roll_period_s: w.roll_period_s(),
         advance_l: figure("turning-35-starboard", "advance_L"),
         tactical_diameter_l: figure("turning-35-starboard", "tactical_diameter_L"),
         steady_heel_deg: figure("turning-35-starboard", "steady_heel_deg"),

@@ -82,24 +82,18 @@ pub enum HeelOnTurning {
     NotChecked(String),
 }
 
-/// The righting lever \[m\] at heel `phi` \[rad\] and how it was taken.
-pub fn righting_lever(s: &RollStability, phi: f64) -> (f64, Lever) {
-    if let Some(curve) = &s.gz_curve {
-        let last = curve[curve.len() - 1];
-        if phi >= last.0 {
-            return (last.1, Lever::Curve);
-        }
-        let k = curve.iter().position(|q| q.0 > phi).unwrap_or(curve.len() - 1).max(1);
-        let (a, b) = (curve[k - 1], curve[k]);
-        return (a.1 + (b.1 - a.1) * (phi - a.0) / (b.0 - a.0), Lever::Curve);
-    }
-    match (s.kb_m, s.kg_m) {
-        (Some(kb), Some(kg)) => {
-            let bm = kg + s.gm_m - kb;
-            let t = phi.tan();
-            (phi.sin() * (s.gm_m + 0.5 * bm * t * t), Lever::WallSided)
-        }
-        _ => (s.gm_m * phi.tan(), Lever::SmallAngle),
+/// The righting lever \[m\] at heel `phi` \[rad\] from the vessel's lever `righting` (see
+/// [`RollStability::righting`]), or the small-angle GM tan φ without one, and how it was taken.
+pub fn righting_lever(
+    s: &RollStability,
+    righting: Option<&crate::physics::mmg_roll::Restoring>,
+    phi: f64,
+) -> (f64, Lever) {
+    use crate::physics::mmg_roll::Restoring;
+    match righting {
+        Some(r @ Restoring::Curve(_)) => (r.gz_m(phi), Lever::Curve),
+        Some(r) => (r.gz_m(phi), Lever::WallSided),
+        None => (s.gm_m * phi.tan(), Lever::SmallAngle),
     }
 }
 
@@ -115,9 +109,10 @@ pub fn check(v: &Vessel) -> HeelOnTurning {
     let v0 = s.service_speed_m_s;
     let m_r = 0.200 * v0 * v0 / s.waterline_length_m * delta_t * (kg - v.draught_m / 2.0);
     let lever_m = m_r / (G_M_S2 * delta_t);
-    let (_, how) = righting_lever(s, 0.0);
+    let righting = s.righting();
+    let (_, how) = righting_lever(s, righting.as_ref(), 0.0);
     // The first heel where GZ reaches the lever, bracketed on a 0.1° scan to 90° and refined.
-    let gz = |phi: f64| righting_lever(s, phi).0 - lever_m;
+    let gz = |phi: f64| righting_lever(s, righting.as_ref(), phi).0 - lever_m;
     let heel = if lever_m <= 0.0 {
         Some(0.0)
     } else {

@@ -550,11 +550,7 @@ impl ShipModel {
 
     /// The natural roll period \[s\] of a rolling ship.
     pub fn roll_period_s(&self) -> Option<f64> {
-        match (&self.vessel.son_nomoto, &self.vessel.mmg_roll) {
-            (Some(sn), _) => Some(sn.roll_period_s()),
-            (None, Some(r)) if self.rolls() => Some(r.roll_period_s()),
-            _ => None,
-        }
+        self.vessel.roll_period_s().filter(|_| self.rolls())
     }
 
     /// Surge force \[N\] at a state and controls (either model family).

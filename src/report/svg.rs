@@ -77,6 +77,21 @@ fn bounds(points: impl Iterator<Item = (f64, f64)>) -> ((f64, f64), (f64, f64)) 
     ((cx - half, cx + half), (cy - half, cy + half))
 }
 
+/// A figure of `size` pixels: a white page that `draw` fills, as SVG text.
+fn render(
+    size: (u32, u32),
+    draw: impl FnOnce(&DrawingArea<SVGBackend<'_>, plotters::coord::Shift>) -> Result<(), String>,
+) -> Result<String, String> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(fail)?;
+        draw(&root)?;
+        root.present().map_err(fail)?;
+    }
+    Ok(svg)
+}
+
 fn fail<E: std::fmt::Debug>(e: E) -> String {
     format!("plot error: {e:?}")
 }
@@ -229,14 +244,7 @@ fn draw_limit(
 /// Turning circles (one or both sides) in ship lengths, with outlines every
 /// `outline_every_s` seconds and the IMO figures marked.
 pub fn turning(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<String, String> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (800, 800)).into_drawing_area();
-        root.fill(&WHITE).map_err(fail)?;
-        turning_on(&root, trials, l, b, title)?;
-        root.present().map_err(fail)?;
-    }
-    Ok(svg)
+    render((800, 800), |root| turning_on(root, trials, l, b, title))
 }
 
 /// [`turning`] drawn on `root` (a whole figure or a panel of the poster page).
@@ -471,14 +479,7 @@ fn draw_environment(
 
 /// A zig-zag: heading change and rudder angle against time, overshoots marked.
 pub fn zigzag(t: &TrialResult, title: &str) -> Result<String, String> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1000, 500)).into_drawing_area();
-        root.fill(&WHITE).map_err(fail)?;
-        zigzag_on(&root, t, title)?;
-        root.present().map_err(fail)?;
-    }
-    Ok(svg)
+    render((1000, 500), |root| zigzag_on(root, t, title))
 }
 
 /// [`zigzag`] drawn on `root`.
@@ -557,14 +558,7 @@ fn zigzag_on(
 
 /// A crash stop or stopping run: the track in ship lengths with the reaches marked.
 pub fn stopping(t: &TrialResult, l: f64, b: f64, title: &str) -> Result<String, String> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (700, 800)).into_drawing_area();
-        root.fill(&WHITE).map_err(fail)?;
-        stopping_on(&root, t, l, b, title)?;
-        root.present().map_err(fail)?;
-    }
-    Ok(svg)
+    render((700, 800), |root| stopping_on(root, t, l, b, title))
 }
 
 /// [`stopping`] drawn on `root`.
@@ -852,30 +846,22 @@ fn heel_on(
 
 /// A rolling ship's turning circles with the heel against time under them, on one figure.
 pub fn turning_with_heel(trials: &[&TrialResult], l: f64, b: f64, title: &str) -> Result<String, String> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (800, 1160)).into_drawing_area();
-        root.fill(&WHITE).map_err(fail)?;
+    render((800, 1160), |root| {
         let (top, bottom) = root.split_vertically(800);
         turning_on(&top, trials, l, b, title)?;
         heel_on(&bottom, trials, "heel against time")?;
-        root.present().map_err(fail)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// A rolling ship's zig-zag with the heel against time under it, on one figure.
 pub fn zigzag_with_heel(t: &TrialResult, title: &str) -> Result<String, String> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (1000, 860)).into_drawing_area();
-        root.fill(&WHITE).map_err(fail)?;
+    render((1000, 860), |root| {
         let (top, bottom) = root.split_vertically(500);
         zigzag_on(&top, t, title)?;
         heel_on(&bottom, &[t], "heel against time")?;
-        root.present().map_err(fail)?;
-    }
-    Ok(svg)
+        Ok(())
+    })
 }
 
 /// Write the figures of one vessel's kept tracks under `<out>/<folder>/`:

@@ -211,6 +211,16 @@ impl Engine {
 }
 
 impl Vessel {
+    /// The natural roll period \[s\] of a rolling ship (Son & Nomoto, or an MMG ship with a roll
+    /// equation); `None` for a ship that does not roll.
+    pub fn roll_period_s(&self) -> Option<f64> {
+        match (&self.son_nomoto, &self.mmg_roll) {
+            (Some(sn), _) => Some(sn.roll_period_s()),
+            (None, Some(r)) => Some(r.roll_period_s()),
+            (None, None) => None,
+        }
+    }
+
     /// The same ship loaded to another GM \[m\], its metacentre KM held: KG moves by the
     /// difference, so the heights of the forces below G, the GZ curve (by ΔGM sin φ) and the
     /// heeling moment follow; the roll inertia and the damping coefficients are held. `Err` when
@@ -265,6 +275,22 @@ pub struct RollStability {
     pub waterline_length_m: f64,
     /// GZ curve as (heel rad, GZ m), from (0, 0), angles increasing.
     pub gz_curve: Option<Vec<(f64, f64)>>,
+}
+
+impl RollStability {
+    /// The righting lever the data give: the GZ curve, or the wall-sided lever with
+    /// BM = KG + GM − KB when KB and KG are given; `None` with neither.
+    pub fn righting(&self) -> Option<crate::physics::mmg_roll::Restoring> {
+        use crate::physics::mmg_roll::Restoring;
+        match (&self.gz_curve, self.kb_m, self.kg_m) {
+            (Some(c), _, _) => Some(Restoring::Curve(c.clone())),
+            (None, Some(kb), Some(kg)) => Some(Restoring::WallSided {
+                gm_m: self.gm_m,
+                bm_m: kg + self.gm_m - kb,
+            }),
+            _ => None,
+        }
+    }
 }
 
 /// A rudder behind the propeller.

@@ -224,19 +224,16 @@ pub(super) fn dynamics(
         }
         (None, None) => unreachable!("rolls"),
     };
-    let restoring = match (&s.gz_curve, s.kb_m) {
-        (Some(curve), _) => {
+    let restoring = match s.righting() {
+        Some(r @ Restoring::Curve(_)) => {
             basis.push("GZ from the file's curve".into());
-            Restoring::Curve(curve.clone())
+            r
         }
-        (None, Some(kb)) => {
+        Some(r) => {
             basis.push("wall-sided GZ (BM = KG + GM − KB)".into());
-            Restoring::WallSided {
-                gm_m: s.gm_m,
-                bm_m: kg + s.gm_m - kb,
-            }
+            r
         }
-        (None, None) => {
+        None => {
             basis.push("GZ = GM sin φ (no GZ curve or KB)".into());
             Restoring::Upright { gm_m: s.gm_m }
         }
