@@ -6,32 +6,11 @@
 
 mod common;
 
-use common::{get, vessel};
-use seatrial::evaluate::{Options, run_trial};
+use common::{get, run_at, vessel};
 use seatrial::physics::ShipModel;
-use seatrial::trial::{Manoeuvre, Metrics, Side, TrialSpec};
-use seatrial::vessel::Vessel;
+use seatrial::trial::{Manoeuvre, Side};
 
 const FILE: &str = "container-son-nomoto";
-
-fn run_at(v: &Vessel, manoeuvre: Manoeuvre, side: Side, speed_m_s: f64, tolerance_scale: f64) -> Metrics {
-    let spec = TrialSpec {
-        name: "t".into(),
-        manoeuvre,
-        side,
-        time_limit_s: None,
-        script: None,
-    };
-    let base = Options::default();
-    let opts = Options {
-        keep_tracks: false,
-        tolerance: base.tolerance.map(|t| t * tolerance_scale),
-        ..base
-    };
-    run_trial(&ShipModel::new(v), &spec, speed_m_s, None, &opts)
-        .unwrap()
-        .metrics
-}
 
 fn turning(deg: f64) -> Manoeuvre {
     Manoeuvre::Turning {

@@ -15,6 +15,12 @@ pub fn vessel(stem: &str) -> Vessel {
 /// Run one manoeuvre to one side at the vessel's test speed and self-propulsion point, without
 /// keeping the track.
 pub fn run(v: &Vessel, manoeuvre: Manoeuvre, side: Side) -> Metrics {
+    run_at(v, manoeuvre, side, v.test_speed_m_s, 1.0)
+}
+
+/// [`run`] at an approach speed of its own \[m/s\] and the default error tolerance times
+/// `tolerance_scale` (0.5: the step-convergence check).
+pub fn run_at(v: &Vessel, manoeuvre: Manoeuvre, side: Side, speed_m_s: f64, tolerance_scale: f64) -> Metrics {
     let spec = TrialSpec {
         name: "t".into(),
         manoeuvre,
@@ -22,11 +28,13 @@ pub fn run(v: &Vessel, manoeuvre: Manoeuvre, side: Side) -> Metrics {
         time_limit_s: None,
         script: None,
     };
+    let base = Options::default();
     let opts = Options {
         keep_tracks: false,
-        ..Options::default()
+        tolerance: base.tolerance.map(|t| t * tolerance_scale),
+        ..base
     };
-    run_trial(&ShipModel::new(v), &spec, v.test_speed_m_s, None, &opts)
+    run_trial(&ShipModel::new(v), &spec, speed_m_s, None, &opts)
         .unwrap()
         .metrics
 }
