@@ -35,20 +35,43 @@ pub const B_Q: [f64; 21] = [
     2.3280e-4,
 ];
 
-/// Σ a_k cos kβ + b_k sin kβ by the angle-addition recurrence (one `sin_cos` for all 21
-/// harmonics).
+/// Σ a_k cos kβ + b_k sin kβ from sin β and cos β, by Clenshaw's recurrence (Clenshaw 1955,
+/// "A note on the summation of Chebyshev series", MTAC 9): y_k = c_k + 2 cos β · y_{k+1} − y_{k+2}
+/// from the top harmonic down, then Σ a_k cos kβ = a_0 + y₁ cos β − y₂ and Σ b_k sin kβ =
+/// y₁ sin β (each over its own coefficients). The cosine and sine sums are two independent
+/// chains of one multiply-add each, where the angle-addition recurrence was one chain of a
+/// complex product per harmonic; both agree with the direct sum to round-off (a test).
+#[inline]
+fn fourier_sc(a: &[f64; 21], b: &[f64; 21], s1: f64, c1: f64) -> f64 {
+    let two_c = 2.0 * c1;
+    let (mut ya1, mut ya2) = (0.0_f64, 0.0_f64);
+    let (mut yb1, mut yb2) = (0.0_f64, 0.0_f64);
+    for k in (1..21).rev() {
+        let ya = a[k] + two_c * ya1 - ya2;
+        let yb = b[k] + two_c * yb1 - yb2;
+        (ya2, ya1) = (ya1, ya);
+        (yb2, yb1) = (yb1, yb);
+    }
+    a[0] + ya1 * c1 - ya2 + yb1 * s1
+}
+
+/// Σ a_k cos kβ + b_k sin kβ at the angle β.
 #[inline]
 fn fourier(a: &[f64; 21], b: &[f64; 21], beta: f64) -> f64 {
     let (s1, c1) = beta.sin_cos();
-    let (mut c, mut s) = (1.0_f64, 0.0_f64);
-    let mut sum = 0.0;
-    for k in 0..21 {
-        sum += a[k] * c + b[k] * s;
-        let (cn, sn) = (c * c1 - s * s1, s * c1 + c * s1);
-        c = cn;
-        s = sn;
+    fourier_sc(a, b, s1, c1)
+}
+
+/// sin β and cos β of the advance angle β = atan2(V_A, v_r) without the angle: V_A/R and v_r/R,
+/// R = √(V_A² + v_r²) (exact; β = 0 at rest, where every use multiplies by R² = 0).
+#[inline]
+fn advance_sin_cos(v_a: f64, vr: f64, r2: f64) -> (f64, f64) {
+    if r2 > 0.0 {
+        let inv = 1.0 / r2.sqrt();
+        (v_a * inv, vr * inv)
+    } else {
+        (0.0, 1.0)
     }
-    sum
 }
 
 /// C_T*(β) = Σ A_T,k cos kβ + B_T,k sin kβ.
@@ -72,7 +95,9 @@ pub fn advance_angle(v_a: f64, n: f64, d: f64) -> f64 {
 #[inline]
 pub fn thrust(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> f64 {
     let vr = 0.7 * PI * n * d;
-    scale * ct_star(v_a.atan2(vr)) * 0.5 * rho * (v_a * v_a + vr * vr) * 0.25 * PI * d * d
+    let r2 = v_a * v_a + vr * vr;
+    let (s1, c1) = advance_sin_cos(v_a, vr, r2);
+    scale * fourier_sc(&A_T, &B_T, s1, c1) * 0.5 * rho * r2 * 0.25 * PI * d * d
 }
 
 /// Open-water torque \[N·m\] the shaft must supply at advance speed `v_a` \[m/s\] and
@@ -82,24 +107,29 @@ pub fn thrust(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> f64 {
 #[inline]
 pub fn torque(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> f64 {
     let vr = 0.7 * PI * n * d;
-    scale * cq_star(v_a.atan2(vr)) * 0.5 * rho * (v_a * v_a + vr * vr) * 0.25 * PI * d * d * d
+    let r2 = v_a * v_a + vr * vr;
+    let (s1, c1) = advance_sin_cos(v_a, vr, r2);
+    scale * fourier_sc(&A_Q, &B_Q, s1, c1) * 0.5 * rho * r2 * 0.25 * PI * d * d * d
 }
 
-/// The series and its slope, Σ a_k cos kβ + b_k sin kβ and Σ k(b_k cos kβ − a_k sin kβ), in
-/// one pass of the recurrence.
+/// The series and its slope, Σ a_k cos kβ + b_k sin kβ and Σ k(b_k cos kβ − a_k sin kβ): the
+/// slope is a series of the same form with coefficients k·b_k and −k·a_k, summed by the same
+/// recurrence beside the first (four independent chains).
 #[inline]
-fn fourier_and_slope(a: &[f64; 21], b: &[f64; 21], beta: f64) -> (f64, f64) {
-    let (s1, c1) = beta.sin_cos();
-    let (mut c, mut s) = (1.0_f64, 0.0_f64);
-    let (mut sum, mut slope) = (0.0, 0.0);
-    for k in 0..21 {
-        sum += a[k] * c + b[k] * s;
-        slope += k as f64 * (b[k] * c - a[k] * s);
-        let (cn, sn) = (c * c1 - s * s1, s * c1 + c * s1);
-        c = cn;
-        s = sn;
+fn fourier_and_slope_sc(a: &[f64; 21], b: &[f64; 21], s1: f64, c1: f64) -> (f64, f64) {
+    let two_c = 2.0 * c1;
+    let (mut ya1, mut ya2, mut yb1, mut yb2) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+    let (mut da1, mut da2, mut db1, mut db2) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+    for k in (1..21).rev() {
+        let kf = k as f64;
+        let ya = a[k] + two_c * ya1 - ya2;
+        let yb = b[k] + two_c * yb1 - yb2;
+        let da = kf * b[k] + two_c * da1 - da2;
+        let db = -kf * a[k] + two_c * db1 - db2;
+        (ya2, ya1, yb2, yb1) = (ya1, ya, yb1, yb);
+        (da2, da1, db2, db1) = (da1, da, db1, db);
     }
-    (sum, slope)
+    (a[0] + ya1 * c1 - ya2 + yb1 * s1, da1 * c1 - da2 + db1 * s1)
 }
 
 /// [`torque`] and its derivative dQ/dn \[N·m·s\] at fixed inflow: with v_r = 0.7πnD,
@@ -110,7 +140,8 @@ pub fn torque_and_slope(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> (f64,
     let w = 0.7 * PI * d;
     let vr = w * n;
     let r2 = v_a * v_a + vr * vr;
-    let (cq, dcq) = fourier_and_slope(&A_Q, &B_Q, v_a.atan2(vr));
+    let (s1, c1) = advance_sin_cos(v_a, vr, r2);
+    let (cq, dcq) = fourier_and_slope_sc(&A_Q, &B_Q, s1, c1);
     let k = scale * 0.5 * rho * 0.25 * PI * d * d * d;
     (k * cq * r2, k * (-dcq * v_a * w + cq * 2.0 * vr * w))
 }
@@ -207,6 +238,53 @@ mod tests {
                 .sum();
             assert!((ct_star(b) - direct).abs() < 1e-14);
         }
+    }
+
+    // The algebraic sine and cosine and the Clenshaw sums against the angle form term by term,
+    // in all four quadrants and at rest.
+    #[test]
+    fn clenshaw_and_the_algebraic_angle_match_the_direct_sums() {
+        let direct = |a: &[f64; 21], b: &[f64; 21], beta: f64| -> (f64, f64) {
+            (0..21).fold((0.0, 0.0), |(s, d), k| {
+                let (sk, ck) = (k as f64 * beta).sin_cos();
+                (s + a[k] * ck + b[k] * sk, d + k as f64 * (b[k] * ck - a[k] * sk))
+            })
+        };
+        for (v_a, n) in [
+            (5.3_f64, 1.4_f64),
+            (5.3, -1.2),
+            (-2.0, 0.7),
+            (-3.0, -0.4),
+            (0.0, 1.0),
+            (4.0, 0.0),
+            (1e-3, 2.0),
+        ] {
+            let (d, rho) = (9.86, 1025.0);
+            let vr = 0.7 * PI * n * d;
+            let beta = v_a.atan2(vr);
+            let k = 0.5 * rho * (v_a * v_a + vr * vr) * 0.25 * PI * d * d;
+            let (ct, _) = direct(&A_T, &B_T, beta);
+            let (cq, dcq) = direct(&A_Q, &B_Q, beta);
+            let t = thrust(v_a, n, d, rho, 1.0);
+            assert!(
+                (t - ct * k).abs() <= 1e-13 * (ct * k).abs().max(1.0),
+                "thrust {t} against {}",
+                ct * k
+            );
+            let q = torque(v_a, n, d, rho, 1.0);
+            assert!(
+                (q - cq * k * d).abs() <= 1e-13 * (cq * k * d).abs().max(1.0),
+                "torque {q}"
+            );
+            let (s1, c1) = beta.sin_cos();
+            let (c, dc) = fourier_and_slope_sc(&A_Q, &B_Q, s1, c1);
+            assert!(
+                (c - cq).abs() < 1e-15 && (dc - dcq).abs() < 1e-14,
+                "{c} {cq} {dc} {dcq}"
+            );
+        }
+        assert_eq!(thrust(0.0, 0.0, 9.86, 1025.0, 1.0), 0.0);
+        assert_eq!(torque_and_slope(0.0, 0.0, 9.86, 1025.0, 1.0), (0.0, 0.0));
     }
 
     #[test]
