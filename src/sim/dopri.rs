@@ -46,6 +46,14 @@ const E4: f64 = 71.0 / 1920.0;
 const E5: f64 = -17253.0 / 339200.0;
 const E6: f64 = 22.0 / 525.0;
 const E7: f64 = -1.0 / 40.0;
+// The continuous extension of Shampine (1986, "Some practical Runge–Kutta formulas", Math.
+// Comp. 46(173)), as used by Hairer & Wanner's DOPRI5 (the weights of its fifth coefficient).
+const D1: f64 = -12715105075.0 / 11282082432.0;
+const D3: f64 = 87487479700.0 / 32700410799.0;
+const D4: f64 = -10690763975.0 / 1880347072.0;
+const D5: f64 = 701980252875.0 / 199316789632.0;
+const D6: f64 = -1453857185.0 / 822651844.0;
+const D7: f64 = 69997945.0 / 29380423.0;
 
 /// The scales of the error norm: one unit of error in each state component.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,6 +92,55 @@ pub(super) struct Step {
     pub controls: Controls,
     /// The error estimate in the [`Scales`] (accept when ≤ the tolerance).
     pub error: f64,
+    /// The inner stages k3 … k6, for the continuous extension ([`Step::dense`]).
+    stages: [State; 4],
+}
+
+/// The state anywhere inside an accepted step: Shampine's fourth-order continuous extension
+/// of the Dormand–Prince pair, y(t₀ + θh) = y₀ + θ(Δ + (1−θ)(B + θ(C + (1−θ)D))), which takes
+/// the step's own stages and no further evaluation of the forces, and meets the step's ends
+/// with their derivatives (a test).
+pub(super) struct Dense {
+    y0: State,
+    delta: State,
+    b: State,
+    c: State,
+    d: State,
+}
+
+impl Dense {
+    /// The state at the fraction `theta` ∈ \[0, 1\] of the step.
+    #[inline]
+    pub fn at(&self, theta: f64) -> State {
+        let t1 = 1.0 - theta;
+        let f = |y0: f64, delta: f64, b: f64, c: f64, d: f64| y0 + theta * (delta + t1 * (b + theta * (c + t1 * d)));
+        let (y0, dl, b, c, d) = (&self.y0, &self.delta, &self.b, &self.c, &self.d);
+        State {
+            u: f(y0.u, dl.u, b.u, c.u, d.u),
+            v: f(y0.v, dl.v, b.v, c.v, d.v),
+            r: f(y0.r, dl.r, b.r, c.r, d.r),
+            x: f(y0.x, dl.x, b.x, c.x, d.x),
+            y: f(y0.y, dl.y, b.y, c.y, d.y),
+            psi: f(y0.psi, dl.psi, b.psi, c.psi, d.psi),
+            p: f(y0.p, dl.p, b.p, c.p, d.p),
+            phi: f(y0.phi, dl.phi, b.phi, c.phi, d.phi),
+        }
+    }
+}
+
+impl Step {
+    /// The continuous extension of this step of length `h` from `s` (derivative `k1`).
+    pub fn dense(&self, s: &State, k1: &State, h: f64) -> Dense {
+        let [k3, k4, k5, k6] = &self.stages;
+        let k7 = &self.deriv;
+        let zero = State::default();
+        let delta = combo(&self.state, -1.0, &[(1.0, s)]);
+        // B = h k₁ − Δ, C = Δ − h k₇ − B, D = h Σ d_i k_i.
+        let b = combo(&combo(&zero, -1.0, &[(1.0, &delta)]), h, &[(1.0, k1)]);
+        let c = combo(&combo(&delta, -1.0, &[(1.0, &b)]), h, &[(-1.0, k7)]);
+        let d = combo(&zero, h, &[(D1, k1), (D3, k3), (D4, k4), (D5, k5), (D6, k6), (D7, k7)]);
+        Dense { y0: *s, delta, b, c, d }
+    }
 }
 
 /// One Dormand–Prince step of length `h` from `s` (derivative `k1`).
@@ -130,6 +187,7 @@ pub(super) fn step<D: Dynamics + ?Sized>(
         deriv: k7,
         controls,
         error,
+        stages: [k3, k4, k5, k6],
     }
 }
 
@@ -172,6 +230,76 @@ mod tests {
         for k in 1..=4 {
             let s: f64 = b.iter().zip(c).map(|(b, c)| b * c.powi(k)).sum();
             assert!((s - 1.0 / (k as f64 + 1.0)).abs() < 1e-14, "k = {k}");
+        }
+    }
+
+    /// A linear test system with a known solution: u̇ = −u, v̇ = u, ṙ = cos t (t carried in x,
+    /// ẋ = 1).
+    struct Linear;
+    impl super::super::Dynamics for Linear {
+        fn derivative(&self, s: &State, _: &Controls) -> State {
+            State {
+                u: -s.u,
+                v: s.u,
+                r: s.x.cos(),
+                x: 1.0,
+                ..State::default()
+            }
+        }
+        fn rudder_rate_rad_s(&self) -> f64 {
+            1.0
+        }
+        fn ahead_only(&self) -> bool {
+            false
+        }
+    }
+
+    fn actuators() -> Actuators {
+        let shaft = super::super::Shaft::Ramp(super::super::Engine::steady(1.0, f64::INFINITY, 0.0));
+        Actuators {
+            rudder: super::super::RateLimited {
+                value: 0.0,
+                order: 0.0,
+                rate: 1.0,
+            },
+            engine: shaft,
+            engine_port: shaft,
+            twin: false,
+        }
+    }
+
+    // The continuous extension meets the step's ends and their derivatives, and inside the step
+    // its error falls as h⁵ (fourth order: halving h divides it by about 32).
+    #[test]
+    fn the_continuous_extension_is_fourth_order_and_meets_the_ends() {
+        let sc = Scales {
+            speed_m_s: 1.0,
+            length_m: 1.0,
+        };
+        let s0 = State {
+            u: 1.0,
+            ..State::default()
+        };
+        let exact = |t: f64| (f64::exp(-t), 1.0 - f64::exp(-t), t.sin());
+        let mut errors = Vec::new();
+        for h in [0.4, 0.2, 0.1] {
+            let k1 = Linear.derivative(&s0, &actuators().after(0.0));
+            let st = step(&Linear, &s0, &k1, &actuators(), h, &sc);
+            let dense = st.dense(&s0, &k1, h);
+            assert_eq!(dense.at(0.0), s0);
+            let end = dense.at(1.0);
+            assert!((end.u - st.state.u).abs() < 1e-15 && (end.r - st.state.r).abs() < 1e-15);
+            // The slope at the ends: (y(ε) − y(0))/(εh) → k₁, (y(1) − y(1 − ε))/(εh) → k₇.
+            let eps = 1e-6;
+            let d0 = (dense.at(eps).u - s0.u) / (eps * h);
+            let d1 = (end.u - dense.at(1.0 - eps).u) / (eps * h);
+            assert!((d0 - k1.u).abs() < 1e-5 && (d1 - st.deriv.u).abs() < 1e-5, "{d0} {d1}");
+            let mid = dense.at(0.5);
+            let (u, v, r) = exact(0.5 * h);
+            errors.push((mid.u - u).abs().max((mid.v - v).abs()).max((mid.r - r).abs()));
+        }
+        for w in errors.windows(2) {
+            assert!(w[0] / w[1] > 20.0, "error ratio {} of {errors:?}", w[0] / w[1]);
         }
     }
 

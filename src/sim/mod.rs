@@ -1,11 +1,13 @@
 //! The simulator: one generic loop that runs any [`Program`] on a [`ShipModel`].
 //!
-//! Classical fixed-step RK4. The rudder is not an integrated state: the steering
-//! gear moves it linearly in time, so each RK4 stage evaluates it exactly, and a
-//! step is split at the instant the rudder reaches its order (the only kink in
-//! the controls). Heading triggers are located inside the step on the cubic
-//! Hermite interpolant of ψ (with ψ̇ = r at both ends) and the step is redone up
-//! to that instant, so an order fires at its heading, not at the next sample.
+//! Two schemes: Dormand–Prince 5(4) with error control on the smooth MMG force models, and
+//! classical fixed-step RK4 on the others (low speed and astern). The rudder is not an
+//! integrated state: the steering gear moves it linearly in time, so each stage evaluates it
+//! exactly, and a step is split at the instant the rudder (or an engine) reaches its order,
+//! the kinks of the controls. A heading or speed trigger is located inside the step: on
+//! Dormand–Prince's continuous extension (the step is ended there, with no further force
+//! evaluations), or on RK4's cubic Hermite interpolant with the step redone to that instant
+//! and Newton-corrected, so an order fires at its level, not at the next sample.
 
 pub mod actuator;
 pub mod dopri;
@@ -542,6 +544,8 @@ pub fn run<D: Dynamics + ?Sized>(
                 }
             }
         };
+        // The accepted Dormand–Prince step, kept for its continuous extension.
+        let mut accepted: Option<dopri::Step> = None;
         let (mut new, mut end_deriv) = match scheme {
             Scheme::Rk4 => advance(h),
             Scheme::DormandPrince { tolerance, scales, .. } => {
@@ -556,7 +560,9 @@ pub fn run<D: Dynamics + ?Sized>(
                         // A step cut short (by a kink or an order) says nothing against the
                         // controller's longer proposal.
                         h_ctrl = if h < planned { h_ctrl.max(h * f) } else { h * f };
-                        break (st.state, Some((st.deriv, st.controls)));
+                        let out = (st.state, Some((st.deriv, st.controls)));
+                        accepted = Some(st);
+                        break out;
                     }
                     h *= f.min(0.9);
                     h_ctrl = h;
@@ -565,6 +571,29 @@ pub fn run<D: Dynamics + ?Sized>(
         };
         let mut state_event = false;
         if let Some(trigger) = ex.pending()
+            && trigger.holds(&new, psi0)
+            && let Some(st) = &accepted
+            && let Some((_, level, _)) = trigger.watch(&new, psi0)
+        {
+            // Dormand–Prince: the crossing located on the step's continuous extension, to
+            // round-off in the watched quantity, and the step ended there (the state from the
+            // extension, whose error is of the step's own order; no force evaluations).
+            let dense = st.dense(&state, &deriv, h);
+            let miss = |theta: f64| {
+                trigger
+                    .watch(&dense.at(theta), psi0)
+                    .map_or(f64::NAN, |(q, ..)| q - level)
+            };
+            if let Some(theta) = roots::bisect_secant(miss, 0.0, 1.0, 1e-15)
+                && theta > 0.0
+                && theta < 1.0
+            {
+                h *= theta;
+                new = dense.at(theta);
+                end_deriv = None;
+            }
+            state_event = true;
+        } else if let Some(trigger) = ex.pending()
             && trigger.holds(&new, psi0)
             && let (Some((q0, level, _)), Some((q1, ..))) = (trigger.watch(&state, psi0), trigger.watch(&new, psi0))
         {
