@@ -174,6 +174,7 @@ pub struct ShipModel {
     half_rho_l2_d: f64,
     mass: f64,
     m_plus_mx: f64,
+    inv_m_plus_mx: f64,
     m_plus_my: f64,
     xg_m: f64,
     inv_sway_yaw: Matrix2<f64>,
@@ -244,6 +245,7 @@ impl ShipModel {
             half_rho_l2_d,
             mass,
             m_plus_mx: mass + m_x,
+            inv_m_plus_mx: 1.0 / (mass + m_x),
             m_plus_my: mass + m_y,
             xg_m: xg * mass,
             inv_sway_yaw: inv,
@@ -435,7 +437,10 @@ impl ShipModel {
             let beta_p = beta - p.x_l * r_nd;
             let omw = propeller::one_minus_wake(p, beta_p);
             let n = c.rps(k);
-            let j = u_k * omw / (n * self.diameter);
+            // 1/(nD) is known before the wake is: J by a multiplication keeps the division off
+            // the chain that runs from the drift angle through the wake to the rudder force.
+            let inv_nd = 1.0 / (n * self.diameter);
+            let j = u_k * omw * inv_nd;
             let kt = propeller::kt(p, j);
             let thrust = self.rho_d4 * n * n * kt;
             let inflow = rudder::RudderInflow {
@@ -536,7 +541,7 @@ impl ShipModel {
     /// inverted mass matrix).
     #[inline]
     fn accelerations(&self, s: &State, f: &Forces) -> [f64; 3] {
-        let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) / self.m_plus_mx;
+        let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) * self.inv_m_plus_mx;
         let rhs = Vector2::new(f.y - self.m_plus_mx * s.u * s.r, f.n - self.xg_m * s.u * s.r);
         let acc = self.inv_sway_yaw * rhs;
         [u_dot, acc[0], acc[1]]
