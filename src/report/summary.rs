@@ -28,7 +28,7 @@ pub fn row(v: &Value) -> Row {
         let line = v["error"]["line"].as_u64().map(|l| format!(":{l}")).unwrap_or_default();
         return (0, name, format!("{file}{line}"), "ERROR", vec![msg.to_string()]);
     }
-    let crit = v["criteria"].as_array().cloned().unwrap_or_default();
+    let crit: &[Value] = v["criteria"].as_array().map_or(&[], Vec::as_slice);
     let cells = COLUMNS
         .iter()
         .map(|(id, _)| {
