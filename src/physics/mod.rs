@@ -629,6 +629,7 @@ impl ShipModel {
         };
         let mut s = *guess;
         let scale = Vector3::new(guess.speed(), guess.speed(), guess.speed() / self.l);
+        let mut last_norm = f64::INFINITY;
         for _ in 0..30 {
             let f = acc(&s);
             let mut jac = Matrix3::zeros();
@@ -659,9 +660,14 @@ impl ShipModel {
             if !s.is_finite() || s.u <= 0.0 {
                 return None;
             }
-            if (0..3).all(|k| step[k].abs() <= 1e-13 * scale[k]) {
+            let norm = (0..3).map(|k| step[k].abs() / scale[k]).fold(0.0, f64::max);
+            // Converged: the step is below the tolerance, or Newton's quadratic convergence
+            // shows (a step below 1e-10 of the scales and 1e-4 of the one before), when the
+            // next correction would be about norm³/last² ≤ 1e-18 and is not worth a Jacobian.
+            if norm <= 1e-13 || (norm <= 1e-10 && norm <= 1e-4 * last_norm) {
                 return Some(s);
             }
+            last_norm = norm;
         }
         None
     }
