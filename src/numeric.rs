@@ -50,10 +50,15 @@ pub fn bisect_secant(mut f: impl FnMut(f64) -> f64, mut a: f64, mut b: f64, x_to
 /// Root of `f` in `[a, b]` by Newton's method from `guess`, `f_df` giving the value and the
 /// slope; steps that leave the bracket, a zero slope or eight steps without settling to `x_tol`
 /// hand over to the bracketed [`bisect_secant`] on the value alone.
+///
+/// Settled: a step below `x_tol`, or a step whose successor, predicted from the quadratic
+/// convergence the last two show (d_{k+1} ≈ d_k³/d_{k−1}², taken only once d_k ≤ 1e-3 d_{k−1}),
+/// is below `x_tol` — which saves the evaluation that would only confirm it.
 pub fn newton_near(mut f_df: impl FnMut(f64) -> (f64, f64), guess: f64, a: f64, b: f64, x_tol: f64) -> Option<f64> {
     let (lo, hi) = (a.min(b), a.max(b));
     if guess.is_finite() && guess > lo && guess < hi {
         let mut x = guess;
+        let mut last_step = f64::INFINITY;
         for _ in 0..8 {
             let (f, df) = f_df(x);
             if f == 0.0 {
@@ -63,9 +68,15 @@ pub fn newton_near(mut f_df: impl FnMut(f64) -> (f64, f64), guess: f64, a: f64, 
             if !(next.is_finite() && next > lo && next < hi) {
                 break;
             }
-            if (next - x).abs() < x_tol {
+            let step = (next - x).abs();
+            if step < x_tol
+                || (last_step.is_finite()
+                    && step <= 1e-3 * last_step
+                    && step * step * step < x_tol * last_step * last_step)
+            {
                 return Some(next);
             }
+            last_step = step;
             x = next;
         }
     }
@@ -167,6 +178,29 @@ mod tests {
             newton_near(f, f64::NAN, 2.0, 3.0, 1e-14),
             bisect_secant(|x| f(x).0, 2.0, 3.0, 1e-14)
         );
+    }
+
+    // The quadratic-convergence exit: from a guess 1e-3 off, the third step is predicted below
+    // the tolerance and not taken, and the root still holds to it.
+    #[test]
+    fn newton_stops_when_the_next_step_is_predicted_below_the_tolerance() {
+        let root = 2f64.sqrt();
+        for tol in [1e-12, 1e-9] {
+            let mut calls = 0;
+            let x = newton_near(
+                |x| {
+                    calls += 1;
+                    (x * x - 2.0, 2.0 * x)
+                },
+                root * 1.001,
+                1.0,
+                2.0,
+                tol,
+            )
+            .unwrap();
+            assert!((x - root).abs() <= tol, "{x} against {root} at {tol}");
+            assert!(calls <= 2, "{calls} evaluations at {tol}");
+        }
     }
 
     #[test]
