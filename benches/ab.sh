@@ -6,7 +6,8 @@
 #
 # Prints, for each build: 2000 KVLCC2 35° turning circles in one trial file (--no-tracks),
 # 202 tracks written by one `run`, `check` of 10 000 synthetic vessels on 2 threads with
-# the JSON written, and the same with --junit (time and peak resident memory).
+# the JSON written, the same with --junit (time and peak resident memory), and the peak
+# resident memory of a 20 000-vessel check with --junit --json (one run: it should stay flat).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rev="${1:-HEAD~1}"
@@ -17,6 +18,7 @@ echo "building $rev and this checkout (release)…" >&2
 (cd "$work/old" && CARGO_TARGET_DIR="$work/old-target" cargo build --release -q)
 cargo build --release -q
 cargo run --release -q --example synthetic_fleet -- "$work/fleet" 10000 2>/dev/null
+cargo run --release -q --example synthetic_fleet -- "$work/fleet20k" 20000 2>/dev/null
 cp trials/vessels/kvlcc2.toml "$work/v.toml"
 {
   echo 'vessel = "v.toml"'
@@ -45,4 +47,6 @@ for which in "$rev:$work/old-target/release/seatrial" "this checkout:target/rele
   (cd "$work" && rm -rf out && measure "202 tracks written by one run" "$b" run tracks.toml --out out -q) || true
   measure "check 10 000 vessels, --jobs 2, JSON" "$b" check "$work/fleet" --jobs 2 -q --json "$work/r.json" || true
   measure "the same with --junit" "$b" check "$work/fleet" --jobs 2 -q --json "$work/r.json" --junit "$work/r.xml" || true
+  t=$( ( /usr/bin/time -f "%e %M" "$b" check "$work/fleet20k" --jobs 2 -q --json "$work/r.json" --junit "$work/r.xml" >/dev/null 2>"$work/err" ); tail -1 "$work/err") || true
+  printf '  %-48s %8.3f s %8d kB\n' "20 000 vessels, --junit --json (one run)" "${t% *}" "${t#* }"
 done
