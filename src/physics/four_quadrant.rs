@@ -47,8 +47,10 @@ fn fourier_sc(a: &[f64; 21], b: &[f64; 21], s1: f64, c1: f64) -> f64 {
     let (mut ya1, mut ya2) = (0.0_f64, 0.0_f64);
     let (mut yb1, mut yb2) = (0.0_f64, 0.0_f64);
     for k in (1..21).rev() {
-        let ya = a[k] + two_c * ya1 - ya2;
-        let yb = b[k] + two_c * yb1 - yb2;
+        // (c_k − y_{k+2}) is ready a step ahead, so only one product and one sum lie on the
+        // recurrence's chain through y_{k+1}.
+        let ya = (a[k] - ya2) + two_c * ya1;
+        let yb = (b[k] - yb2) + two_c * yb1;
         (ya2, ya1) = (ya1, ya);
         (yb2, yb1) = (yb1, yb);
     }
@@ -122,10 +124,10 @@ fn fourier_and_slope_sc(a: &[f64; 21], b: &[f64; 21], s1: f64, c1: f64) -> (f64,
     let (mut da1, mut da2, mut db1, mut db2) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
     for k in (1..21).rev() {
         let kf = k as f64;
-        let ya = a[k] + two_c * ya1 - ya2;
-        let yb = b[k] + two_c * yb1 - yb2;
-        let da = kf * b[k] + two_c * da1 - da2;
-        let db = -kf * a[k] + two_c * db1 - db2;
+        let ya = (a[k] - ya2) + two_c * ya1;
+        let yb = (b[k] - yb2) + two_c * yb1;
+        let da = (kf * b[k] - da2) + two_c * da1;
+        let db = (-kf * a[k] - db2) + two_c * db1;
         (ya2, ya1, yb2, yb1) = (ya1, ya, yb1, yb);
         (da2, da1, db2, db1) = (da1, da, db1, db);
     }
