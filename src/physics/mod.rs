@@ -440,7 +440,7 @@ impl ShipModel {
             // 1/(nD) is known before the wake is: J by a multiplication keeps the division off
             // the chain that runs from the drift angle through the wake to the rudder force.
             let inv_nd = 1.0 / (n * self.diameter);
-            let j = u_k * omw * inv_nd;
+            let j = omw * (u_k * inv_nd);
             let kt = propeller::kt(p, j);
             let thrust = self.rho_d4 * n * n * kt;
             let inflow = rudder::RudderInflow {
@@ -453,7 +453,9 @@ impl ShipModel {
                 j,
                 eta: self.eta,
             };
-            let f_n = self.half_rho_ar_fa * rudder::normal_force_per_half_rho_a_f(r, &inflow, sd, cd);
+            // ½ρA_R f_α taken into the angle factor, which is ready before the square root.
+            let k = self.half_rho_ar_fa;
+            let f_n = rudder::normal_force_per_half_rho_a_f(r, &inflow, k * sd, k * cd);
             let x_p = (1.0 - p.thrust_deduction) * thrust;
             let x_r = -(1.0 - r.t_r) * f_n * sd;
             f.x += x_p + x_r;
@@ -541,7 +543,7 @@ impl ShipModel {
     /// inverted mass matrix).
     #[inline]
     fn accelerations(&self, s: &State, f: &Forces) -> [f64; 3] {
-        let u_dot = (f.x + self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r) * self.inv_m_plus_mx;
+        let u_dot = (f.x + (self.m_plus_my * s.v * s.r + self.xg_m * s.r * s.r)) * self.inv_m_plus_mx;
         let rhs = Vector2::new(f.y - self.m_plus_mx * s.u * s.r, f.n - self.xg_m * s.u * s.r);
         let acc = self.inv_sway_yaw * rhs;
         [u_dot, acc[0], acc[1]]

@@ -6,13 +6,18 @@ use crate::vessel::Propeller;
 #[inline]
 pub fn one_minus_wake(p: &Propeller, beta_p: f64) -> f64 {
     let c2 = if beta_p > 0.0 { p.wake_c2_plus } else { p.wake_c2_minus };
-    (1.0 - p.wake_fraction) * (1.0 + (1.0 - (-p.wake_c1 * beta_p.abs()).exp()) * (c2 - 1.0))
+    // (1 − w_P0)(1 + (1 − e)(C2 − 1)) written as (1 − w_P0)C2 − (1 − w_P0)(C2 − 1)·e, so that
+    // one product and one difference follow the exponential on the right-hand side's chain.
+    let omw0 = 1.0 - p.wake_fraction;
+    omw0 * c2 - omw0 * (c2 - 1.0) * (-p.wake_c1 * beta_p.abs()).exp()
 }
 
 /// Open-water thrust coefficient K_T(J).
 #[inline]
 pub fn kt(p: &Propeller, j: f64) -> f64 {
-    p.kt[0] + j * (p.kt[1] + j * p.kt[2])
+    // k₀ + k₁J + k₂J² with J² beside k₁J (two products deep where Horner's form is two
+    // products and two sums).
+    (p.kt[0] + p.kt[1] * j) + p.kt[2] * (j * j)
 }
 
 #[cfg(test)]

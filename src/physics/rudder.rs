@@ -27,8 +27,16 @@ pub struct RudderInflow {
 /// Effective inflow speed u_R \[m/s\] (eq. 22–23).
 #[inline]
 pub fn u_r(r: &Rudder, f: &RudderInflow) -> f64 {
-    let race = 1.0 + r.kappa * ((1.0 + 8.0 * f.kt / (PI * f.j * f.j)).sqrt() - 1.0);
-    r.epsilon * f.u * f.one_minus_wp * (f.eta * race * race + (1.0 - f.eta)).sqrt()
+    // With X = 8K_T/(πJ²) and s = √(1 + X), the race factor is (1 − κ) + κs and
+    // η·race² + 1 − η = C₀ + κ²ηX + 2κ(1 − κ)η·s, C₀ = η(1 − κ)² + κ²η + 1 − η (s² = 1 + X):
+    // the same quantity, with one product and one sum between the two square roots.
+    let x = f.kt / (f.j * f.j * (PI / 8.0));
+    let s = (1.0 + x).sqrt();
+    let (k, eta) = (r.kappa, f.eta);
+    let a = 1.0 - k;
+    let c0 = eta * a * a + k * k * eta + (1.0 - eta);
+    let inner = (c0 + k * k * eta * x) + 2.0 * k * a * eta * s;
+    (r.epsilon * f.u * f.one_minus_wp) * inner.sqrt()
 }
 
 /// Lateral inflow v_R \[m/s\] (eq. 24–25), flow straightening chosen by the sign of β_R.
