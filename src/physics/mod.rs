@@ -429,7 +429,9 @@ impl ShipModel {
             n: self.half_rho_l2_d * q * nh,
             ..Forces::default()
         };
-        let beta = s.drift();
+        // β = atan2(−v, u) is atan(−v/u) ahead (u > 0, where this model holds), which is the
+        // cheaper call; atan2 keeps the quadrant anywhere else.
+        let beta = if s.u > 0.0 { (-s.v / s.u).atan() } else { s.drift() };
         let (sd, cd) = c.rudder_rad.sin_cos();
         for (k, unit) in self.units.iter().enumerate() {
             let (p, r) = (&unit.prop, &unit.rudder);
