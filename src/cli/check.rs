@@ -72,20 +72,36 @@ pub(super) fn check(
         // A shard's part carries its vessels' forms, so that `merge --report` can write them.
         let embed = shard.is_some();
         let chunk = 64 * jobs.max(1);
-        for start in range.clone().step_by(chunk) {
-            let end = (start + chunk).min(range.end);
-            let prepared = fleet::check_all_with(
-                &members,
-                start..end,
-                opts,
-                jobs,
-                track_out.as_ref(),
-                &|| bar.inc(1),
-                &|r| Prepared::with_embedded_form(r, forms, embed),
-            );
-            for p in prepared {
-                sink.push_prepared(p)?;
+        let check = |r: std::ops::Range<usize>| {
+            fleet::check_all_with(&members, r, opts, jobs, track_out.as_ref(), &|| bar.inc(1), &|r| {
+                Prepared::with_embedded_form(r, forms, embed)
+            })
+        };
+        // One pool for the whole run. Each chunk is written while the next is checked
+        // (`rayon::join`: the writing takes one of the pool's threads, the others check), so at
+        // most two chunks are alive and the outputs keep the input order.
+        let stream = |sink: &mut Sink| -> Result<(), Error> {
+            let mut ready: Option<Vec<Prepared>> = None;
+            let starts = range.clone().step_by(chunk).map(Some).chain(std::iter::once(None));
+            for start in starts {
+                let written = ready.take();
+                let (checked, pushed) = rayon::join(
+                    || start.map(|s| check(s..(s + chunk).min(range.end))),
+                    || -> Result<(), Error> {
+                        for p in written.into_iter().flatten() {
+                            sink.push_prepared(p)?;
+                        }
+                        Ok(())
+                    },
+                );
+                pushed?;
+                ready = checked;
             }
+            Ok(())
+        };
+        match rayon::ThreadPoolBuilder::new().num_threads(jobs.max(1)).build() {
+            Ok(pool) => pool.install(|| stream(&mut sink))?,
+            Err(_) => stream(&mut sink)?,
         }
         bar.finish();
         sink.finish()
