@@ -19,3 +19,21 @@ pub fn in_pool<I: Send, T: Send>(jobs: usize, items: Vec<I>, work: &(dyn Fn(I) -
         Err(_) => items.into_iter().map(work).collect(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Results in the items' order for any number of threads; on a pool's thread the items run on
+    // that pool (its two threads), not on a pool of `jobs` built inside it.
+    #[test]
+    fn in_order_and_no_pool_inside_a_pool() {
+        let items: Vec<usize> = (0..100).collect();
+        let square = |i: usize| (i * i, rayon::current_num_threads());
+        let alone = in_pool(3, items.clone(), &square);
+        assert!(alone.iter().enumerate().all(|(i, &(sq, n))| sq == i * i && n == 3));
+        let outer = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+        let nested = outer.install(|| in_pool(8, items, &square));
+        assert!(nested.iter().enumerate().all(|(i, &(sq, n))| sq == i * i && n == 2));
+    }
+}
