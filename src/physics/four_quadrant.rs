@@ -114,25 +114,21 @@ pub fn torque(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> f64 {
     scale * fourier_sc(&A_Q, &B_Q, s1, c1) * 0.5 * rho * r2 * 0.25 * PI * d * d * d
 }
 
-/// The series and its slope, Σ a_k cos kβ + b_k sin kβ and Σ k(b_k cos kβ − a_k sin kβ): the
-/// slope is a series of the same form with coefficients k·b_k and −k·a_k, summed by the same
-/// recurrence beside the first (four independent chains).
-#[inline]
-fn fourier_and_slope_sc(a: &[f64; 21], b: &[f64; 21], s1: f64, c1: f64) -> (f64, f64) {
-    let two_c = 2.0 * c1;
-    let (mut ya1, mut ya2, mut yb1, mut yb2) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
-    let (mut da1, mut da2, mut db1, mut db2) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
-    for k in (1..21).rev() {
-        let kf = k as f64;
-        let ya = (a[k] - ya2) + two_c * ya1;
-        let yb = (b[k] - yb2) + two_c * yb1;
-        let da = (kf * b[k] - da2) + two_c * da1;
-        let db = (-kf * a[k] - db2) + two_c * db1;
-        (ya2, ya1, yb2, yb1) = (ya1, ya, yb1, yb);
-        (da2, da1, db2, db1) = (da1, da, db1, db);
+/// The coefficients (k·b_k, −k·a_k) of the slope Σ k(b_k cos kβ − a_k sin kβ) of a series, itself a
+/// series of the same form (computed at compile time).
+const fn slope_coefficients(a: &[f64; 21], b: &[f64; 21]) -> ([f64; 21], [f64; 21]) {
+    let (mut da, mut db) = ([0.0; 21], [0.0; 21]);
+    let mut k = 0;
+    while k < 21 {
+        da[k] = k as f64 * b[k];
+        db[k] = -(k as f64) * a[k];
+        k += 1;
     }
-    (a[0] + ya1 * c1 - ya2 + yb1 * s1, da1 * c1 - da2 + db1 * s1)
+    (da, db)
 }
+
+/// The slope series of C_Q*.
+const Q_SLOPE: ([f64; 21], [f64; 21]) = slope_coefficients(&A_Q, &B_Q);
 
 /// [`torque`] and its derivative dQ/dn \[N·m·s\] at fixed inflow: with v_r = 0.7πnD,
 /// R² = V_A² + v_r² and β = atan2(V_A, v_r), dβ/dn = −V_A·0.7πD/R², so
@@ -143,7 +139,9 @@ pub fn torque_and_slope(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> (f64,
     let vr = w * n;
     let r2 = v_a * v_a + vr * vr;
     let (s1, c1) = advance_sin_cos(v_a, vr, r2);
-    let (cq, dcq) = fourier_and_slope_sc(&A_Q, &B_Q, s1, c1);
+    // The value and the slope: two independent recurrences the processor runs side by side.
+    let cq = fourier_sc(&A_Q, &B_Q, s1, c1);
+    let dcq = fourier_sc(&Q_SLOPE.0, &Q_SLOPE.1, s1, c1);
     let k = scale * 0.5 * rho * 0.25 * PI * d * d * d;
     (k * cq * r2, k * (-dcq * v_a * w + cq * 2.0 * vr * w))
 }
@@ -279,7 +277,10 @@ mod tests {
                 "torque {q}"
             );
             let (s1, c1) = beta.sin_cos();
-            let (c, dc) = fourier_and_slope_sc(&A_Q, &B_Q, s1, c1);
+            let (c, dc) = (
+                fourier_sc(&A_Q, &B_Q, s1, c1),
+                fourier_sc(&Q_SLOPE.0, &Q_SLOPE.1, s1, c1),
+            );
             assert!(
                 (c - cq).abs() < 1e-15 && (dc - dcq).abs() < 1e-14,
                 "{c} {cq} {dc} {dcq}"
