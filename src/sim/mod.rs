@@ -533,21 +533,10 @@ pub fn run<D: Dynamics + ?Sized>(
             h = (t_s - t).max(0.0);
         }
         let act = ex.act;
-        // One step of length h: the new state, and (Dormand–Prince) its derivative at the
-        // controls of the step's end, with those controls.
-        let advance = |h: f64| -> (State, Option<(State, Controls)>) {
-            match scheme {
-                Scheme::Rk4 => (rk4(model, &state, &deriv, &act, h), None),
-                Scheme::DormandPrince { scales, .. } => {
-                    let st = dopri::step(model, &state, &deriv, &act, h, &scales);
-                    (st.state, Some((st.deriv, st.controls)))
-                }
-            }
-        };
         // The accepted Dormand–Prince step, kept for its continuous extension.
         let mut accepted: Option<dopri::Step> = None;
         let (mut new, mut end_deriv) = match scheme {
-            Scheme::Rk4 => advance(h),
+            Scheme::Rk4 => (rk4(model, &state, &deriv, &act, h), None),
             Scheme::DormandPrince { tolerance, scales, .. } => {
                 let planned = h;
                 loop {
@@ -569,72 +558,70 @@ pub fn run<D: Dynamics + ?Sized>(
                 }
             }
         };
+        // A state trigger that holds at the step's end is located inside the step.
         let mut state_event = false;
-        if let Some(trigger) = ex.pending()
-            && trigger.holds(&new, psi0)
-            && let Some(st) = &accepted
-            && let Some((_, level, _)) = trigger.watch(&new, psi0)
-        {
-            // Dormand–Prince: the crossing located on the step's continuous extension, to
-            // round-off in the watched quantity, and the step ended there (the state from the
-            // extension, whose error is of the step's own order; no force evaluations).
-            let dense = st.dense(&state, &deriv, h);
-            let miss = |theta: f64| {
-                trigger
-                    .watch(&dense.at(theta), psi0)
-                    .map_or(f64::NAN, |(q, ..)| q - level)
-            };
-            if let Some(theta) = roots::bisect_secant(miss, 0.0, 1.0, 1e-15)
-                && theta > 0.0
-                && theta < 1.0
-            {
-                h *= theta;
-                new = dense.at(theta);
-                end_deriv = None;
-            }
+        if let Some(trigger) = ex.pending().filter(|t| t.holds(&new, psi0)) {
             state_event = true;
-        } else if let Some(trigger) = ex.pending()
-            && trigger.holds(&new, psi0)
-            && let (Some((q0, level, _)), Some((q1, ..))) = (trigger.watch(&state, psi0), trigger.watch(&new, psi0))
-        {
-            // Locate the crossing on the Hermite interpolant of the watched quantity (heading
-            // change or surge speed) and redo the step to it.
-            let end = act.after(h);
-            let d_end = match end_deriv {
-                Some((d, c)) if c == end => d,
-                _ => model.derivative(&new, &end),
-            };
-            let seg = roots::Hermite::new(q0, trigger.rate(&deriv), q1, trigger.rate(&d_end), h);
-            if let Some(tau) = seg.crossing(level) {
-                h = tau;
-                (new, end_deriv) = advance(h);
-                // Newton corrections on the step's solution itself, so the order fires at
-                // the trigger level to round-off rather than to the interpolation error
-                // (one suffices on RK4's short steps; a longer Dormand–Prince step may take two).
-                for _ in 0..3 {
-                    let Some((q, ..)) = trigger.watch(&new, psi0) else {
-                        break;
+            match &accepted {
+                Some(st) => {
+                    let level = trigger.watch(&new, psi0).map_or(f64::NAN, |(_, level, _)| level);
+                    // Dormand–Prince: the crossing located on the step's continuous extension, to
+                    // round-off in the watched quantity, and the step ended there (the state from the
+                    // extension, whose error is of the step's own order; no force evaluations).
+                    let dense = st.dense(&state, &deriv, h);
+                    let miss = |theta: f64| {
+                        trigger
+                            .watch(&dense.at(theta), psi0)
+                            .map_or(f64::NAN, |(q, ..)| q - level)
                     };
-                    let miss = q - level;
-                    if miss.abs() <= 1e-13 * level.abs().max(1e-3) {
-                        break;
+                    if let Some(theta) = roots::bisect_secant(miss, 0.0, 1.0, 1e-15)
+                        && theta > 0.0
+                        && theta < 1.0
+                    {
+                        h *= theta;
+                        new = dense.at(theta);
+                        end_deriv = None;
                     }
-                    let rate = match trigger {
-                        Trigger::HeadingChange { .. } => new.r,
-                        _ => trigger.rate(&match end_deriv {
-                            Some((d, c)) if c == act.after(h) => d,
-                            _ => model.derivative(&new, &act.after(h)),
-                        }),
-                    };
-                    let h2 = h - miss / rate;
-                    if rate == 0.0 || !(h2 > 0.0 && h2 <= dt) {
-                        break;
+                }
+                None => {
+                    if let (Some((q0, level, _)), Some((q1, ..))) =
+                        (trigger.watch(&state, psi0), trigger.watch(&new, psi0))
+                    {
+                        // RK4: the step redone to the instant, from the step's start.
+                        let redo = |h: f64| rk4(model, &state, &deriv, &act, h);
+                        // Locate the crossing on the Hermite interpolant of the watched quantity (heading
+                        // change or surge speed) and redo the step to it.
+                        let d_end = model.derivative(&new, &act.after(h));
+                        let seg = roots::Hermite::new(q0, trigger.rate(&deriv), q1, trigger.rate(&d_end), h);
+                        if let Some(tau) = seg.crossing(level) {
+                            h = tau;
+                            new = redo(h);
+                            // Newton corrections on the step's solution itself, so the order fires at
+                            // the trigger level to round-off rather than to the interpolation error
+                            // (one usually suffices on RK4's short steps).
+                            for _ in 0..3 {
+                                let Some((q, ..)) = trigger.watch(&new, psi0) else {
+                                    break;
+                                };
+                                let miss = q - level;
+                                if miss.abs() <= 1e-13 * level.abs().max(1e-3) {
+                                    break;
+                                }
+                                let rate = match trigger {
+                                    Trigger::HeadingChange { .. } => new.r,
+                                    _ => trigger.rate(&model.derivative(&new, &act.after(h))),
+                                };
+                                let h2 = h - miss / rate;
+                                if rate == 0.0 || !(h2 > 0.0 && h2 <= dt) {
+                                    break;
+                                }
+                                h = h2;
+                                new = redo(h);
+                            }
+                        }
                     }
-                    h = h2;
-                    (new, end_deriv) = advance(h);
                 }
             }
-            state_event = true;
         }
         ex.act.rudder.advance(h);
         for (unit, e) in ex.act.shafts_mut() {
