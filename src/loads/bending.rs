@@ -336,13 +336,7 @@ pub fn load(path: &Path) -> Result<(BendingFile, Vec<String>), Error> {
     c.range("particulars.length_pp_m", l, Open(0.0), Open(1000.0), "m");
     c.range("particulars.beam_m", p.beam_m, Open(0.0), Open(l.max(0.0)), "m");
     c.range("particulars.draught_m", p.draught_m, Open(0.0), Open(100.0), "m");
-    c.range(
-        "vessel.scale_ratio",
-        f.vessel.scale_ratio,
-        Closed(1.0),
-        Closed(1000.0),
-        "",
-    );
+    crate::vessel::check_scale_ratio(&mut c, f.vessel.scale_ratio);
     let cb = p
         .block_coefficient
         .or_else(|| p.displacement_m3.map(|v| v / (l * p.beam_m * p.draught_m)));

@@ -12,6 +12,7 @@ pub mod schema;
 mod son_nomoto;
 pub use son_nomoto::SOURCE_RUDDER_DEG as SON_NOMOTO_SOURCE_RUDDER_DEG;
 mod validate;
+pub(crate) use validate::scale_ratio as check_scale_ratio;
 
 use crate::error::Error;
 use crate::input::Source;

@@ -19,6 +19,11 @@ const DISPLACEMENT_TOLERANCE: f64 = 0.01;
 /// The loading conditions a vessel file can name.
 pub const LOADING_CONDITIONS: [&str; 3] = ["full-load", "ballast", "partial"];
 
+/// `[vessel] scale_ratio`: 1 (the ship itself) to 1000, for every file that describes a vessel.
+pub(crate) fn scale_ratio(c: &mut Checker, ratio: f64) {
+    c.range("vessel.scale_ratio", ratio, Closed(1.0), Closed(1000.0), "");
+}
+
 /// Validate a parsed vessel file; `Some` when every check passed.
 pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     let original = f;
@@ -32,13 +37,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     // After `complete`, every optional coefficient is present (or an error was recorded).
     let g = |o: Option<f64>| o.unwrap_or(f64::NAN);
     let p = &f.particulars;
-    c.range(
-        "vessel.scale_ratio",
-        f.vessel.scale_ratio,
-        Closed(1.0),
-        Closed(1000.0),
-        "",
-    );
+    scale_ratio(c, f.vessel.scale_ratio);
     for (i, r) in f.rudder.iter().enumerate() {
         if let Some(t) = &r.kind
             && !super::RUDDER_TYPES.contains(&t.as_str())
