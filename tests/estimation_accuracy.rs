@@ -3,6 +3,7 @@
 //! its source publishes, the tags checked against the regressions they name, and bad reference
 //! input.
 
+mod common;
 use assert_cmd::Command;
 use seatrial::accuracy::{self, METHODS};
 use seatrial::evaluate::Options;
@@ -143,17 +144,10 @@ fn refused(edit: (&str, &str), expect: &[&str]) {
     assert!(text.contains(edit.0), "{}", edit.0);
     let d = tempfile::tempdir().unwrap();
     std::fs::write(d.path().join("r.toml"), text.replacen(edit.0, edit.1, 1)).unwrap();
-    let out = Command::cargo_bin("seatrial")
-        .unwrap()
-        .args(["estimate", "--compare"])
-        .arg(d.path())
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    for e in expect {
-        assert!(err.contains(e), "expected {e:?} in\n{err}");
-    }
+    common::refused_by_binary(
+        &["estimate".as_ref(), "--compare".as_ref(), d.path().as_os_str()],
+        expect,
+    );
 }
 
 #[test]
@@ -184,14 +178,10 @@ fn bad_reference_input_is_refused_with_file_line_and_field() {
 fn a_folder_without_reference_hulls_is_refused() {
     let d = tempfile::tempdir().unwrap();
     std::fs::copy("trials/vessels/kvlcc2.toml", d.path().join("v.toml")).unwrap();
-    let out = Command::cargo_bin("seatrial")
-        .unwrap()
-        .args(["estimate", "--compare"])
-        .arg(d.path())
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("[reference]"));
+    common::refused_by_binary(
+        &["estimate".as_ref(), "--compare".as_ref(), d.path().as_os_str()],
+        &["[reference]"],
+    );
 }
 
 #[test]
@@ -200,15 +190,7 @@ fn an_unknown_method_is_refused_with_a_suggestion() {
     let d = tempfile::tempdir().unwrap();
     let p = d.path().join("v.toml");
     std::fs::write(&p, text.replace("method = \"yoshimura2012\"", "method = \"kijma1990\"")).unwrap();
-    let out = Command::cargo_bin("seatrial")
-        .unwrap()
-        .arg("validate")
-        .arg(&p)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("hull.method") && err.contains("kijima1990"), "{err}");
+    common::refused_by_binary(&["validate".as_ref(), p.as_os_str()], &["hull.method", "kijima1990"]);
 }
 
 /// The plausibility limits on an estimated ship's figures are the reference hulls' own range:

@@ -2,6 +2,7 @@
 //! every page, the crash stop in a layout of its own, a requested stopping limit named as a
 //! request.
 
+mod common;
 use assert_cmd::Command;
 
 fn stdout(args: &[&str]) -> String {
@@ -304,14 +305,7 @@ fn poster_names_minimum_and_critical_revolutions() {
     assert_eq!(doc["vessels"][0]["engine"]["minimum_rps"], 0.4);
     assert_eq!(doc["vessels"][0]["engine"]["critical_rps"][0][1], 1.0);
     std::fs::write(&p, text.replace("[[0.9, 1.0]]", "[[1.0, 0.9]]")).unwrap();
-    let out = Command::cargo_bin("seatrial")
-        .unwrap()
-        .args(["validate"])
-        .arg(&p)
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("engine.critical_rps[0]"));
+    common::refused_by_binary(&["validate".as_ref(), p.as_os_str()], &["engine.critical_rps[0]"]);
 }
 
 /// The poster's shallow-water turning circles (h/T 1.5): present, flagged as predicted like
@@ -378,17 +372,9 @@ fn rudder_type_and_loading_condition_on_the_form() {
     let json = stdout(&["check", p.to_str().unwrap(), "--format", "json"]);
     assert!(json.contains("\"rudder_type\": \"semi-balanced\""), "{json}");
     std::fs::write(&p, text.replacen("[[rudder]]\n", "[[rudder]]\ntype = \"spad\"\n", 1)).unwrap();
-    let out = Command::cargo_bin("seatrial")
-        .unwrap()
-        .arg("validate")
-        .arg(&p)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2));
-    assert!(
-        err.contains("rudder[0].type") && err.contains("did you mean \"spade\"?"),
-        "{err}"
+    common::refused_by_binary(
+        &["validate".as_ref(), p.as_os_str()],
+        &["rudder[0].type", "did you mean \"spade\"?"],
     );
     let ballast = stdout(&["check", "trials/vessels/kvlcc2-ballast.toml"]);
     assert!(ballast.contains("to be corrected to full load"), "{ballast}");

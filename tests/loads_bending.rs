@@ -2,6 +2,7 @@
 //! calculation, the distribution factor at its break points, still-water loads of box barges
 //! against closed forms, and bad input.
 
+mod common;
 use assert_cmd::Command;
 use seatrial::loads::bending::{self, G};
 
@@ -128,17 +129,7 @@ fn the_bundled_loading_condition_closes() {
 }
 
 fn refused(p: &std::path::Path, expect: &[&str]) {
-    let out = Command::cargo_bin("seatrial")
-        .unwrap()
-        .args(["loads", "bending"])
-        .arg(p)
-        .output()
-        .unwrap();
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    for e in expect {
-        assert!(err.contains(e), "expected {e:?} in\n{err}");
-    }
+    common::refused_by_binary(&["loads".as_ref(), "bending".as_ref(), p.as_os_str()], expect);
 }
 
 #[test]
