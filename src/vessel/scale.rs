@@ -93,6 +93,12 @@ pub struct Extrapolation {
     pub r0_test: f64,
     /// w_P0 at the run scale (the measured one for a twin screw).
     pub wake: f64,
+    /// R'_0(U) = `r0_fixed` + `r0_friction` / (ln U · log₁₀e + `log10_l_over_nu_less_2`)²: the
+    /// terms of [`Extrapolation::r0_at`] that do not depend on the speed, taken out of the
+    /// loop (log₁₀ Re − 2 = log₁₀ U + log₁₀(L/ν) − 2).
+    r0_fixed: f64,
+    r0_friction: f64,
+    log10_l_over_nu_less_2: f64,
 }
 
 impl Extrapolation {
@@ -142,15 +148,23 @@ impl Extrapolation {
             cr,
             r0_test: i.wetted_ratio * cts,
             wake,
+            r0_fixed: i.wetted_ratio * (dcf + i.correlation_allowance + cr),
+            r0_friction: i.wetted_ratio * one_k * 0.075,
+            log10_l_over_nu_less_2: (i.length_m / i.nu_run_m2_s).log10() - 2.0,
         })
     }
 
-    /// R'_0 at the run scale and speed `u_m_s`.
+    /// R'_0 at the run scale and speed `u_m_s`: S/(Ld)·((1 + k)C_F(Re) + ΔC_F + C_A + C_R) with
+    /// C_F the ITTC-1957 line, evaluated in the force loop. log₁₀ Re is taken as
+    /// ln U · log₁₀e plus the constant log₁₀(L/ν): one natural logarithm (glibc's `log` is
+    /// several times quicker than its `log10`) and no division by ν; the value is the same
+    /// as the direct formula to round-off (≤ 1e-14 relative, tested).
     #[inline]
     pub fn r0_at(&self, u_m_s: f64) -> f64 {
-        let i = &self.inputs;
-        let cf = ittc57(u_m_s * i.length_m / i.nu_run_m2_s);
-        i.wetted_ratio * ((1.0 + i.form_factor_k) * cf + self.roughness_allowance + i.correlation_allowance + self.cr)
+        let x = u_m_s
+            .ln()
+            .mul_add(std::f64::consts::LOG10_E, self.log10_l_over_nu_less_2);
+        self.r0_fixed + self.r0_friction / (x * x)
     }
 }
 
@@ -164,5 +178,41 @@ mod tests {
         assert!((ittc57(1e7) - 0.003).abs() < 1e-15);
         // ΔC_F of a 320 m hull at 150 µm: 105 · (4.6875e-7)^(1/3) − 0.64 = 0.17565e-3.
         assert!((roughness_allowance_1978(150e-6, 320.0) - 1.7565e-4).abs() < 1e-8);
+    }
+
+    #[test]
+    fn r0_at_any_speed_is_the_direct_formula() {
+        // The KVLCC2 at full scale from its 1:45.714 model's R'_0 (illustrative allowances).
+        let i = Inputs {
+            measured_scale_ratio: 45.714,
+            run_scale_ratio: 1.0,
+            length_m: 320.0,
+            test_speed_m_s: 7.97,
+            wetted_ratio: 27_194.0 / (320.0 * 20.8),
+            r0_measured: 0.022,
+            wake_measured: 0.40,
+            thrust_deduction: 0.22,
+            form_factor_k: 0.2,
+            form_factor_estimated: false,
+            roughness_allowance: None,
+            correlation_allowance: 0.0,
+            nu_run_m2_s: 1.1883e-6,
+            nu_measured_m2_s: 1.1386e-6,
+            twin: false,
+        };
+        let e = Extrapolation::new(i).expect("a plausible extrapolation");
+        let direct = |u: f64| {
+            i.wetted_ratio
+                * ((1.0 + i.form_factor_k) * ittc57(u * i.length_m / i.nu_run_m2_s)
+                    + e.roughness_allowance
+                    + i.correlation_allowance
+                    + e.cr)
+        };
+        assert!((e.r0_at(i.test_speed_m_s) - e.r0_test).abs() <= 1e-14 * e.r0_test);
+        for k in 1..=1200 {
+            let u = 0.01 * k as f64; // 0.01 … 12 m/s: every speed of a run
+            let (fast, slow) = (e.r0_at(u), direct(u));
+            assert!((fast - slow).abs() <= 1e-14 * slow, "u {u}: {fast} against {slow}");
+        }
     }
 }
