@@ -453,3 +453,57 @@ fn junit_times_are_measured_only_when_asked() {
     );
     assert!(read(&x1).contains("time=") && !read(&x1).contains("timestamp"));
 }
+
+/// The JSON entry printed from a result's fields is `to_string_pretty` of its JSON value,
+/// byte for byte, with and without the shard's embedded form; the summary row made from the
+/// result is the row read from that value. Over every bundled vessel, a vessel file that does
+/// not load, and uncertainty-sampled results (their bands are flattened into the verdicts).
+#[test]
+fn entries_printed_from_results_equal_their_json_values() {
+    use seatrial::report::{json, summary};
+    let dir = tempfile::tempdir().unwrap();
+    let broken = dir.path().join("broken.toml");
+    std::fs::write(&broken, "[vessel]\nname = \"x\"\nlength_pp_m = \"long\"\n").unwrap();
+    let mut members = seatrial::fleet::expand(&[
+        "trials/vessels".into(),
+        "trials/vessels/reference".into(),
+        "trials/fleet".into(),
+    ]);
+    members.push(seatrial::fleet::Member::at(broken));
+    let plain = seatrial::evaluate::Options {
+        keep_tracks: false,
+        ..Default::default()
+    };
+    let sampled = seatrial::evaluate::Options {
+        samples: Some(3),
+        ..plain
+    };
+    let (mut checked, mut bands, mut errors) = (0, 0, 0);
+    for opts in [&plain, &sampled] {
+        let n = if opts.samples.is_some() { 3 } else { members.len() };
+        for r in seatrial::fleet::check_all(&members[..n], 0..n, opts, 2, None, &|| ()) {
+            let value = json::vessel_value(&r).unwrap();
+            assert_eq!(
+                json::vessel_text(&r, None).unwrap(),
+                serde_json::to_string_pretty(&value).unwrap(),
+                "{}",
+                r.file
+            );
+            let form = "# Form\n\n| a \"b\" | c |\n";
+            let mut with_form = value.clone();
+            with_form[seatrial::report::sink::FORM_FIELD] = serde_json::Value::String(form.into());
+            assert_eq!(
+                json::vessel_text(&r, Some(form)).unwrap(),
+                serde_json::to_string_pretty(&with_form).unwrap()
+            );
+            assert_eq!(summary::row_of(&r), summary::row(&value), "{}", r.file);
+            checked += 1;
+            bands += r.criteria.iter().filter(|c| c.band.is_some()).count();
+            errors += r.error.is_some() as usize;
+        }
+    }
+    assert!(
+        checked > 40 && bands > 0 && errors > 0,
+        "{checked} results, {bands} bands, {errors} errors"
+    );
+}

@@ -68,13 +68,15 @@ pub(super) fn check(
             run: Some(&identity),
             ..targets(output)
         })?;
-        let forms = sink.wants_forms();
         // A shard's part carries its vessels' forms, so that `merge --report` can write them.
-        let embed = shard.is_some();
+        let wants = report::sink::Wants {
+            embed: shard.is_some(),
+            ..sink.wants()
+        };
         let chunk = 64 * jobs.max(1);
         let check = |r: std::ops::Range<usize>| {
             fleet::check_all_with(&members, r, opts, jobs, track_out.as_ref(), &|| bar.inc(1), &|r| {
-                Prepared::with_embedded_form(r, forms, embed)
+                Prepared::new(r, wants)
             })
         };
         // One pool for the whole run. Each chunk is written while the next is checked

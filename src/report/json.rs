@@ -50,6 +50,9 @@ struct VesselJson<'a> {
     /// Every judged criterion of the deciding standard passed (whether or not they apply).
     criteria_pass: bool,
     pass: bool,
+    /// A shard's entry carries the vessel's Markdown form ([`super::sink::FORM_FIELD`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    form_markdown: Option<&'a str>,
 }
 
 /// The model-to-ship extrapolation of resistance and wake (ITTC 1978), when applied.
@@ -154,6 +157,15 @@ struct TrialJson<'a> {
 /// is passed on rather than assumed away.
 pub fn vessel_value(v: &VesselResult) -> Result<serde_json::Value, serde_json::Error> {
     serde_json::to_value(vessel(v))
+}
+
+/// One vessel's entry as the document writes it: `serde_json::to_string_pretty` of
+/// [`vessel_value`] (with the [`super::sink::FORM_FIELD`] appended when `form` is given),
+/// byte for byte (tested), printed from the entry's fields without building the value.
+pub fn vessel_text(v: &VesselResult, form: Option<&str>) -> Result<String, serde_json::Error> {
+    let mut entry = vessel(v);
+    entry.form_markdown = form;
+    serde_json::to_string_pretty(&entry)
 }
 
 /// Writes the document `{"vessels": [...], "pass": …}` one vessel at a time,
@@ -440,6 +452,7 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
         }),
         criteria_pass: v.criteria_pass(),
         pass: v.pass(),
+        form_markdown: None,
     }
 }
 

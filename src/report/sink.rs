@@ -4,7 +4,7 @@
 //! results. Files are written atomically when the set is complete.
 
 use super::atomic::{AtomicFile, Durability, check_target};
-use super::json::{DocumentWriter, vessel_value};
+use super::json::{self, DocumentWriter};
 use super::{junit, markdown, summary, text};
 use crate::error::Error;
 use crate::evaluate::VesselResult;
@@ -42,11 +42,25 @@ pub struct Targets<'a> {
 
 type FileDoc = DocumentWriter<BufWriter<AtomicFile>>;
 
+/// What the targets of a sink need rendered for each result.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Wants {
+    /// The Markdown form (a Markdown report is written).
+    pub forms: bool,
+    /// The JUnit testsuite (`--junit`).
+    pub junit: bool,
+    /// The JSON entry also carries the form ([`FORM_FIELD`]), as the part of a shard does.
+    pub embed: bool,
+}
+
 /// A result with its reports rendered (on a worker thread, see [`Prepared::new`]).
 pub struct Prepared {
     result: VesselResult,
-    /// The JSON entry and its pretty text, or why it could not be rendered.
-    json: Result<(serde_json::Value, String), serde_json::Error>,
+    /// The JSON entry's pretty text, or why it could not be rendered.
+    json: Result<String, serde_json::Error>,
+    /// The JUnit testsuite, when wanted.
+    suite: Result<Option<quick_junit::TestSuite>, serde_json::Error>,
+    row: summary::Row,
     form: Option<String>,
 }
 
@@ -55,25 +69,22 @@ pub struct Prepared {
 pub const FORM_FIELD: &str = "form_markdown";
 
 impl Prepared {
-    /// Render a result's JSON entry (and its Markdown form when `forms`).
-    pub fn new(result: VesselResult, forms: bool) -> Prepared {
-        Prepared::with_embedded_form(result, forms, false)
-    }
-
-    /// As [`Prepared::new`]; `embed`: the JSON entry also carries the form ([`FORM_FIELD`]), as
-    /// the part of a shard does.
-    pub fn with_embedded_form(result: VesselResult, forms: bool, embed: bool) -> Prepared {
-        let form = (forms || embed).then(|| markdown::vessel(&result));
-        let json = vessel_value(&result).and_then(|mut v| {
-            if embed && let (Some(obj), Some(f)) = (v.as_object_mut(), &form) {
-                obj.insert(FORM_FIELD.to_string(), serde_json::Value::String(f.clone()));
-            }
-            serde_json::to_string_pretty(&v).map(|t| (v, t))
-        });
+    /// Render what `wants` asks of a result: its JSON entry's text, summary row, and JUnit
+    /// testsuite and Markdown form when asked for. The entry is printed from the result's
+    /// fields; the JSON value is built only for the JUnit testsuite, which reads it.
+    pub fn new(result: VesselResult, wants: Wants) -> Prepared {
+        let form = (wants.forms || wants.embed).then(|| markdown::vessel(&result));
+        let json = json::vessel_text(&result, form.as_deref().filter(|_| wants.embed));
+        let suite = match wants.junit {
+            true => json::vessel_value(&result).map(|v| Some(junit::suite(&v))),
+            false => Ok(None),
+        };
         Prepared {
-            result,
+            row: summary::row_of(&result),
             json,
-            form: if forms { form } else { None },
+            suite,
+            form: if wants.forms { form } else { None },
+            result,
         }
     }
 }
@@ -83,6 +94,17 @@ fn json_err(e: serde_json::Error) -> Error {
         path: "the JSON report".into(),
         source: std::io::Error::other(e),
     }
+}
+
+/// One vessel's parts of the outputs.
+struct Entry<'t> {
+    /// The JSON entry as `serde_json::to_string_pretty` prints it.
+    text: &'t str,
+    pass: bool,
+    error: bool,
+    /// The JUnit testsuite, when a JUnit report is written.
+    suite: Option<quick_junit::TestSuite>,
+    row: summary::Row,
 }
 
 /// Collects the outputs of results pushed one at a time.
@@ -160,13 +182,22 @@ impl<'a> Sink<'a> {
         self.targets.report.is_some() || self.targets.stdout == Stdout::Markdown
     }
 
-    /// Add one vessel's result (consumed).
-    pub fn push(&mut self, r: VesselResult) -> Result<(), Error> {
-        let forms = self.wants_forms();
-        self.push_prepared(Prepared::new(r, forms))
+    /// What each result pushed must have rendered ([`Prepared::new`]).
+    pub fn wants(&self) -> Wants {
+        Wants {
+            forms: self.wants_forms(),
+            junit: self.junit.is_some(),
+            embed: false,
+        }
     }
 
-    /// Add one vessel's result with its reports already rendered.
+    /// Add one vessel's result (consumed).
+    pub fn push(&mut self, r: VesselResult) -> Result<(), Error> {
+        let wants = self.wants();
+        self.push_prepared(Prepared::new(r, wants))
+    }
+
+    /// Add one vessel's result with its reports already rendered (as [`Sink::wants`] asks).
     pub fn push_prepared(&mut self, p: Prepared) -> Result<(), Error> {
         if let Some(e) = &p.result.error {
             crate::errln!("error: {e}");
@@ -174,8 +205,15 @@ impl<'a> Sink<'a> {
         if let Some(form) = &p.form {
             self.spool_form(form)?;
         }
-        let (value, pretty) = p.json.map_err(json_err)?;
-        self.push_entry(&value, Some(&pretty))?;
+        let text = p.json.map_err(json_err)?;
+        let entry = Entry {
+            text: &text,
+            pass: p.result.pass(),
+            error: p.result.error.is_some(),
+            suite: p.suite.map_err(json_err)?,
+            row: p.row,
+        };
+        self.push_parts(entry)?;
         self.first = (self.count == 1).then_some(p.result);
         Ok(())
     }
@@ -208,7 +246,6 @@ impl<'a> Sink<'a> {
     }
 
     fn push_entry(&mut self, v: &serde_json::Value, pretty: Option<&str>) -> Result<(), Error> {
-        let pass = v["pass"] == serde_json::Value::Bool(true);
         let rendered;
         let text = match pretty {
             Some(t) => t,
@@ -217,20 +254,31 @@ impl<'a> Sink<'a> {
                 &rendered
             }
         };
+        let entry = Entry {
+            text,
+            pass: v["pass"] == serde_json::Value::Bool(true),
+            error: !v["error"].is_null(),
+            suite: self.junit.is_some().then(|| junit::suite(v)),
+            row: summary::row(v),
+        };
+        self.push_parts(entry)
+    }
+
+    fn push_parts(&mut self, e: Entry) -> Result<(), Error> {
         if let Some(w) = self.json_file.as_mut() {
-            w.push_rendered(text, pass)
+            w.push_rendered(e.text, e.pass)
                 .map_err(out_err(self.targets.json.unwrap_or(Path::new("json"))))?;
         }
         if let Some(w) = self.json_stdout.as_mut() {
-            w.push_rendered(text, pass).map_err(terminal::stdout_error)?;
+            w.push_rendered(e.text, e.pass).map_err(terminal::stdout_error)?;
         }
-        if let (Some(j), Some(p)) = (self.junit.as_mut(), self.targets.junit) {
-            j.push(junit::suite(v)).map_err(out_err(p))?;
+        if let (Some(j), Some(p), Some(suite)) = (self.junit.as_mut(), self.targets.junit, e.suite) {
+            j.push(suite).map_err(out_err(p))?;
         }
-        self.rows.push(summary::row(v));
+        self.rows.push(e.row);
         self.count += 1;
-        self.any_error |= !v["error"].is_null();
-        self.all_pass &= v["pass"] == serde_json::Value::Bool(true);
+        self.any_error |= e.error;
+        self.all_pass &= e.pass;
         Ok(())
     }
 

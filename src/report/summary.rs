@@ -2,6 +2,8 @@
 //! with each MSC.137(76) criterion's worst value over both sides and its
 //! status, then the totals — as a terminal table and as Markdown.
 
+use crate::criteria::Status;
+use crate::evaluate::VesselResult;
 use serde_json::Value;
 use std::fmt::Write;
 
@@ -19,46 +21,97 @@ const COLUMNS: [(&str, &str); 7] = [
 /// One vessel's summary row: (sort key, name, file, result, cells).
 pub type Row = (u8, String, String, &'static str, Vec<String>);
 
-/// One vessel's row, from its entry in the JSON document.
-pub fn row(v: &Value) -> Row {
-    let name = v["vessel"].as_str().unwrap_or("-").to_string();
-    let file = v["file"].as_str().unwrap_or("").to_string();
-    if !v["error"].is_null() {
-        let msg = v["error"]["message"].as_str().unwrap_or("");
-        let line = v["error"]["line"].as_u64().map(|l| format!(":{l}")).unwrap_or_default();
+/// What a row is made of, from a JSON entry or from a result.
+struct RowView<'a> {
+    name: &'a str,
+    file: &'a str,
+    /// The error's message and line, when the vessel was not evaluated.
+    error: Option<(&'a str, Option<u64>)>,
+    /// Each verdict's (id, status, value); a status the JSON does not name is `None`.
+    criteria: Vec<(&'a str, Option<Status>, Option<f64>)>,
+    pass: bool,
+    /// Outside MSC.137(76)'s scope.
+    advisory: bool,
+}
+
+fn build(v: RowView) -> Row {
+    let (name, file) = (v.name.to_string(), v.file.to_string());
+    if let Some((msg, line)) = v.error {
+        let line = line.map(|l| format!(":{l}")).unwrap_or_default();
         return (0, name, format!("{file}{line}"), "ERROR", vec![msg.to_string()]);
     }
-    let crit: &[Value] = v["criteria"].as_array().map_or(&[], Vec::as_slice);
     let cells = COLUMNS
         .iter()
         .map(|(id, _)| {
-            let hits: Vec<&Value> = crit.iter().filter(|c| c["id"] == *id).collect();
+            let hits: Vec<_> = v.criteria.iter().filter(|c| c.0 == *id).collect();
             if hits.is_empty() {
                 return "-".to_string();
             }
-            if hits.iter().any(|c| c["status"] == "not_determined") {
+            if hits.iter().any(|c| c.1 == Some(Status::NotDetermined)) {
                 return "n/d FAIL".to_string();
             }
-            if hits.iter().all(|c| c["status"] == "not_run") {
+            if hits.iter().all(|c| c.1 == Some(Status::NotRun)) {
                 return "not run".to_string();
             }
-            let worst = hits
-                .iter()
-                .filter_map(|c| c["value"].as_f64())
-                .fold(f64::NEG_INFINITY, f64::max);
-            let fail = hits.iter().any(|c| c["status"] == "fail");
+            let worst = hits.iter().filter_map(|c| c.2).fold(f64::NEG_INFINITY, f64::max);
+            let fail = hits.iter().any(|c| c.1 == Some(Status::Fail));
             format!("{worst:.2} {}", if fail { "FAIL" } else { "PASS" })
         })
         .collect();
-    let pass = v["pass"] == Value::Bool(true);
     // Outside MSC.137(76)'s scope the verdicts are advisory and the vessel passes the gate.
-    let advisory = v["msc137_applies"] == Value::Bool(false);
-    let result = match (pass, advisory) {
+    let result = match (v.pass, v.advisory) {
         (true, true) => "ADVISORY",
         (true, false) => "PASS",
         (false, _) => "FAIL",
     };
-    (if pass { 2 } else { 1 }, name, file, result, cells)
+    (if v.pass { 2 } else { 1 }, name, file, result, cells)
+}
+
+/// One vessel's row, from its entry in the JSON document.
+pub fn row(v: &Value) -> Row {
+    let status = |c: &Value| match c["status"].as_str() {
+        Some("pass") => Some(Status::Pass),
+        Some("fail") => Some(Status::Fail),
+        Some("not_determined") => Some(Status::NotDetermined),
+        Some("not_run") => Some(Status::NotRun),
+        _ => None,
+    };
+    let crit: &[Value] = v["criteria"].as_array().map_or(&[], Vec::as_slice);
+    build(RowView {
+        name: v["vessel"].as_str().unwrap_or("-"),
+        file: v["file"].as_str().unwrap_or(""),
+        error: (!v["error"].is_null()).then(|| {
+            (
+                v["error"]["message"].as_str().unwrap_or(""),
+                v["error"]["line"].as_u64(),
+            )
+        }),
+        criteria: crit
+            .iter()
+            .map(|c| (c["id"].as_str().unwrap_or(""), status(c), c["value"].as_f64()))
+            .collect(),
+        pass: v["pass"] == Value::Bool(true),
+        advisory: v["msc137_applies"] == Value::Bool(false),
+    })
+}
+
+/// One vessel's row from its result: the same row as [`row`] of the result's JSON entry
+/// (tested), without building the entry.
+pub fn row_of(r: &VesselResult) -> Row {
+    let ves = r.vessel.as_ref();
+    build(RowView {
+        name: ves.map_or("-", |x| x.name.as_str()),
+        file: &r.file,
+        error: r.error.as_ref().map(|e| (e.message.as_str(), e.line.map(|l| l as u64))),
+        // The JSON writes a non-finite value as null.
+        criteria: r
+            .criteria
+            .iter()
+            .map(|c| (c.id.as_str(), Some(c.status), c.value.filter(|x| x.is_finite())))
+            .collect(),
+        pass: r.pass(),
+        advisory: ves.is_some_and(|x| !crate::criteria::applicability::of_vessel(x).applies),
+    })
 }
 
 fn sorted_rows(rows: &[Row]) -> Vec<Row> {
