@@ -47,7 +47,47 @@ pub struct Source {
     /// The resolved path on disk.
     pub path: PathBuf,
     text: String,
-    doc: Option<toml_edit::Document<String>>,
+    /// The span-preserving parse that locates messages, made when first needed (a file that
+    /// loads cleanly is parsed once, by [`Source::parse_as`]).
+    doc: std::sync::OnceLock<Option<toml_edit::Document<String>>>,
+}
+
+/// The top-level keys of a document, as the kind of a file is told from them.
+trait TopLevel {
+    fn has(&self, key: &str) -> bool;
+    /// Whether `vessel` is a string (a trial file's `vessel = "…"`).
+    fn names_a_vessel(&self) -> bool;
+}
+
+impl TopLevel for toml_edit::Document<String> {
+    fn has(&self, key: &str) -> bool {
+        self.get(key).is_some()
+    }
+    fn names_a_vessel(&self) -> bool {
+        self.get("vessel").is_some_and(|v| v.is_str())
+    }
+}
+
+impl TopLevel for toml::de::DeTable<'_> {
+    fn has(&self, key: &str) -> bool {
+        self.iter().any(|(k, _)| k.get_ref() == key)
+    }
+    fn names_a_vessel(&self) -> bool {
+        self.iter()
+            .any(|(k, v)| k.get_ref() == "vessel" && matches!(v.get_ref(), toml::de::DeValue::String(_)))
+    }
+}
+
+fn kind_of(doc: &impl TopLevel) -> Option<FileKind> {
+    if doc.names_a_vessel() || doc.has("trial") {
+        Some(FileKind::Trial)
+    } else if doc.has("particulars") {
+        Some(FileKind::Vessel)
+    } else if doc.has("member") {
+        Some(FileKind::Fleet)
+    } else {
+        None
+    }
 }
 
 impl Source {
@@ -67,52 +107,53 @@ impl Source {
 
     /// Build a source from text already in memory (used by tests and tools).
     pub fn from_text(name: impl Into<String>, path: PathBuf, text: String) -> Source {
-        let doc = toml_edit::Document::parse(text.clone()).ok();
         Source {
             name: name.into(),
             path,
             text,
-            doc,
+            doc: std::sync::OnceLock::new(),
         }
+    }
+
+    /// The span-preserving parse (`None` when the text is not TOML).
+    fn doc(&self) -> Option<&toml_edit::Document<String>> {
+        self.doc
+            .get_or_init(|| toml_edit::Document::parse(self.text.clone()).ok())
+            .as_ref()
     }
 
     /// What kind of seatrial file this looks like, from its top-level keys: a trial file names
     /// its vessel (`vessel = "…"`) and has `[[trial]]`s, a vessel file has `[particulars]`, a
     /// fleet file `[[member]]`s. `None` when it is none of them (or not TOML).
     pub fn looks_like(&self) -> Option<FileKind> {
-        let doc = self.doc.as_ref()?;
-        let has = |k: &str| self.has_key(k);
-        if doc.get("vessel").is_some_and(|v| v.is_str()) || has("trial") {
-            Some(FileKind::Trial)
-        } else if has("particulars") {
-            Some(FileKind::Vessel)
-        } else if has("member") {
-            Some(FileKind::Fleet)
-        } else {
-            None
-        }
+        kind_of(self.doc()?)
     }
 
     /// Whether the file has this top-level key.
     pub fn has_key(&self, key: &str) -> bool {
-        self.doc.as_ref().is_some_and(|d| d.get(key).is_some())
+        self.doc().is_some_and(|d| d.has(key))
     }
 
     /// An error when this file is of another kind than `expected`, saying which command takes
     /// it (a vessel file given to `run`, a trial file given to `check`).
     pub fn expect_kind(&self, expected: FileKind) -> Result<(), Error> {
+        match self.doc() {
+            Some(doc) => self.kind_error(doc, expected),
+            None => Ok(()),
+        }
+    }
+
+    /// [`Source::expect_kind`] on the top-level keys of `doc`.
+    fn kind_error(&self, doc: &impl TopLevel, expected: FileKind) -> Result<(), Error> {
         // A hull girder file (weights, no hull model) is for `loads bending`, not a vessel to run.
-        if expected == FileKind::Vessel
-            && !self.has_key("hull")
-            && (self.has_key("weight") || self.has_key("hull_girder"))
-        {
+        if expected == FileKind::Vessel && !doc.has("hull") && (doc.has("weight") || doc.has("hull_girder")) {
             return Err(Error::input(
                 self.name.clone(),
                 "",
                 "this is a hull girder file (`[[weight]]`, no `[hull]`), not a vessel file: use `seatrial loads bending`",
             ));
         }
-        match self.looks_like() {
+        match kind_of(doc) {
             Some(k) if k != expected => Err(Error::input(
                 self.name.clone(),
                 "",
@@ -130,6 +171,18 @@ impl Source {
     /// The file's text.
     pub fn text(&self) -> &str {
         &self.text
+    }
+
+    /// [`Source::expect_kind`] then [`Source::parse`], the same errors, on one parse of the
+    /// text: the kind is told from the parsed table's top-level keys and the file is
+    /// deserialised from that table. Any failure is reported by the two steps themselves.
+    pub fn parse_as<T: DeserializeOwned>(&self, expected: FileKind) -> Result<T, Error> {
+        let table = match toml::de::DeTable::parse(&self.text) {
+            Ok(t) => t,
+            Err(_) => return self.parse(),
+        };
+        self.kind_error(table.get_ref(), expected)?;
+        T::deserialize(toml::de::Deserializer::from(table)).or_else(|_| self.parse())
     }
 
     /// Deserialise the whole file, turning TOML and serde errors into located
@@ -185,7 +238,7 @@ impl Source {
 
     /// Byte offset of the value of a field path, or of its nearest existing parent.
     fn span_of(&self, field: &str) -> Option<usize> {
-        let doc = self.doc.as_ref()?;
+        let doc = self.doc()?;
         let mut item: &toml_edit::Item = doc.as_item();
         let mut best: Option<usize> = None;
         'walk: for part in field.split('.') {
@@ -215,7 +268,7 @@ impl Source {
 
     /// Best-effort dotted field path of the key whose value covers `offset`.
     fn field_at(&self, offset: usize) -> String {
-        let Some(doc) = self.doc.as_ref() else {
+        let Some(doc) = self.doc() else {
             return String::new();
         };
         let mut path = Vec::new();

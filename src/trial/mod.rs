@@ -276,8 +276,7 @@ pub fn execute(c: &context::Context) -> Result<context::Outcome, Error> {
 /// Load a trial file and the vessel it names.
 pub fn load(path: &Path) -> Result<TrialFile, Error> {
     let src = Source::read(path)?;
-    src.expect_kind(crate::input::FileKind::Trial)?;
-    let raw: TrialFileRaw = src.parse()?;
+    let raw: TrialFileRaw = src.parse_as(crate::input::FileKind::Trial)?;
     let dir = path.parent().unwrap_or_else(|| Path::new("."));
     let vessel_path = dir.join(&raw.vessel);
     let vessel = match Vessel::load(&vessel_path) {

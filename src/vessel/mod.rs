@@ -586,8 +586,7 @@ impl Vessel {
 
     /// Validate an already-read vessel file.
     pub fn from_source(src: &Source) -> Result<Vessel, Error> {
-        src.expect_kind(crate::input::FileKind::Vessel)?;
-        let file: VesselFile = src.parse()?;
+        let file: VesselFile = src.parse_as(crate::input::FileKind::Vessel)?;
         let mut c = Checker::new(src);
         let v = validate::vessel(&file, &mut c);
         let uncertainty = uncertainty::spec(&file, &mut c);
