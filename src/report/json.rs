@@ -168,6 +168,20 @@ pub fn vessel_text(v: &VesselResult, form: Option<&str>) -> Result<String, serde
     serde_json::to_string_pretty(&entry)
 }
 
+/// An entry's text as it stands in the document's `vessels` array: each line indented by four
+/// spaces.
+pub fn indented(text: &str) -> String {
+    let mut out = String::with_capacity(text.len() + text.len() / 8);
+    for (i, line) in text.lines().enumerate() {
+        if i > 0 {
+            out.push('\n');
+        }
+        out.push_str("    ");
+        out.push_str(line);
+    }
+    out
+}
+
 /// Writes the document `{"vessels": [...], "pass": …}` one vessel at a time,
 /// byte for byte as `serde_json::to_string_pretty` would print the whole
 /// document, so a fleet never holds all its results and a merge of shards
@@ -235,19 +249,19 @@ impl<W: std::io::Write> DocumentWriter<W> {
 
     /// Append one vessel already rendered by `serde_json::to_string_pretty`.
     pub fn push_rendered(&mut self, text: &str, pass: bool) -> std::io::Result<()> {
+        self.push_indented(text, &indented(text), pass)
+    }
+
+    /// [`DocumentWriter::push_rendered`] with the entry's [`indented`] text made already (on
+    /// a worker thread): the writer only hashes `text` and writes `indented`.
+    pub fn push_indented(&mut self, text: &str, indented: &str, pass: bool) -> std::io::Result<()> {
         {
             use sha2::Digest;
             self.digest.update(text.as_bytes());
             self.digest.update(b"\n");
         }
         self.out.write_all(if self.count == 0 { b"\n" } else { b",\n" })?;
-        for (i, line) in text.lines().enumerate() {
-            if i > 0 {
-                self.out.write_all(b"\n")?;
-            }
-            self.out.write_all(b"    ")?;
-            self.out.write_all(line.as_bytes())?;
-        }
+        self.out.write_all(indented.as_bytes())?;
         self.count += 1;
         self.pass &= pass;
         Ok(())

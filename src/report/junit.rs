@@ -38,6 +38,40 @@ pub struct Stream {
     errors: usize,
 }
 
+/// One testsuite as the stream writes it: its lines of the document and its counts.
+pub struct Rendered {
+    body: String,
+    tests: usize,
+    skipped: usize,
+    failures: usize,
+    errors: usize,
+}
+
+impl Rendered {
+    /// Render a testsuite.
+    pub fn new(suite: TestSuite) -> std::io::Result<Rendered> {
+        let (tests, skipped, failures, errors) = (suite.tests, suite.skipped, suite.failures, suite.errors);
+        let mut one = Report::new("seatrial");
+        one.add_test_suite(suite);
+        let text = one.to_string().map_err(std::io::Error::other)?;
+        // The suite's lines: everything between the `<testsuites …>` line and `</testsuites>`.
+        let body = text
+            .split_once(">\n")
+            .and_then(|(_, rest)| rest.split_once(">\n"))
+            .map(|(_, rest)| rest)
+            .and_then(|rest| rest.strip_suffix("</testsuites>\n"))
+            .ok_or_else(|| std::io::Error::other("unexpected JUnit layout"))?
+            .to_string();
+        Ok(Rendered {
+            body,
+            tests,
+            skipped,
+            failures,
+            errors,
+        })
+    }
+}
+
 impl Stream {
     /// An empty stream.
     pub fn new() -> std::io::Result<Stream> {
@@ -53,23 +87,18 @@ impl Stream {
 
     /// Add one testsuite.
     pub fn push(&mut self, suite: TestSuite) -> std::io::Result<()> {
+        self.push_rendered(&Rendered::new(suite)?)
+    }
+
+    /// Add one testsuite rendered already (on a worker thread).
+    pub fn push_rendered(&mut self, r: &Rendered) -> std::io::Result<()> {
         use std::io::Write;
-        self.tests += suite.tests;
-        self.skipped += suite.skipped;
-        self.failures += suite.failures;
-        self.errors += suite.errors;
+        self.tests += r.tests;
+        self.skipped += r.skipped;
+        self.failures += r.failures;
+        self.errors += r.errors;
         self.count += 1;
-        let mut one = Report::new("seatrial");
-        one.add_test_suite(suite);
-        let text = one.to_string().map_err(std::io::Error::other)?;
-        // The suite's lines: everything between the `<testsuites …>` line and `</testsuites>`.
-        let body = text
-            .split_once(">\n")
-            .and_then(|(_, rest)| rest.split_once(">\n"))
-            .map(|(_, rest)| rest)
-            .and_then(|rest| rest.strip_suffix("</testsuites>\n"))
-            .ok_or_else(|| std::io::Error::other("unexpected JUnit layout"))?;
-        self.spool.write_all(body.as_bytes())
+        self.spool.write_all(r.body.as_bytes())
     }
 
     /// Write the whole document to `out`.

@@ -56,10 +56,11 @@ pub struct Wants {
 /// A result with its reports rendered (on a worker thread, see [`Prepared::new`]).
 pub struct Prepared {
     result: VesselResult,
-    /// The JSON entry's pretty text, or why it could not be rendered.
-    json: Result<String, serde_json::Error>,
-    /// The JUnit testsuite, when wanted.
-    suite: Result<Option<quick_junit::TestSuite>, serde_json::Error>,
+    /// The JSON entry's pretty text and that text indented as the document holds it, or why
+    /// it could not be rendered.
+    json: Result<(String, String), serde_json::Error>,
+    /// The JUnit testsuite rendered, when wanted.
+    suite: Result<Option<junit::Rendered>, Error>,
     row: summary::Row,
     form: Option<String>,
 }
@@ -74,9 +75,15 @@ impl Prepared {
     /// fields; the JSON value is built only for the JUnit testsuite, which reads it.
     pub fn new(result: VesselResult, wants: Wants) -> Prepared {
         let form = (wants.forms || wants.embed).then(|| markdown::vessel(&result));
-        let json = json::vessel_text(&result, form.as_deref().filter(|_| wants.embed));
+        let json = json::vessel_text(&result, form.as_deref().filter(|_| wants.embed)).map(|t| {
+            let indented = json::indented(&t);
+            (t, indented)
+        });
         let suite = match wants.junit {
-            true => json::vessel_value(&result).map(|v| Some(junit::suite(&v))),
+            true => json::vessel_value(&result)
+                .map_err(json_err)
+                .and_then(|v| junit::Rendered::new(junit::suite(&v)).map_err(junit_err))
+                .map(Some),
             false => Ok(None),
         };
         Prepared {
@@ -86,6 +93,13 @@ impl Prepared {
             form: if wants.forms { form } else { None },
             result,
         }
+    }
+}
+
+fn junit_err(e: std::io::Error) -> Error {
+    Error::Output {
+        path: "the JUnit report".into(),
+        source: e,
     }
 }
 
@@ -100,10 +114,12 @@ fn json_err(e: serde_json::Error) -> Error {
 struct Entry<'t> {
     /// The JSON entry as `serde_json::to_string_pretty` prints it.
     text: &'t str,
+    /// That text as the document holds it ([`json::indented`]), when made already.
+    indented: Option<&'t str>,
     pass: bool,
     error: bool,
-    /// The JUnit testsuite, when a JUnit report is written.
-    suite: Option<quick_junit::TestSuite>,
+    /// The JUnit testsuite rendered, when a JUnit report is written.
+    suite: Option<junit::Rendered>,
     row: summary::Row,
 }
 
@@ -205,12 +221,13 @@ impl<'a> Sink<'a> {
         if let Some(form) = &p.form {
             self.spool_form(form)?;
         }
-        let text = p.json.map_err(json_err)?;
+        let (text, indented) = p.json.map_err(json_err)?;
         let entry = Entry {
             text: &text,
+            indented: Some(&indented),
             pass: p.result.pass(),
             error: p.result.error.is_some(),
-            suite: p.suite.map_err(json_err)?,
+            suite: p.suite?,
             row: p.row,
         };
         self.push_parts(entry)?;
@@ -256,24 +273,38 @@ impl<'a> Sink<'a> {
         };
         let entry = Entry {
             text,
+            indented: None,
             pass: v["pass"] == serde_json::Value::Bool(true),
             error: !v["error"].is_null(),
-            suite: self.junit.is_some().then(|| junit::suite(v)),
+            suite: match self.junit {
+                Some(_) => Some(junit::Rendered::new(junit::suite(v)).map_err(junit_err)?),
+                None => None,
+            },
             row: summary::row(v),
         };
         self.push_parts(entry)
     }
 
     fn push_parts(&mut self, e: Entry) -> Result<(), Error> {
+        let made;
+        let indented = match e.indented {
+            Some(t) => t,
+            None if self.json_file.is_some() || self.json_stdout.is_some() => {
+                made = json::indented(e.text);
+                &made
+            }
+            None => "",
+        };
         if let Some(w) = self.json_file.as_mut() {
-            w.push_rendered(e.text, e.pass)
+            w.push_indented(e.text, indented, e.pass)
                 .map_err(out_err(self.targets.json.unwrap_or(Path::new("json"))))?;
         }
         if let Some(w) = self.json_stdout.as_mut() {
-            w.push_rendered(e.text, e.pass).map_err(terminal::stdout_error)?;
+            w.push_indented(e.text, indented, e.pass)
+                .map_err(terminal::stdout_error)?;
         }
         if let (Some(j), Some(p), Some(suite)) = (self.junit.as_mut(), self.targets.junit, e.suite) {
-            j.push(suite).map_err(out_err(p))?;
+            j.push_rendered(&suite).map_err(out_err(p))?;
         }
         self.rows.push(e.row);
         self.count += 1;
