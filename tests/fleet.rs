@@ -456,7 +456,8 @@ fn junit_times_are_measured_only_when_asked() {
 
 /// The JSON entry printed from a result's fields is `to_string_pretty` of its JSON value,
 /// byte for byte, with and without the shard's embedded form; the summary row made from the
-/// result is the row read from that value. Over every bundled vessel, a vessel file that does
+/// result is the row read from that value, and the JUnit testsuite made from the slimmer
+/// `junit_value` is the one made from the whole entry. Over every bundled vessel, a vessel file that does
 /// not load, and uncertainty-sampled results (their bands are flattened into the verdicts).
 #[test]
 fn entries_printed_from_results_equal_their_json_values() {
@@ -476,6 +477,8 @@ fn entries_printed_from_results_equal_their_json_values() {
     };
     let sampled = seatrial::evaluate::Options {
         samples: Some(3),
+        time_trials: true,
+        gate: seatrial::criteria::Gate::P95,
         ..plain
     };
     let (mut checked, mut bands, mut errors) = (0, 0, 0);
@@ -497,6 +500,9 @@ fn entries_printed_from_results_equal_their_json_values() {
                 serde_json::to_string_pretty(&with_form).unwrap()
             );
             assert_eq!(summary::row_of(&r), summary::row(&value), "{}", r.file);
+            let suite =
+                |v: &serde_json::Value| seatrial::report::junit::from_suites([seatrial::report::junit::suite(v)]);
+            assert_eq!(suite(&json::junit_value(&r).unwrap()), suite(&value), "{}", r.file);
             checked += 1;
             bands += r.criteria.iter().filter(|c| c.band.is_some()).count();
             errors += r.error.is_some() as usize;

@@ -80,7 +80,7 @@ impl Prepared {
             (t, indented)
         });
         let suite = match wants.junit {
-            true => json::vessel_value(&result)
+            true => json::junit_value(&result)
                 .map_err(json_err)
                 .and_then(|v| junit::Rendered::new(junit::suite(&v)).map_err(junit_err))
                 .map(Some),
