@@ -80,6 +80,52 @@ pub struct AtomicFile {
     _registered: Registered,
     target: PathBuf,
     keep_mode: Option<std::fs::Permissions>,
+    /// Bytes written through [`Write`] so far.
+    written: u64,
+    /// Writes the pages back while the file grows, once it is large.
+    behind: Option<WriteBehind>,
+}
+
+/// Past this many bytes written, and every time as many more, the file's pages are written
+/// back by a thread of its own ([`WriteBehind`]).
+const WRITE_BEHIND_BYTES: u64 = 32 << 20;
+
+/// Writes a large file's pages back to the disk from a thread of its own while the file is
+/// still being written, so that the sync before the rename finds little left: a
+/// 10 000-vessel JSON report (250 MB) spent 0.5 s in that one sync, the writing thread
+/// waiting. The thread only syncs; the sync at [`AtomicFile::commit`] is still the one
+/// that decides, and an error met behind is reported there (a failed write-back is told
+/// to one sync only).
+struct WriteBehind {
+    wake: std::sync::mpsc::SyncSender<()>,
+    thread: std::thread::JoinHandle<std::io::Result<()>>,
+}
+
+impl WriteBehind {
+    fn start(file: &File) -> std::io::Result<WriteBehind> {
+        let file = file.try_clone()?;
+        let (wake, rx) = std::sync::mpsc::sync_channel::<()>(1);
+        let thread = std::thread::Builder::new().name("write-behind".into()).spawn(move || {
+            for () in rx {
+                file.sync_data()?;
+            }
+            Ok(())
+        })?;
+        Ok(WriteBehind { wake, thread })
+    }
+
+    /// Ask for another write-back (skipped while one is under way).
+    fn nudge(&self) {
+        let _ = self.wake.try_send(());
+    }
+
+    /// Stop, and say whether every write-back succeeded.
+    fn finish(self) -> std::io::Result<()> {
+        drop(self.wake);
+        self.thread
+            .join()
+            .unwrap_or_else(|_| Err(std::io::Error::other("the write-behind thread stopped")))
+    }
 }
 
 /// A temporary file's entry in the signal handler's list, for as long as it lives.
@@ -226,6 +272,8 @@ impl AtomicFile {
             tmp,
             target: target.to_path_buf(),
             keep_mode: existing.map(|m| m.permissions()),
+            written: 0,
+            behind: None,
         })
     }
 
@@ -246,8 +294,13 @@ impl AtomicFile {
             _registered,
             target,
             keep_mode,
+            behind,
+            ..
         } = self;
         let e = err(&target);
+        if let Some(b) = behind {
+            b.finish().map_err(&e)?;
+        }
         if let Some(mode) = keep_mode {
             tmp.as_file().set_permissions(mode).map_err(&e)?;
         }
@@ -263,7 +316,19 @@ impl AtomicFile {
 
 impl Write for AtomicFile {
     fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
-        self.file().write(buf)
+        let n = self.file().write(buf)?;
+        let before = self.written;
+        self.written += n as u64;
+        if self.written / WRITE_BEHIND_BYTES > before / WRITE_BEHIND_BYTES {
+            if self.behind.is_none() {
+                // Should no thread start, the sync at the commit does it all, as for a small file.
+                self.behind = WriteBehind::start(self.tmp.as_file()).ok();
+            }
+            if let Some(b) = &self.behind {
+                b.nudge();
+            }
+        }
+        Ok(n)
     }
     fn flush(&mut self) -> std::io::Result<()> {
         self.file().flush()
@@ -289,6 +354,28 @@ mod tests {
         write(&p, b"two", Durability::Renamed).unwrap();
         assert_eq!(std::fs::read(&p).unwrap(), b"two");
         assert_eq!(std::fs::read_dir(p.parent().unwrap()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn a_large_file_written_behind_is_whole_after_its_commit() {
+        let d = tempfile::tempdir().unwrap();
+        let p = d.path().join("big.json");
+        let line: Vec<u8> = (0..1024u32).map(|i| b'a' + (i % 26) as u8).collect();
+        let n = (WRITE_BEHIND_BYTES / 1024) as usize * 2 + 3;
+        let mut f = AtomicFile::create(&p).unwrap();
+        {
+            let mut w = std::io::BufWriter::new(&mut f);
+            for _ in 0..n {
+                w.write_all(&line).unwrap();
+            }
+            w.flush().unwrap();
+        }
+        assert!(f.behind.is_some(), "no write-behind after {} bytes", f.written);
+        f.commit(Durability::Synced).unwrap();
+        let back = std::fs::read(&p).unwrap();
+        assert_eq!(back.len(), n * 1024);
+        assert!(back.chunks(1024).all(|c| c == line.as_slice()));
+        assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 1);
     }
 
     #[test]
