@@ -160,12 +160,14 @@ pub(super) fn step<D: Dynamics + ?Sized>(
         &combo(s, h, &[(A51, k1), (A52, &k2), (A53, &k3), (A54, &k4)]),
         &act.after(C5 * h),
     );
+    // The sixth and seventh stages are both at the step's end: its controls taken once (an
+    // engine at its limit solves for its revolutions to give them).
+    let controls = act.after(h);
     let k6 = model.derivative(
         &combo(s, h, &[(A61, k1), (A62, &k2), (A63, &k3), (A64, &k4), (A65, &k5)]),
-        &act.after(h),
+        &controls,
     );
     let state = combo(s, h, &[(B1, k1), (B3, &k3), (B4, &k4), (B5, &k5), (B6, &k6)]);
-    let controls = act.after(h);
     let k7 = model.derivative(&state, &controls);
     let e = combo(
         &State::default(),
