@@ -99,6 +99,22 @@ pub struct LowSpeedHull {
     pub C_rN: f64,
 }
 
+/// |β| = |atan2(−v, u)| ∈ [0, π] by one `atan` of |v|/|u| (glibc's `atan` is quicker than its
+/// `atan2`); the same to round-off (tested). At u = 0 it is π/2 (0 at rest), where the only
+/// term that uses it is multiplied by u.
+#[inline]
+pub fn abs_drift_angle(u: f64, v: f64) -> f64 {
+    if u > 0.0 {
+        (v.abs() / u).atan()
+    } else if u < 0.0 {
+        PI - (v.abs() / -u).atan()
+    } else if v == 0.0 {
+        0.0
+    } else {
+        0.5 * PI
+    }
+}
+
 /// Low-speed hull forces [N, N·m] about midship:
 /// X_H = ½ρLd[(X0F + (X0A − X0F)|β|/π) u U + X'_vr v r L],
 /// Y_H = ½ρLd[Y'_v v|u| + Y'_r r L u − C_D I_Y],
@@ -107,7 +123,7 @@ pub struct LowSpeedHull {
 pub fn hull_forces(h: &LowSpeedHull, rho: f64, l: f64, d: f64, u: f64, v: f64, r: f64) -> (f64, f64, f64) {
     let q = 0.5 * rho * l * d;
     let speed = (u * u + v * v).sqrt();
-    let beta = (-v).atan2(u).abs();
+    let beta = abs_drift_angle(u, v);
     let (iy, _) = cross_flow_integrals(v, h.C_rY * r * l);
     let (_, in_) = cross_flow_integrals(v, h.C_rN * r * l);
     let x = q * ((h.X0F + (h.X0A - h.X0F) * beta / PI) * u * speed + h.X_vr * v * r * l);
@@ -188,6 +204,22 @@ pub fn rudder_inflow(u: f64, u_p: f64, thrust: f64, n: f64, rho: f64, dp: f64, e
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn abs_drift_angle_is_atan2_in_every_quadrant() {
+        for i in -40..=40 {
+            for j in -40..=40 {
+                let (u, v) = (0.37 * i as f64, 0.23 * j as f64);
+                let want = (-v).atan2(u).abs();
+                let got = abs_drift_angle(u, v);
+                if u != 0.0 {
+                    assert!((got - want).abs() <= 4e-16 * PI, "u {u} v {v}: {got} vs {want}");
+                } else {
+                    assert_eq!(got, if v == 0.0 { 0.0 } else { 0.5 * PI });
+                }
+            }
+        }
+    }
 
     // "Test this" values of the docs/methods.md §2–§3.
     #[test]

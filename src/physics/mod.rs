@@ -327,7 +327,8 @@ impl ShipModel {
                     let q = lateral / s.u.hypot(s.v).max(u_k);
                     u_k * (1.0 - (p.wake_fraction - tau * q.abs() - c_p * q * q))
                 }
-                None => u_k * propeller::one_minus_wake(p, (-lateral).atan2(u_k)),
+                // The inflow angle atan2(−lateral, u_k) is atan(−lateral/u_k) here (u_k > 0).
+                None => u_k * propeller::one_minus_wake(p, (-lateral / u_k).atan()),
             }
         } else {
             u_k
