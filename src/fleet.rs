@@ -359,19 +359,29 @@ pub fn run_identity(members: &[Member], opts: &Options, shard: Option<Shard>) ->
             d.update(text.as_bytes());
         }
     }
-    for m in members {
-        d.update(format!("member {:?} speed {:?}\n", display_path(&m.path), m.speed_kn).as_bytes());
-        // Never open what listing found not to be a regular file (a FIFO would block).
-        match m
-            .problem
+    // Never open what listing found not to be a regular file (a FIFO would block).
+    let read = |m: &Member| {
+        m.problem
             .as_ref()
             .map_or_else(|| std::fs::read(&m.path).map_err(|e| e.to_string()), |p| Err(p.clone()))
-        {
-            Ok(bytes) => {
-                d.update(format!("{} bytes\n", bytes.len()).as_bytes());
-                d.update(&bytes);
+    };
+    // Called on a pool's thread (as `check` does), the files of each slice are read on the pool
+    // and hashed here in order; elsewhere in turn.
+    for slice in members.chunks(256) {
+        let contents: Vec<_> = if rayon::current_thread_index().is_some() {
+            slice.par_iter().map(read).collect()
+        } else {
+            slice.iter().map(read).collect()
+        };
+        for (m, content) in slice.iter().zip(contents) {
+            d.update(format!("member {:?} speed {:?}\n", display_path(&m.path), m.speed_kn).as_bytes());
+            match content {
+                Ok(bytes) => {
+                    d.update(format!("{} bytes\n", bytes.len()).as_bytes());
+                    d.update(&bytes);
+                }
+                Err(why) => d.update(format!("unreadable: {why}\n").as_bytes()),
             }
-            Err(why) => d.update(format!("unreadable: {why}\n").as_bytes()),
         }
     }
     crate::report::json::RunIdentity {

@@ -60,56 +60,61 @@ pub(super) fn check(
         csv_interval_s: output.csv_interval_s,
         metres: output.metres,
     });
-    // Chunks of the input order: each is checked and rendered in parallel, then
-    // streamed out and dropped, so memory does not grow with the fleet.
-    let identity = fleet::run_identity(&members, opts, shard);
-    let outcome = (|| {
-        let mut sink = Sink::new(Targets {
-            run: Some(&identity),
-            ..targets(output)
-        })?;
-        // A shard's part carries its vessels' forms, so that `merge --report` can write them.
-        let wants = report::sink::Wants {
-            embed: shard.is_some(),
-            ..sink.wants()
-        };
-        let chunk = 64 * jobs.max(1);
-        let check = |r: std::ops::Range<usize>| {
-            fleet::check_all_with(&members, r, opts, jobs, track_out.as_ref(), &|| bar.inc(1), &|r| {
-                Prepared::new(r, wants)
-            })
-        };
-        // One pool for the whole run. Each chunk is written while the next is checked
-        // (`rayon::join`: the writing takes one of the pool's threads, the others check), so at
-        // most two chunks are alive and the outputs keep the input order.
-        let stream = |sink: &mut Sink| -> Result<(), Error> {
-            let mut ready: Option<Vec<Prepared>> = None;
-            let starts = range.clone().step_by(chunk).map(Some).chain(std::iter::once(None));
-            for start in starts {
-                let written = ready.take();
-                let (checked, pushed) = rayon::join(
-                    || start.map(|s| check(s..(s + chunk).min(range.end))),
-                    || -> Result<(), Error> {
-                        for p in written.into_iter().flatten() {
-                            sink.push_prepared(p)?;
-                        }
-                        Ok(())
-                    },
-                );
-                pushed?;
-                ready = checked;
-            }
-            Ok(())
-        };
-        match rayon::ThreadPoolBuilder::new().num_threads(jobs.max(1)).build() {
-            Ok(pool) => pool.install(|| stream(&mut sink))?,
-            Err(_) => stream(&mut sink)?,
-        }
-        bar.finish();
-        sink.finish()
-    })();
-    outcome.unwrap_or_else(|e| {
-        print_error(&e);
-        EXIT_ERROR
-    })
+    // One pool for the whole run: the inputs' identity is read on it, then every chunk checked.
+    // Chunks of the input order: each is checked and rendered in parallel, then streamed out
+    // and dropped, so memory does not grow with the fleet.
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs.max(1)).build().ok();
+    let whole = || -> u8 {
+        let identity = fleet::run_identity(&members, opts, shard);
+        let outcome = (|| {
+            let mut sink = Sink::new(Targets {
+                run: Some(&identity),
+                ..targets(output)
+            })?;
+            // A shard's part carries its vessels' forms, so that `merge --report` can write them.
+            let wants = report::sink::Wants {
+                embed: shard.is_some(),
+                ..sink.wants()
+            };
+            let chunk = 64 * jobs.max(1);
+            let check = |r: std::ops::Range<usize>| {
+                fleet::check_all_with(&members, r, opts, jobs, track_out.as_ref(), &|| bar.inc(1), &|r| {
+                    Prepared::new(r, wants)
+                })
+            };
+            // Each chunk is written while the next is checked
+            // (`rayon::join`: the writing takes one of the pool's threads, the others check), so at
+            // most two chunks are alive and the outputs keep the input order.
+            let stream = |sink: &mut Sink| -> Result<(), Error> {
+                let mut ready: Option<Vec<Prepared>> = None;
+                let starts = range.clone().step_by(chunk).map(Some).chain(std::iter::once(None));
+                for start in starts {
+                    let written = ready.take();
+                    let (checked, pushed) = rayon::join(
+                        || start.map(|s| check(s..(s + chunk).min(range.end))),
+                        || -> Result<(), Error> {
+                            for p in written.into_iter().flatten() {
+                                sink.push_prepared(p)?;
+                            }
+                            Ok(())
+                        },
+                    );
+                    pushed?;
+                    ready = checked;
+                }
+                Ok(())
+            };
+            stream(&mut sink)?;
+            bar.finish();
+            sink.finish()
+        })();
+        outcome.unwrap_or_else(|e| {
+            print_error(&e);
+            EXIT_ERROR
+        })
+    };
+    match &pool {
+        Some(p) => p.install(whole),
+        None => whole(),
+    }
 }
