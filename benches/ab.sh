@@ -7,7 +7,10 @@
 # Prints, for each build: 2000 KVLCC2 35° turning circles in one trial file (--no-tracks),
 # 202 tracks written by one `run`, `check` of 10 000 synthetic vessels on 2 threads with
 # the JSON written, the same with --junit (time and peak resident memory), and the peak
-# resident memory of a 20 000-vessel check with --junit --json (one run: it should stay flat).
+# resident memory of a 20 000-vessel check with --junit --json (one run: it should stay flat);
+# and, when valgrind is installed, the instructions executed by a 300-vessel check on one thread
+# (with the JSON, then also with --junit): a count that does not wander with the machine's load
+# as wall times do on a shared virtual machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rev="${1:-HEAD~1}"
@@ -19,6 +22,7 @@ echo "building $rev and this checkout (release)…" >&2
 cargo build --release -q
 cargo run --release -q --example synthetic_fleet -- "$work/fleet" 10000 2>/dev/null
 cargo run --release -q --example synthetic_fleet -- "$work/fleet20k" 20000 2>/dev/null
+cargo run --release -q --example synthetic_fleet -- "$work/fleet300" 300 2>/dev/null
 cp trials/vessels/kvlcc2.toml "$work/v.toml"
 {
   echo 'vessel = "v.toml"'
@@ -50,3 +54,13 @@ for which in "$rev:$work/old-target/release/seatrial" "this checkout:target/rele
   t=$( ( /usr/bin/time -f "%e %M" "$b" check "$work/fleet20k" --jobs 2 -q --json "$work/r.json" --junit "$work/r.xml" >/dev/null 2>"$work/err" ); tail -1 "$work/err") || true
   printf '  %-48s %8.3f s %8d kB\n' "20 000 vessels, --junit --json (one run)" "${t% *}" "${t#* }"
 done
+if command -v valgrind >/dev/null; then
+  echo "instructions executed (valgrind), 300 vessels, --jobs 1"
+  for which in "$rev:$work/old-target/release/seatrial" "this checkout:target/release/seatrial"; do
+    name=${which%%:*}; b=$(realpath "${which#*:}")
+    count() { valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=/dev/null "$@" 2>&1 >/dev/null | awk '/I *refs/ {print $NF}'; }
+    json=$(count "$b" check "$work/fleet300" --jobs 1 -q --json "$work/r.json")
+    junit=$(count "$b" check "$work/fleet300" --jobs 1 -q --json "$work/r.json" --junit "$work/r.xml")
+    printf '  %-20s JSON %16s   JSON + JUnit %16s\n' "$name" "$json" "$junit"
+  done
+fi

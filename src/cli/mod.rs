@@ -629,7 +629,7 @@ fn numerics(n: &NumericsArgs) -> Option<(f64, Option<f64>)> {
     Some((step, tolerance))
 }
 
-/// Shortest `--csv-interval-s` [s]: finer than any integration step needs.
+/// Shortest `--csv-interval-s` \[s\]: finer than any integration step needs.
 pub const MIN_CSV_INTERVAL_S: f64 = 1e-3;
 
 fn options(output: &OutputArgs, keep_tracks: bool) -> Option<Options> {

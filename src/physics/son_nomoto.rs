@@ -97,7 +97,7 @@ pub struct Coefficients {
     pub x_P: f64,
     pub c_pv: f64,
     pub c_pr: f64,
-    /// K_T = kt[0] + kt[1] J.
+    /// K_T = kt\[0\] + kt\[1\] J.
     pub kt: [f64; 2],
     /// κ, propeller-race factor of the rudder inflow.
     pub kappa: f64,

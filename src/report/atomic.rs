@@ -15,7 +15,9 @@
 //! - Reports (`--json`, `--junit`, `--report`) are synced to disk before the
 //!   rename ([`Durability::Synced`]); tracks and figures are not
 //!   ([`Durability::Renamed`]): a crash of the process cannot leave half a file,
-//!   a power loss right after a run may leave a track empty or missing.
+//!   a power loss right after a run may leave a track empty or missing. A file past
+//!   32 MB is written back by a thread of its own as it grows ([`WriteBehind`]), so the
+//!   sync at its commit is short.
 
 use crate::error::Error;
 use std::collections::HashSet;
