@@ -456,12 +456,12 @@ fn junit_times_are_measured_only_when_asked() {
 
 /// The JSON entry printed from a result's fields is `to_string_pretty` of its JSON value,
 /// byte for byte, with and without the shard's embedded form; the summary row made from the
-/// result is the row read from that value, and the JUnit testsuite made from the slimmer
-/// `junit_value` is the one made from the whole entry. Over every bundled vessel, a vessel file that does
+/// result is the row read from that value, and the JUnit testsuite made from the result is the
+/// one made from the entry. Over every bundled vessel, a vessel file that does
 /// not load, and uncertainty-sampled results (their bands are flattened into the verdicts).
 #[test]
 fn entries_printed_from_results_equal_their_json_values() {
-    use seatrial::report::{json, summary};
+    use seatrial::report::{json, junit, summary};
     let dir = tempfile::tempdir().unwrap();
     let broken = dir.path().join("broken.toml");
     std::fs::write(&broken, "[vessel]\nname = \"x\"\nlength_pp_m = \"long\"\n").unwrap();
@@ -482,6 +482,9 @@ fn entries_printed_from_results_equal_their_json_values() {
         ..plain
     };
     let (mut checked, mut bands, mut errors) = (0, 0, 0);
+    // The testsuite's branches met: a band, an advisory verdict, a trial not run, an input
+    // error, a measured time, a verdict that passes but fails `--gate p95`.
+    let mut seen = [false; 6];
     for opts in [&plain, &sampled] {
         let n = if opts.samples.is_some() { 3 } else { members.len() };
         for r in seatrial::fleet::check_all(&members[..n], 0..n, opts, 2, None, &|| ()) {
@@ -500,9 +503,21 @@ fn entries_printed_from_results_equal_their_json_values() {
                 serde_json::to_string_pretty(&with_form).unwrap()
             );
             assert_eq!(summary::row_of(&r), summary::row(&value), "{}", r.file);
-            let suite =
-                |v: &serde_json::Value| seatrial::report::junit::from_suites([seatrial::report::junit::suite(v)]);
-            assert_eq!(suite(&json::junit_value(&r).unwrap()), suite(&value), "{}", r.file);
+            let xml = junit::from_suites([junit::suite_of(&r)]);
+            assert_eq!(xml, junit::from_suites([junit::suite(&value)]), "{}", r.file);
+            for (k, what) in [
+                "band.p05",
+                "advisory ",
+                "not run: ",
+                "type=\"input\"",
+                "time=\"0.",
+                "(--gate p95)",
+            ]
+            .iter()
+            .enumerate()
+            {
+                seen[k] |= xml.contains(what);
+            }
             checked += 1;
             bands += r.criteria.iter().filter(|c| c.band.is_some()).count();
             errors += r.error.is_some() as usize;

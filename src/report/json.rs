@@ -159,50 +159,6 @@ pub fn vessel_value(v: &VesselResult) -> Result<serde_json::Value, serde_json::E
     serde_json::to_value(vessel(v))
 }
 
-/// The fields of a vessel's entry that its JUnit testsuite reads ([`super::junit::suite`]).
-#[derive(Serialize)]
-struct JunitJson<'a> {
-    file: &'a str,
-    vessel: Option<&'a str>,
-    input_digest: Option<&'a str>,
-    error: Option<&'a InputError>,
-    msc137_applies: Option<bool>,
-    applicability: Option<String>,
-    criteria: &'a [Verdict],
-    trials: Vec<TrialTimeJson<'a>>,
-}
-
-#[derive(Serialize)]
-struct TrialTimeJson<'a> {
-    name: &'a str,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    elapsed_s: Option<f64>,
-}
-
-/// The part of [`vessel_value`] that [`super::junit::suite`] reads, which gives the same
-/// testsuite (tested) for a fraction of the work: the trials' figures are left out.
-pub fn junit_value(v: &VesselResult) -> Result<serde_json::Value, serde_json::Error> {
-    let ves = v.vessel.as_ref();
-    let applicability = ves.map(crate::criteria::applicability::of_vessel);
-    serde_json::to_value(JunitJson {
-        file: &v.file,
-        vessel: ves.map(|x| x.name.as_str()),
-        input_digest: ves.map(|x| x.input_digest.as_str()),
-        error: v.error.as_ref(),
-        msc137_applies: applicability.as_ref().map(|a| a.applies),
-        applicability: applicability.map(|a| a.reason),
-        criteria: &v.criteria,
-        trials: v
-            .trials
-            .iter()
-            .map(|t| TrialTimeJson {
-                name: &t.spec.name,
-                elapsed_s: t.elapsed_s,
-            })
-            .collect(),
-    })
-}
-
 /// One vessel's entry as the document writes it: `serde_json::to_string_pretty` of
 /// [`vessel_value`] (with the [`super::sink::FORM_FIELD`] appended when `form` is given),
 /// byte for byte (tested), printed from the entry's fields without building the value.

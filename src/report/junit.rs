@@ -5,10 +5,7 @@
 
 use quick_junit::{NonSuccessKind, Report, TestCase, TestCaseStatus, TestSuite};
 use serde_json::Value;
-
-fn num(v: &Value) -> String {
-    v.as_f64().map_or_else(|| "null".to_string(), |x| format!("{x:.4}"))
-}
+use std::borrow::Cow;
 
 /// The JUnit XML of a JSON report.
 pub fn report(doc: &Value) -> String {
@@ -134,187 +131,368 @@ pub fn classname(standard: &str) -> String {
     out
 }
 
-/// One vessel's testsuite, from its entry in the JSON document.
-pub fn suite(v: &Value) -> TestSuite {
-    {
-        let file = v["file"].as_str().unwrap_or("");
-        let name = v["vessel"].as_str().unwrap_or(file);
-        let mut suite = TestSuite::new(format!("{} — {}", name, file));
-        // Traceability: which seatrial judged which input.
-        suite.add_property(quick_junit::Property::new(
-            "seatrial.version",
-            env!("CARGO_PKG_VERSION"),
-        ));
-        if let Some(d) = v["input_digest"].as_str() {
-            suite.add_property(quick_junit::Property::new("input.digest", d));
-        }
-        if let Some(e) = v.get("error").filter(|e| !e.is_null()) {
-            let mut status = TestCaseStatus::non_success(NonSuccessKind::Error);
-            let loc = match (e["line"].as_u64(), e["column"].as_u64()) {
-                (Some(l), Some(c)) => format!("{}:{l}:{c}", e["file"].as_str().unwrap_or(file)),
-                _ => e["file"].as_str().unwrap_or(file).to_string(),
-            };
-            let field = e["field"].as_str().unwrap_or("");
-            let msg = e["message"].as_str().unwrap_or("");
-            status.set_message(if field.is_empty() {
-                format!("{loc}: {msg}")
-            } else {
-                format!("{loc}: `{field}`: {msg}")
-            });
-            status.set_type("input");
-            let mut case = TestCase::new("evaluate vessel", status);
-            case.set_classname("seatrial_input");
-            case.set_time(std::time::Duration::ZERO);
-            suite.add_test_case(case);
-        }
-        // Outside MSC.137(76)'s scope (§3) a failing verdict is advisory: skipped, with the reason,
-        // so the CI server does not count it a failure (the exit status does not either).
-        let advisory = (v["msc137_applies"] == Value::Bool(false)).then(|| v["applicability"].as_str().unwrap_or(""));
-        for c in v["criteria"].as_array().into_iter().flatten() {
-            let side = c["side"].as_str().map(|s| format!(" {s}")).unwrap_or_default();
-            let case_name = format!(
-                "{}{} ({})",
-                c["id"].as_str().unwrap_or(""),
-                side,
-                c["trial"].as_str().unwrap_or("")
-            );
-            let unit = c["unit"].as_str().unwrap_or("");
-            let reason = c["reason"].as_str().unwrap_or("");
-            // A sampled criterion: its band in every message, and `--gate p50|p95` deciding.
-            let pct = |v: &Value| if v.is_null() { "n/d".to_string() } else { num(v) };
-            let band = c.get("confidence").map(|conf| {
-                format!(
-                    "; 5–95 % band {}–{} {unit}, median {}, confidence {} over {} samples ({} undetermined)",
-                    pct(&c["p05"]),
-                    pct(&c["p95"]),
-                    pct(&c["p50"]),
-                    conf.as_str().unwrap_or(""),
-                    c["samples"],
-                    c["undetermined_samples"]
-                )
-            });
-            let gated = match c["gate"].as_str() {
-                Some(g @ ("p50" | "p95")) if c["status"] != "not_run" => {
-                    let p = c[g].as_f64();
-                    let limit = c["limit"].as_f64().unwrap_or(f64::INFINITY);
-                    (!p.is_some_and(|p| p <= limit)).then_some((g, p))
-                }
-                _ => None,
-            };
-            let status_name = match (c["status"].as_str().unwrap_or(""), gated) {
-                ("pass", Some(_)) => "gate_fail",
-                (s, _) => s,
-            };
-            let band_text = band.clone().unwrap_or_default();
-            let status = match status_name {
-                "pass" => TestCaseStatus::success(),
-                "gate_fail" if advisory.is_none() => {
-                    let (g, p) = gated.unwrap_or(("p95", None));
-                    let mut s = TestCaseStatus::non_success(NonSuccessKind::Failure);
-                    s.set_message(format!(
-                        "{} = {} {unit} passes, but its {g} {} the limit {} {unit} (--gate {g}){band_text}",
-                        c["quantity"].as_str().unwrap_or(""),
-                        num(&c["value"]),
-                        p.map_or(
-                            "is not determined (too many undetermined samples), which fails".to_string(),
-                            |x| { format!("= {x:.4} {unit} exceeds") }
-                        ),
-                        num(&c["limit"]),
-                    ));
-                    s.set_type("gate");
-                    s
-                }
-                "gate_fail" => TestCaseStatus::success(),
-                s @ ("fail" | "not_determined") if advisory.is_some() => {
-                    let mut k = TestCaseStatus::skipped();
-                    k.set_message(format!(
-                        "advisory {s} ({} = {} {unit}, limit {} {unit}): the standards do not apply: {}",
-                        c["quantity"].as_str().unwrap_or(""),
-                        num(&c["value"]),
-                        num(&c["limit"]),
-                        advisory.unwrap_or("")
-                    ));
-                    k
-                }
-                "fail" => {
-                    let mut s = TestCaseStatus::non_success(NonSuccessKind::Failure);
-                    s.set_message(format!(
-                        "{} = {} {unit} exceeds the limit {} {unit} (margin {}){band_text}",
-                        c["quantity"].as_str().unwrap_or(""),
-                        num(&c["value"]),
-                        num(&c["limit"]),
-                        num(&c["margin"])
-                    ));
-                    s.set_type("fail");
-                    s
-                }
-                "not_determined" => {
-                    let mut s = TestCaseStatus::non_success(NonSuccessKind::Failure);
-                    s.set_message(format!("not determined: {reason}"));
-                    s.set_type("not_determined");
-                    s
-                }
-                _ => {
-                    let mut s = TestCaseStatus::skipped();
-                    s.set_message(format!("not run: {reason}"));
-                    s
-                }
-            };
-            let mut case = TestCase::new(case_name, status);
-            case.set_classname(classname(c["standard"].as_str().unwrap_or("")));
-            if band.is_some() {
-                for key in [
-                    "p05",
-                    "p50",
-                    "p95",
-                    "confidence",
-                    "samples",
-                    "undetermined_samples",
-                    "gate",
-                ] {
-                    let text = match &c[key] {
-                        Value::String(s) => s.clone(),
-                        Value::Null => "null".to_string(),
-                        other => other.to_string(),
-                    };
-                    case.add_property(quick_junit::Property::new(format!("band.{key}"), text));
-                }
-            }
-            // No wall-clock time unless `--junit-times` measured it: without, the report is
-            // byte-identical whatever the machine; with, a testcase takes its trial's time.
-            case.set_time(trial_time(v, c).unwrap_or(std::time::Duration::ZERO));
-            suite.add_test_case(case);
-        }
-        if let Some(total) = v["trials"]
-            .as_array()
-            .map(|ts| ts.iter().filter_map(|t| t["elapsed_s"].as_f64()).sum::<f64>())
-            .filter(|_| {
-                v["trials"]
-                    .as_array()
-                    .is_some_and(|ts| ts.iter().any(|t| t["elapsed_s"].is_number()))
-            })
-        {
-            suite.set_time(std::time::Duration::from_secs_f64(total.max(0.0)));
-        }
-        suite
+/// What a vessel's testsuite is made of: read from its entry in the JSON document
+/// ([`suite`], as `merge` has it) or from its result ([`suite_of`], as `check` has it), so one
+/// function ([`build`]) makes both and they cannot drift apart (tested byte for byte).
+struct SuiteView<'a> {
+    file: &'a str,
+    /// The vessel's name, or the file when it did not load.
+    name: &'a str,
+    input_digest: Option<&'a str>,
+    error: Option<ErrorView<'a>>,
+    /// Outside MSC.137(76)'s scope: why (a failing verdict is then advisory).
+    advisory: Option<Cow<'a, str>>,
+    cases: Vec<CaseView<'a>>,
+    /// Each trial's name and wall-clock seconds (`--junit-times`).
+    trials: Vec<(Option<&'a str>, Option<f64>)>,
+}
+
+struct ErrorView<'a> {
+    file: &'a str,
+    line: Option<u64>,
+    column: Option<u64>,
+    field: &'a str,
+    message: &'a str,
+}
+
+/// One verdict; numbers are `None` where the JSON has null (not determined, or not finite).
+struct CaseView<'a> {
+    id: &'a str,
+    side: Option<&'a str>,
+    trial: &'a str,
+    unit: &'a str,
+    reason: &'a str,
+    quantity: &'a str,
+    standard: &'a str,
+    status: &'a str,
+    value: Option<f64>,
+    limit: Option<f64>,
+    margin: Option<f64>,
+    band: Option<BandView>,
+}
+
+/// A sampled verdict's band: its percentiles, and each band field as the JSON writes it.
+struct BandView {
+    p05: Option<f64>,
+    p50: Option<f64>,
+    p95: Option<f64>,
+    gate: String,
+    /// (key, text) of `p05`, `p50`, `p95`, `confidence`, `samples`, `undetermined_samples`,
+    /// `gate`: a string as it is, null as `null`, a number as the JSON prints it.
+    fields: Vec<(&'static str, String)>,
+}
+
+const BAND_FIELDS: [&str; 7] = [
+    "p05",
+    "p50",
+    "p95",
+    "confidence",
+    "samples",
+    "undetermined_samples",
+    "gate",
+];
+
+fn num_text(x: Option<f64>) -> String {
+    x.map_or_else(|| "null".to_string(), |x| format!("{x:.4}"))
+}
+
+/// A band field as the JSON writes it: a string as it is, null as `null`, a number as printed.
+fn field_text(x: &Value) -> String {
+    match x {
+        Value::String(s) => s.clone(),
+        Value::Null => "null".to_string(),
+        other => other.to_string(),
     }
 }
 
-/// The measured wall-clock time of the trial that defines criterion `c` (`trial`, or
-/// `trial-side` for a sided one), when `--junit-times` measured it.
-fn trial_time(v: &Value, c: &Value) -> Option<std::time::Duration> {
-    let base = c["trial"].as_str()?;
-    let name = match c["side"].as_str() {
+fn case_of_value(c: &Value) -> CaseView<'_> {
+    CaseView {
+        id: c["id"].as_str().unwrap_or(""),
+        side: c["side"].as_str(),
+        trial: c["trial"].as_str().unwrap_or(""),
+        unit: c["unit"].as_str().unwrap_or(""),
+        reason: c["reason"].as_str().unwrap_or(""),
+        quantity: c["quantity"].as_str().unwrap_or(""),
+        standard: c["standard"].as_str().unwrap_or(""),
+        status: c["status"].as_str().unwrap_or(""),
+        value: c["value"].as_f64(),
+        limit: c["limit"].as_f64(),
+        margin: c["margin"].as_f64(),
+        band: c.get("confidence").map(|_| BandView {
+            p05: c["p05"].as_f64(),
+            p50: c["p50"].as_f64(),
+            p95: c["p95"].as_f64(),
+            gate: c["gate"].as_str().unwrap_or("").to_string(),
+            fields: BAND_FIELDS.iter().map(|&k| (k, field_text(&c[k]))).collect(),
+        }),
+    }
+}
+
+fn case_of_verdict(c: &crate::criteria::Verdict) -> CaseView<'_> {
+    use crate::criteria::Status;
+    // The JSON's text of a serialised field (a number as serde_json prints it, a unit enum as
+    // its name), by the same function as the entry's.
+    let text = |x: serde_json::Result<Value>| x.map_or_else(|_| "null".to_string(), |x| field_text(&x));
+    CaseView {
+        id: &c.id,
+        side: c.side.map(|s| s.as_str()),
+        trial: &c.trial,
+        unit: c.unit,
+        reason: c.reason.as_deref().unwrap_or(""),
+        quantity: c.quantity,
+        standard: c.standard.name(),
+        status: match c.status {
+            Status::Pass => "pass",
+            Status::Fail => "fail",
+            Status::NotDetermined => "not_determined",
+            Status::NotRun => "not_run",
+        },
+        value: finite(c.value),
+        limit: finite(Some(c.limit)),
+        margin: finite(c.margin),
+        band: c.band.as_ref().map(|b| BandView {
+            p05: finite(b.p05),
+            p50: finite(b.p50),
+            p95: finite(b.p95),
+            gate: text(serde_json::to_value(b.gate)),
+            fields: vec![
+                ("p05", text(serde_json::to_value(b.p05))),
+                ("p50", text(serde_json::to_value(b.p50))),
+                ("p95", text(serde_json::to_value(b.p95))),
+                ("confidence", text(serde_json::to_value(b.confidence))),
+                ("samples", text(serde_json::to_value(b.samples))),
+                (
+                    "undetermined_samples",
+                    text(serde_json::to_value(b.undetermined_samples)),
+                ),
+                ("gate", text(serde_json::to_value(b.gate))),
+            ],
+        }),
+    }
+}
+
+/// A number as the JSON has it: non-finite is null.
+fn finite(x: Option<f64>) -> Option<f64> {
+    x.filter(|x| x.is_finite())
+}
+
+/// One vessel's testsuite, from its entry in the JSON document.
+pub fn suite(v: &Value) -> TestSuite {
+    let file = v["file"].as_str().unwrap_or("");
+    build(SuiteView {
+        file,
+        name: v["vessel"].as_str().unwrap_or(file),
+        input_digest: v["input_digest"].as_str(),
+        error: v.get("error").filter(|e| !e.is_null()).map(|e| ErrorView {
+            file: e["file"].as_str().unwrap_or(file),
+            line: e["line"].as_u64(),
+            column: e["column"].as_u64(),
+            field: e["field"].as_str().unwrap_or(""),
+            message: e["message"].as_str().unwrap_or(""),
+        }),
+        advisory: (v["msc137_applies"] == Value::Bool(false))
+            .then(|| Cow::Borrowed(v["applicability"].as_str().unwrap_or(""))),
+        cases: v["criteria"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(case_of_value)
+            .collect(),
+        trials: v["trials"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(|t| (t["name"].as_str(), t["elapsed_s"].as_f64()))
+            .collect(),
+    })
+}
+
+/// One vessel's testsuite from its result: the same testsuite as [`suite`] of the result's
+/// JSON entry (tested), without building the entry.
+pub fn suite_of(r: &crate::evaluate::VesselResult) -> TestSuite {
+    let ves = r.vessel.as_ref();
+    build(SuiteView {
+        file: &r.file,
+        name: ves.map_or(r.file.as_str(), |x| x.name.as_str()),
+        input_digest: ves.map(|x| x.input_digest.as_str()),
+        error: r.error.as_ref().map(|e| ErrorView {
+            file: &e.file,
+            line: e.line.map(|l| l as u64),
+            column: e.column.map(|c| c as u64),
+            field: &e.field,
+            message: &e.message,
+        }),
+        advisory: ves
+            .map(crate::criteria::applicability::of_vessel)
+            .filter(|a| !a.applies)
+            .map(|a| Cow::Owned(a.reason)),
+        cases: r.criteria.iter().map(case_of_verdict).collect(),
+        trials: r
+            .trials
+            .iter()
+            .map(|t| (Some(t.spec.name.as_str()), finite(t.elapsed_s)))
+            .collect(),
+    })
+}
+
+/// The testsuite of a view.
+fn build(v: SuiteView) -> TestSuite {
+    let file = v.file;
+    let mut suite = TestSuite::new(format!("{} — {}", v.name, file));
+    // Traceability: which seatrial judged which input.
+    suite.add_property(quick_junit::Property::new(
+        "seatrial.version",
+        env!("CARGO_PKG_VERSION"),
+    ));
+    if let Some(d) = v.input_digest {
+        suite.add_property(quick_junit::Property::new("input.digest", d));
+    }
+    if let Some(e) = &v.error {
+        let mut status = TestCaseStatus::non_success(NonSuccessKind::Error);
+        let loc = match (e.line, e.column) {
+            (Some(l), Some(c)) => format!("{}:{l}:{c}", e.file),
+            _ => e.file.to_string(),
+        };
+        status.set_message(if e.field.is_empty() {
+            format!("{loc}: {}", e.message)
+        } else {
+            format!("{loc}: `{}`: {}", e.field, e.message)
+        });
+        status.set_type("input");
+        let mut case = TestCase::new("evaluate vessel", status);
+        case.set_classname("seatrial_input");
+        case.set_time(std::time::Duration::ZERO);
+        suite.add_test_case(case);
+    }
+    // Outside MSC.137(76)'s scope (§3) a failing verdict is advisory: skipped, with the reason,
+    // so the CI server does not count it a failure (the exit status does not either).
+    let advisory = v.advisory.as_deref();
+    for c in &v.cases {
+        let side = c.side.map(|s| format!(" {s}")).unwrap_or_default();
+        let case_name = format!("{}{} ({})", c.id, side, c.trial);
+        let unit = c.unit;
+        let reason = c.reason;
+        // A sampled criterion: its band in every message, and `--gate p50|p95` deciding.
+        let pct = |x: Option<f64>| x.map_or_else(|| "n/d".to_string(), |x| format!("{x:.4}"));
+        let field = |b: &BandView, k: &str| {
+            b.fields
+                .iter()
+                .find(|(key, _)| *key == k)
+                .map_or_else(String::new, |(_, t)| t.clone())
+        };
+        let band = c.band.as_ref().map(|b| {
+            format!(
+                "; 5–95 % band {}–{} {unit}, median {}, confidence {} over {} samples ({} undetermined)",
+                pct(b.p05),
+                pct(b.p95),
+                pct(b.p50),
+                field(b, "confidence"),
+                field(b, "samples"),
+                field(b, "undetermined_samples")
+            )
+        });
+        let gated = match c.band.as_ref().map(|b| b.gate.as_str()) {
+            Some(g @ ("p50" | "p95")) if c.status != "not_run" => {
+                let b = c.band.as_ref();
+                let p = if g == "p50" {
+                    b.and_then(|b| b.p50)
+                } else {
+                    b.and_then(|b| b.p95)
+                };
+                let limit = c.limit.unwrap_or(f64::INFINITY);
+                (!p.is_some_and(|p| p <= limit)).then_some((g, p))
+            }
+            _ => None,
+        };
+        let status_name = match (c.status, gated) {
+            ("pass", Some(_)) => "gate_fail",
+            (s, _) => s,
+        };
+        let band_text = band.clone().unwrap_or_default();
+        let status = match status_name {
+            "pass" => TestCaseStatus::success(),
+            "gate_fail" if advisory.is_none() => {
+                let (g, p) = gated.unwrap_or(("p95", None));
+                let mut s = TestCaseStatus::non_success(NonSuccessKind::Failure);
+                s.set_message(format!(
+                    "{} = {} {unit} passes, but its {g} {} the limit {} {unit} (--gate {g}){band_text}",
+                    c.quantity,
+                    num_text(c.value),
+                    p.map_or(
+                        "is not determined (too many undetermined samples), which fails".to_string(),
+                        |x| { format!("= {x:.4} {unit} exceeds") }
+                    ),
+                    num_text(c.limit),
+                ));
+                s.set_type("gate");
+                s
+            }
+            "gate_fail" => TestCaseStatus::success(),
+            s @ ("fail" | "not_determined") if advisory.is_some() => {
+                let mut k = TestCaseStatus::skipped();
+                k.set_message(format!(
+                    "advisory {s} ({} = {} {unit}, limit {} {unit}): the standards do not apply: {}",
+                    c.quantity,
+                    num_text(c.value),
+                    num_text(c.limit),
+                    advisory.unwrap_or("")
+                ));
+                k
+            }
+            "fail" => {
+                let mut s = TestCaseStatus::non_success(NonSuccessKind::Failure);
+                s.set_message(format!(
+                    "{} = {} {unit} exceeds the limit {} {unit} (margin {}){band_text}",
+                    c.quantity,
+                    num_text(c.value),
+                    num_text(c.limit),
+                    num_text(c.margin)
+                ));
+                s.set_type("fail");
+                s
+            }
+            "not_determined" => {
+                let mut s = TestCaseStatus::non_success(NonSuccessKind::Failure);
+                s.set_message(format!("not determined: {reason}"));
+                s.set_type("not_determined");
+                s
+            }
+            _ => {
+                let mut s = TestCaseStatus::skipped();
+                s.set_message(format!("not run: {reason}"));
+                s
+            }
+        };
+        let mut case = TestCase::new(case_name, status);
+        case.set_classname(classname(c.standard));
+        if let Some(b) = &c.band {
+            for (key, text) in &b.fields {
+                case.add_property(quick_junit::Property::new(format!("band.{key}"), text.clone()));
+            }
+        }
+        // No wall-clock time unless `--junit-times` measured it: without, the report is
+        // byte-identical whatever the machine; with, a testcase takes its trial's time.
+        case.set_time(trial_time(&v.trials, c).unwrap_or(std::time::Duration::ZERO));
+        suite.add_test_case(case);
+    }
+    if v.trials.iter().any(|t| t.1.is_some()) {
+        let total: f64 = v.trials.iter().filter_map(|t| t.1).sum();
+        suite.set_time(std::time::Duration::from_secs_f64(total.max(0.0)));
+    }
+    suite
+}
+
+/// The measured time of the trial a criterion judges (its `trial-side` run, or the trial itself).
+fn trial_time(trials: &[(Option<&str>, Option<f64>)], c: &CaseView) -> Option<std::time::Duration> {
+    let base = c.trial;
+    let name = match c.side {
         Some(side) => format!("{base}-{side}"),
         None => base.to_string(),
     };
-    let t = v["trials"]
-        .as_array()?
+    let t = trials
         .iter()
-        .find(|t| t["name"].as_str() == Some(name.as_str()) || t["name"].as_str() == Some(base))?;
-    t["elapsed_s"]
-        .as_f64()
-        .map(|s| std::time::Duration::from_secs_f64(s.max(0.0)))
+        .find(|t| t.0 == Some(name.as_str()) || t.0 == Some(base))?;
+    t.1.map(|s| std::time::Duration::from_secs_f64(s.max(0.0)))
 }
 
 #[cfg(test)]

@@ -71,8 +71,8 @@ pub const FORM_FIELD: &str = "form_markdown";
 
 impl Prepared {
     /// Render what `wants` asks of a result: its JSON entry's text, summary row, and JUnit
-    /// testsuite and Markdown form when asked for. The entry is printed from the result's
-    /// fields; the JSON value is built only for the JUnit testsuite, which reads it.
+    /// testsuite and Markdown form when asked for, all from the result's fields (no JSON value
+    /// is built).
     pub fn new(result: VesselResult, wants: Wants) -> Prepared {
         let form = (wants.forms || wants.embed).then(|| markdown::vessel(&result));
         let json = json::vessel_text(&result, form.as_deref().filter(|_| wants.embed)).map(|t| {
@@ -80,9 +80,8 @@ impl Prepared {
             (t, indented)
         });
         let suite = match wants.junit {
-            true => json::junit_value(&result)
-                .map_err(json_err)
-                .and_then(|v| junit::Rendered::new(junit::suite(&v)).map_err(junit_err))
+            true => junit::Rendered::new(junit::suite_of(&result))
+                .map_err(junit_err)
                 .map(Some),
             false => Ok(None),
         };
