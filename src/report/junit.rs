@@ -1,7 +1,9 @@
 //! JUnit XML for CI servers: one testsuite per vessel, one testcase per
 //! criterion (failures carry value and limit; `not_run` is skipped), and an
-//! error testcase for a vessel that could not be evaluated. Built from the JSON
-//! document, so a merged set of shards gives the same bytes as one run.
+//! error testcase for a vessel that could not be evaluated. A testsuite is made
+//! from a vessel's result ([`suite_of`], `check`) or from its entry in the JSON
+//! document ([`suite`], `merge`) by one function over what both hold, so a merged
+//! set of shards gives the same bytes as one run (tested).
 
 use quick_junit::{NonSuccessKind, Report, TestCase, TestCaseStatus, TestSuite};
 use serde_json::Value;
