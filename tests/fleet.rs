@@ -528,3 +528,50 @@ fn entries_printed_from_results_equal_their_json_values() {
         "{checked} results, {bands} bands, {errors} errors"
     );
 }
+
+/// A result rendered for fewer targets than the sink writes (no form, no testsuite) still
+/// reaches every target: the sink renders what is missing, and the files are those of a
+/// result pushed whole.
+#[test]
+fn a_result_rendered_for_less_still_reaches_every_target() {
+    use seatrial::report::sink::{Prepared, Sink, Stdout, Targets, Wants};
+    let v = seatrial::vessel::Vessel::load(Path::new("trials/vessels/kvlcc2-model.toml")).unwrap();
+    let opts = seatrial::evaluate::Options {
+        keep_tracks: false,
+        ..Default::default()
+    };
+    let results = || {
+        vec![
+            seatrial::evaluate::check_vessel(&v, 0, &opts),
+            seatrial::evaluate::failed(
+                "broken.toml",
+                1,
+                &seatrial::error::Error::input("broken.toml", "hull", "not a table"),
+            ),
+        ]
+    };
+    let write = |dir: &Path, prepared: bool| {
+        let (json, junit, report) = (dir.join("r.json"), dir.join("r.xml"), dir.join("r.md"));
+        let mut sink = Sink::new(Targets {
+            json: Some(&json),
+            junit: Some(&junit),
+            report: Some(&report),
+            stdout: Stdout::Quiet,
+            run: None,
+        })
+        .unwrap();
+        for r in results() {
+            if prepared {
+                sink.push_prepared(Prepared::new(r, Wants::default())).unwrap();
+            } else {
+                sink.push(r).unwrap();
+            }
+        }
+        sink.finish().unwrap();
+        [json, junit, report].map(|p| read(&p))
+    };
+    let (a, b) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let (whole, less) = (write(a.path(), false), write(b.path(), true));
+    assert!(whole[1].contains("testcase") && whole[2].contains("broken.toml"));
+    assert_eq!(whole, less);
+}

@@ -217,16 +217,24 @@ impl<'a> Sink<'a> {
         if let Some(e) = &p.result.error {
             crate::errln!("error: {e}");
         }
-        if let Some(form) = &p.form {
-            self.spool_form(form)?;
+        // What the worker did not render (it was asked for less than the targets need) is
+        // rendered here, so no target misses a vessel.
+        match &p.form {
+            Some(form) => self.spool_form(form)?,
+            None if self.wants_forms() => self.spool_form(&markdown::vessel(&p.result))?,
+            None => {}
         }
         let (text, indented) = p.json.map_err(json_err)?;
+        let suite = match p.suite? {
+            None if self.junit.is_some() => Some(junit::Rendered::new(junit::suite_of(&p.result)).map_err(junit_err)?),
+            s => s,
+        };
         let entry = Entry {
             text: &text,
             indented: Some(&indented),
             pass: p.result.pass(),
             error: p.result.error.is_some(),
-            suite: p.suite?,
+            suite,
             row: p.row,
         };
         self.push_parts(entry)?;
