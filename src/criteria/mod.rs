@@ -59,6 +59,25 @@ pub enum Status {
 }
 
 impl Status {
+    /// Every status.
+    pub const ALL: [Status; 4] = [Status::Pass, Status::Fail, Status::NotDetermined, Status::NotRun];
+
+    /// The name the JSON report gives it (`pass`, `fail`, `not_determined`, `not_run`; tested
+    /// equal to its serialisation).
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Pass => "pass",
+            Status::Fail => "fail",
+            Status::NotDetermined => "not_determined",
+            Status::NotRun => "not_run",
+        }
+    }
+
+    /// The status of a JSON report's name, if it is one.
+    pub fn from_name(name: &str) -> Option<Status> {
+        Status::ALL.into_iter().find(|s| s.name() == name)
+    }
+
     /// Upper-case label for tables.
     pub fn label(self) -> &'static str {
         match self {
@@ -462,4 +481,18 @@ pub fn deciding_standard(verdicts: &[Verdict]) -> Standard {
 pub fn deciding_passes(verdicts: &[Verdict]) -> bool {
     let std = deciding_standard(verdicts);
     verdicts.iter().filter(|v| v.standard == std).all(Verdict::passes_gate)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn status_names_are_their_serialisation() {
+        for st in Status::ALL {
+            assert_eq!(serde_json::to_value(st).unwrap(), st.name());
+            assert_eq!(Status::from_name(st.name()), Some(st));
+        }
+        assert_eq!(Status::from_name("PASS"), None);
+    }
 }

@@ -220,21 +220,23 @@ fn case_of_value(c: &Value) -> CaseView<'_> {
         value: c["value"].as_f64(),
         limit: c["limit"].as_f64(),
         margin: c["margin"].as_f64(),
-        band: c.get("confidence").map(|_| BandView {
-            p05: c["p05"].as_f64(),
-            p50: c["p50"].as_f64(),
-            p95: c["p95"].as_f64(),
-            gate: c["gate"].as_str().unwrap_or("").to_string(),
-            fields: BAND_FIELDS.iter().map(|&k| (k, field_text(&c[k]))).collect(),
-        }),
+        band: c.get("confidence").map(|_| band_of_value(c)),
+    }
+}
+
+/// A band read from its fields in a JSON object (a verdict's entry, where they are flattened,
+/// or a band serialised on its own).
+fn band_of_value(c: &Value) -> BandView {
+    BandView {
+        p05: c["p05"].as_f64(),
+        p50: c["p50"].as_f64(),
+        p95: c["p95"].as_f64(),
+        gate: c["gate"].as_str().unwrap_or("").to_string(),
+        fields: BAND_FIELDS.iter().map(|&k| (k, field_text(&c[k]))).collect(),
     }
 }
 
 fn case_of_verdict(c: &crate::criteria::Verdict) -> CaseView<'_> {
-    use crate::criteria::Status;
-    // The JSON's text of a serialised field (a number as serde_json prints it, a unit enum as
-    // its name), by the same function as the entry's.
-    let text = |x: serde_json::Result<Value>| x.map_or_else(|_| "null".to_string(), |x| field_text(&x));
     CaseView {
         id: &c.id,
         side: c.side.map(|s| s.as_str()),
@@ -243,33 +245,16 @@ fn case_of_verdict(c: &crate::criteria::Verdict) -> CaseView<'_> {
         reason: c.reason.as_deref().unwrap_or(""),
         quantity: c.quantity,
         standard: c.standard.name(),
-        status: match c.status {
-            Status::Pass => "pass",
-            Status::Fail => "fail",
-            Status::NotDetermined => "not_determined",
-            Status::NotRun => "not_run",
-        },
+        status: c.status.name(),
         value: finite(c.value),
         limit: finite(Some(c.limit)),
         margin: finite(c.margin),
-        band: c.band.as_ref().map(|b| BandView {
-            p05: finite(b.p05),
-            p50: finite(b.p50),
-            p95: finite(b.p95),
-            gate: text(serde_json::to_value(b.gate)),
-            fields: vec![
-                ("p05", text(serde_json::to_value(b.p05))),
-                ("p50", text(serde_json::to_value(b.p50))),
-                ("p95", text(serde_json::to_value(b.p95))),
-                ("confidence", text(serde_json::to_value(b.confidence))),
-                ("samples", text(serde_json::to_value(b.samples))),
-                (
-                    "undetermined_samples",
-                    text(serde_json::to_value(b.undetermined_samples)),
-                ),
-                ("gate", text(serde_json::to_value(b.gate))),
-            ],
-        }),
+        // A band is rare (sampled runs) and read from its own JSON, as the entry holds it.
+        band: c
+            .band
+            .as_ref()
+            .and_then(|b| serde_json::to_value(b).ok())
+            .map(|b| band_of_value(&b)),
     }
 }
 

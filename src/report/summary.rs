@@ -69,13 +69,7 @@ fn build(v: RowView) -> Row {
 
 /// One vessel's row, from its entry in the JSON document.
 pub fn row(v: &Value) -> Row {
-    let status = |c: &Value| match c["status"].as_str() {
-        Some("pass") => Some(Status::Pass),
-        Some("fail") => Some(Status::Fail),
-        Some("not_determined") => Some(Status::NotDetermined),
-        Some("not_run") => Some(Status::NotRun),
-        _ => None,
-    };
+    let status = |c: &Value| c["status"].as_str().and_then(Status::from_name);
     let crit: &[Value] = v["criteria"].as_array().map_or(&[], Vec::as_slice);
     build(RowView {
         name: v["vessel"].as_str().unwrap_or("-"),
