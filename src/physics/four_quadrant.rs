@@ -36,25 +36,38 @@ pub const B_Q: [f64; 21] = [
 ];
 
 /// Σ a_k cos kβ + b_k sin kβ from sin β and cos β, by Clenshaw's recurrence (Clenshaw 1955,
-/// "A note on the summation of Chebyshev series", MTAC 9): y_k = c_k + 2 cos β · y_{k+1} − y_{k+2}
-/// from the top harmonic down, then Σ a_k cos kβ = a_0 + y₁ cos β − y₂ and Σ b_k sin kβ =
-/// y₁ sin β (each over its own coefficients). The cosine and sine sums are two independent
-/// chains of one multiply-add each, where the angle-addition recurrence was one chain of a
-/// complex product per harmonic; both agree with the direct sum to round-off (a test).
+/// "A note on the summation of Chebyshev series", MTAC 9) run on the even and the odd harmonics
+/// apart. Both cos kβ over even k = 2m and over odd k = 2m + 1 (and the sines alike) obey
+/// φ_{m+1} = 2 cos 2β · φ_m − φ_{m−1}, so each of the four sums is one recurrence of ten steps,
+/// y_m = c_m + 2 cos 2β · y_{m+1} − y_{m+2}, closed by its own first terms: Σ a_2m cos 2mβ =
+/// a_0 + y₁ cos 2β − y₂, Σ b_2m sin 2mβ = y₁ sin 2β, Σ a_2m+1 cos (2m+1)β = (y₀ − y₁) cos β and
+/// Σ b_2m+1 sin (2m+1)β = (y₀ + y₁) sin β. Four independent chains of ten multiply-adds, where
+/// one recurrence over all twenty harmonics was two chains of twenty: the same sum, half the
+/// latency (all agree with the direct sum to round-off: a test).
 #[inline]
 fn fourier_sc(a: &[f64; 21], b: &[f64; 21], s1: f64, c1: f64) -> f64 {
-    let two_c = 2.0 * c1;
-    let (mut ya1, mut ya2) = (0.0_f64, 0.0_f64);
-    let (mut yb1, mut yb2) = (0.0_f64, 0.0_f64);
-    for k in (1..21).rev() {
-        // (c_k − y_{k+2}) is ready a step ahead, so only one product and one sum lie on the
-        // recurrence's chain through y_{k+1}.
-        let ya = (a[k] - ya2) + two_c * ya1;
-        let yb = (b[k] - yb2) + two_c * yb1;
-        (ya2, ya1) = (ya1, ya);
-        (yb2, yb1) = (yb1, yb);
+    let c2 = 2.0 * c1 * c1 - 1.0;
+    let s2 = 2.0 * s1 * c1;
+    let alpha = 2.0 * c2;
+    // Even harmonics k = 2m, m = 10 … 1, and odd ones k = 2m + 1, m = 9 … 0, side by side.
+    let (mut ea1, mut ea2, mut eb1, mut eb2) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+    let (mut oa1, mut oa2, mut ob1, mut ob2) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
+    for m in (1..=10).rev() {
+        // (c_m − y_{m+2}) is ready a step ahead: one product and one sum on each chain.
+        let ea = (a[2 * m] - ea2) + alpha * ea1;
+        let eb = (b[2 * m] - eb2) + alpha * eb1;
+        let oa = (a[2 * m - 1] - oa2) + alpha * oa1;
+        let ob = (b[2 * m - 1] - ob2) + alpha * ob1;
+        (ea2, ea1) = (ea1, ea);
+        (eb2, eb1) = (eb1, eb);
+        (oa2, oa1) = (oa1, oa);
+        (ob2, ob1) = (ob1, ob);
     }
-    a[0] + ya1 * c1 - ya2 + yb1 * s1
+    // The odd chains have run m = 10 … 1 on the coefficients of k = 2m − 1, so their y₀ and y₁
+    // in the index of the odd series (k = 2m′ + 1, m′ = m − 1) are oa1 and oa2.
+    let even = a[0] + ea1 * c2 - ea2 + eb1 * s2;
+    let odd = (oa1 - oa2) * c1 + (ob1 + ob2) * s1;
+    even + odd
 }
 
 /// Σ a_k cos kβ + b_k sin kβ at the angle β.
@@ -288,6 +301,30 @@ mod tests {
         }
         assert_eq!(thrust(0.0, 0.0, 9.86, 1025.0, 1.0), 0.0);
         assert_eq!(torque_and_slope(0.0, 0.0, 9.86, 1025.0, 1.0), (0.0, 0.0));
+    }
+
+    // The split recurrence against the direct sum at 4001 angles around the circle, for the
+    // thrust, the torque and the torque's slope series: within a few units of round-off of the
+    // sum of the terms' sizes (the slope series' terms reach 20 × 1.5e-3).
+    #[test]
+    fn the_split_recurrence_matches_the_direct_sum_all_round() {
+        let mut worst = 0.0_f64;
+        for (a, b) in [(&A_T, &B_T), (&A_Q, &B_Q), (&Q_SLOPE.0, &Q_SLOPE.1)] {
+            let size: f64 = (0..21).map(|k| a[k].abs() + b[k].abs()).sum();
+            for i in 0..=4000 {
+                let beta = -PI + 2.0 * PI * i as f64 / 4000.0;
+                let direct: f64 = (0..21)
+                    .map(|k| {
+                        let (sk, ck) = (k as f64 * beta).sin_cos();
+                        a[k] * ck + b[k] * sk
+                    })
+                    .sum();
+                let (s1, c1) = beta.sin_cos();
+                let err = (fourier_sc(a, b, s1, c1) - direct).abs() / size;
+                worst = worst.max(err);
+            }
+        }
+        assert!(worst < 1e-15, "worst error {worst:e} of the terms' size");
     }
 
     #[test]
