@@ -48,7 +48,7 @@ struct StraightLine {
 impl Dynamics for StraightLine {
     fn derivative(&self, s: &State, c: &Controls) -> State {
         State {
-            u: (-self.k * s.u * s.u.abs() + c.propeller_rps) / self.mass,
+            u: (-self.k * s.u * s.u.abs() + c.propeller_rps()) / self.mass,
             v: 0.0,
             r: 0.0,
             x: s.u,

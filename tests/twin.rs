@@ -29,14 +29,7 @@ fn low(v: &Vessel) -> (ShipModel, f64) {
 }
 
 fn at_rest(model: &ShipModel, starboard_rps: f64, port_rps: f64) -> seatrial::physics::Forces {
-    model.forces(
-        &State::default(),
-        &Controls {
-            rudder_rad: 0.0,
-            propeller_rps: starboard_rps,
-            propeller_rps_port: port_rps,
-        },
-    )
+    model.forces(&State::default(), &Controls::new(0.0, starboard_rps, port_rps))
 }
 
 /// §5 "Test this": at equal |n| from rest, port ahead and starboard astern give
@@ -299,11 +292,7 @@ fn wake_of_a_spinning_twin_at_rest_is_finite() {
         r: 0.01,
         ..State::default()
     };
-    let c = Controls {
-        rudder_rad: 0.0,
-        propeller_rps: -1.0,
-        propeller_rps_port: 1.0,
-    };
+    let c = Controls::new(0.0, -1.0, 1.0);
     let f = model.forces(&s, &c);
     assert!(f.x.is_finite() && f.y.is_finite() && f.n.is_finite(), "{f:?}");
 }

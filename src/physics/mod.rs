@@ -76,25 +76,71 @@ impl State {
     }
 }
 
-/// The controls acting at one instant.
+/// The controls acting at one instant: the rudder angle, with its sine and cosine (taken once
+/// where the angle is made, so a steady rudder's are not taken again at every evaluation of
+/// the forces), and the revolutions of the shafts.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Controls {
-    /// Rudder angle δ \[rad\], positive turns to starboard (both rudders of a twin).
-    pub rudder_rad: f64,
-    /// Propeller revolutions n \[1/s\] (of a twin screw: the starboard shaft).
-    pub propeller_rps: f64,
-    /// Revolutions of the port shaft of a twin screw \[1/s\] (unused with one propeller).
-    pub propeller_rps_port: f64,
+    rudder_rad: f64,
+    rudder_sin_cos: (f64, f64),
+    propeller_rps: f64,
+    propeller_rps_port: f64,
 }
 
 impl Controls {
-    /// Rudder δ and every shaft at n.
-    pub fn uniform(rudder_rad: f64, propeller_rps: f64) -> Controls {
+    /// Rudder δ \[rad\] (positive turns to starboard; both rudders of a twin), the revolutions
+    /// n \[1/s\] of the single or starboard shaft and of the port shaft (unused with one
+    /// propeller).
+    pub fn new(rudder_rad: f64, propeller_rps: f64, propeller_rps_port: f64) -> Controls {
+        Controls::with_rudder_sin_cos(rudder_rad, rudder_rad.sin_cos(), propeller_rps, propeller_rps_port)
+    }
+
+    /// [`Controls::new`] with sin δ and cos δ known already (`rudder_sin_cos` must be
+    /// `rudder_rad.sin_cos()`, as the simulator's steady rudder keeps it).
+    #[inline]
+    pub(crate) fn with_rudder_sin_cos(
+        rudder_rad: f64,
+        rudder_sin_cos: (f64, f64),
+        propeller_rps: f64,
+        propeller_rps_port: f64,
+    ) -> Controls {
+        debug_assert_eq!(rudder_sin_cos, rudder_rad.sin_cos());
         Controls {
             rudder_rad,
+            rudder_sin_cos,
             propeller_rps,
-            propeller_rps_port: propeller_rps,
+            propeller_rps_port,
         }
+    }
+
+    /// Rudder δ and every shaft at n.
+    pub fn uniform(rudder_rad: f64, propeller_rps: f64) -> Controls {
+        Controls::new(rudder_rad, propeller_rps, propeller_rps)
+    }
+
+    /// Rudder angle δ \[rad\], positive turns to starboard (both rudders of a twin).
+    #[inline]
+    pub fn rudder_rad(&self) -> f64 {
+        self.rudder_rad
+    }
+
+    /// sin δ and cos δ of the rudder angle.
+    #[inline]
+    pub fn rudder_sin_cos(&self) -> (f64, f64) {
+        self.rudder_sin_cos
+    }
+
+    /// Propeller revolutions n \[1/s\] (of a twin screw: the starboard shaft).
+    #[inline]
+    pub fn propeller_rps(&self) -> f64 {
+        self.propeller_rps
+    }
+
+    /// Revolutions of the port shaft of a twin screw \[1/s\] (with one propeller, equal to
+    /// [`Controls::propeller_rps`] or unused).
+    #[inline]
+    pub fn propeller_rps_port(&self) -> f64 {
+        self.propeller_rps_port
     }
 
     /// The revolutions of unit `k` (0 starboard or single, 1 port).
@@ -359,7 +405,7 @@ impl ShipModel {
             n: nh,
             ..Forces::default()
         };
-        let (sd, cd) = c.rudder_rad.sin_cos();
+        let (sd, cd) = c.rudder_sin_cos();
         let d_p = self.diameter;
         for (k, unit) in self.units.iter().enumerate() {
             let (p, r) = (&unit.prop, &unit.rudder);
@@ -433,7 +479,7 @@ impl ShipModel {
         // β = atan2(−v, u) is atan(−v/u) ahead (u > 0, where this model holds), which is the
         // cheaper call; atan2 keeps the quadrant anywhere else.
         let beta = if s.u > 0.0 { (-s.v / s.u).atan() } else { s.drift() };
-        let (sd, cd) = c.rudder_rad.sin_cos();
+        let (sd, cd) = c.rudder_sin_cos();
         for (k, unit) in self.units.iter().enumerate() {
             let (p, r) = (&unit.prop, &unit.rudder);
             let u_k = s.u - unit.y_p * s.r;
@@ -504,7 +550,7 @@ impl ShipModel {
     fn derivative_rolling(&self, s: &State, c: &Controls, mut f: Forces, roll: &mmg_roll::MmgRoll) -> State {
         let q = s.u * s.u + s.v * s.v;
         // The rudders' lateral force; the rest of the sway force is the hull's.
-        let rudder_y = -(1.0 + self.vessel.rudder.a_h) * c.rudder_rad.cos() * f.rudder_normal;
+        let rudder_y = -(1.0 + self.vessel.rudder.a_h) * c.rudder_sin_cos().1 * f.rudder_normal;
         let hull_y = f.y - rudder_y;
         let p_dot = roll.roll_acceleration(s, hull_y, rudder_y);
         f.y += self.half_rho_l_d * q * roll.y_phi * s.phi;

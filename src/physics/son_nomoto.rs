@@ -195,8 +195,8 @@ impl SonNomoto {
         let l = self.length_m;
         let big_u = s.speed();
         let (u, v, r, p, phi) = (s.u / big_u, s.v / big_u, s.r * l / big_u, s.p * l / big_u, s.phi);
-        let delta = k.rudder_rad;
-        let n = k.propeller_rps;
+        let delta = k.rudder_rad();
+        let n = k.propeller_rps();
         let d_p = self.propeller_diameter_m;
         // Propeller: inflow with the wake changing with the inflow angle at the propeller.
         let q = v + c.x_P * r;
@@ -211,7 +211,7 @@ impl SonNomoto {
         let lam = self.rudder_aspect_ratio;
         let f_n =
             -(6.13 * lam / (lam + 2.25)) * (self.rudder_area_m2 / (l * l)) * (u_r * u_r + v_r * v_r) * alpha_r.sin();
-        let (sd, cd) = delta.sin_cos();
+        let (sd, cd) = k.rudder_sin_cos();
         let w = 2.0 * self.g_m_s2 * self.displacement_m3 / (l * l * big_u * big_u);
         let gm = self.gm_m / l;
         let x = c.X_uu * u * u

@@ -264,6 +264,7 @@ mod tests {
                 order: 0.0,
                 rate: 1.0,
             },
+            rudder_order_sin_cos: (0.0, (0.0, 1.0)),
             engine: shaft,
             engine_port: shaft,
             twin: false,

@@ -234,6 +234,9 @@ impl<F: FnMut(&Track) -> bool> StopRule for F {
 #[derive(Debug, Clone, Copy)]
 struct Actuators {
     rudder: RateLimited,
+    /// The rudder's order and its sine and cosine: the angle of a steady rudder (and of one
+    /// reaching its order), whose sine and cosine are then not taken again at every stage.
+    rudder_order_sin_cos: (f64, (f64, f64)),
     engine: Shaft,
     engine_port: Shaft,
     /// Whether `engine_port` drives a propeller of its own; with one propeller it only
@@ -246,15 +249,31 @@ impl Actuators {
     #[inline]
     fn after(&self, t: f64) -> Controls {
         let propeller_rps = self.engine.value_after(t);
-        Controls {
-            rudder_rad: self.rudder.value_after(t),
-            propeller_rps,
-            propeller_rps_port: if self.twin {
-                self.engine_port.value_after(t)
-            } else {
-                propeller_rps
-            },
-        }
+        let port = if self.twin {
+            self.engine_port.value_after(t)
+        } else {
+            propeller_rps
+        };
+        self.controls_at(self.rudder.value_after(t), propeller_rps, port)
+    }
+
+    /// The controls at rudder angle `rudder_rad` and the shafts' revolutions: the sine and
+    /// cosine of the order when the angle is the order (bit for bit), else taken.
+    #[inline]
+    fn controls_at(&self, rudder_rad: f64, propeller_rps: f64, propeller_rps_port: f64) -> Controls {
+        let (order, sin_cos) = self.rudder_order_sin_cos;
+        let sin_cos = if rudder_rad.to_bits() == order.to_bits() {
+            sin_cos
+        } else {
+            rudder_rad.sin_cos()
+        };
+        Controls::with_rudder_sin_cos(rudder_rad, sin_cos, propeller_rps, propeller_rps_port)
+    }
+
+    /// Order the rudder to `angle_rad`.
+    fn order_rudder(&mut self, angle_rad: f64) {
+        self.rudder.order = angle_rad;
+        self.rudder_order_sin_cos = (angle_rad, angle_rad.sin_cos());
     }
 
     /// The shafts that are solved (the port shaft of a single screw follows the first).
@@ -309,11 +328,8 @@ impl Executor<'_> {
     }
 
     fn controls(&self) -> Controls {
-        Controls {
-            rudder_rad: self.act.rudder.value,
-            propeller_rps: self.act.engine.value(),
-            propeller_rps_port: self.act.engine_port.value(),
-        }
+        let a = &self.act;
+        a.controls_at(a.rudder.value, a.engine.value(), a.engine_port.value())
     }
 
     fn sample(&self, t: f64, state: State, deriv: State) -> Sample {
@@ -348,7 +364,7 @@ impl Executor<'_> {
                     .is_some_and(|n| n.trigger == o.trigger);
             let a = &mut self.act;
             match o.action {
-                Action::Rudder { angle_rad } => a.rudder.order = angle_rad,
+                Action::Rudder { angle_rad } => a.order_rudder(angle_rad),
                 Action::Propeller { rps } => {
                     a.engine.set_steady(rps);
                     a.engine_port = a.engine;
@@ -446,6 +462,7 @@ pub fn run<D: Dynamics + ?Sized>(
                 order: start.rudder_rad,
                 rate: model.rudder_rate_rad_s(),
             },
+            rudder_order_sin_cos: (start.rudder_rad, start.rudder_rad.sin_cos()),
             engine,
             engine_port: engine,
             twin: model.twin_shafts(),

@@ -27,11 +27,7 @@ pub struct Sample {
 impl Sample {
     /// The controls in force at this sample.
     pub fn controls(&self) -> crate::physics::Controls {
-        crate::physics::Controls {
-            rudder_rad: self.rudder_rad,
-            propeller_rps: self.propeller_rps,
-            propeller_rps_port: self.propeller_rps_port,
-        }
+        crate::physics::Controls::new(self.rudder_rad, self.propeller_rps, self.propeller_rps_port)
     }
 }
 
