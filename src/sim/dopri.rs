@@ -193,22 +193,48 @@ pub(super) fn step<D: Dynamics + ?Sized>(
     }
 }
 
-/// The next step size factor from the error ratio `error / tolerance` of this step and
-/// of the last accepted one: the PI controller of Gustafsson (1991) as DOPRI5 uses it
-/// (Hairer & Wanner, *Solving ODEs II*, IV.2: α = 1/5 − 0.75 β, β = 0.04, safety 0.9),
-/// which keeps the step from oscillating where it is limited by stability rather than
-/// accuracy; growth at most ×4 and shrink at most ÷5.
-#[inline]
-pub(super) fn factor(ratio: f64, last_ratio: f64) -> f64 {
-    const BETA: f64 = 0.04;
-    const ALPHA: f64 = 0.2 - 0.75 * BETA;
-    if !ratio.is_finite() {
-        return 0.2;
+/// The step size controller: the PI controller of Gustafsson (1991) as DOPRI5 uses it
+/// (Hairer & Wanner, *Solving ODEs II*, IV.2: factor 0.9 ρ^−α ρ_last^β with α = 1/5 − 0.75 β,
+/// β = 0.04, ρ the error ratio `error / tolerance` of this step and ρ_last that of the last
+/// accepted one, at least 10⁻⁴), which keeps the step from oscillating where it is limited by
+/// stability rather than accuracy; growth at most ×4 and shrink at most ÷5. The powers are
+/// taken as one exponential of logarithms, the last ratio's logarithm kept from its step.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Controller {
+    /// ln ρ_last.
+    last_ln: f64,
+}
+
+const BETA: f64 = 0.04;
+const ALPHA: f64 = 0.2 - 0.75 * BETA;
+
+impl Controller {
+    /// Before the first step (ρ_last = 1).
+    pub fn new() -> Controller {
+        Controller { last_ln: 0.0 }
     }
-    if ratio <= 0.0 {
-        return 4.0;
+
+    /// The next step size factor for a step of error ratio `ratio`, and what
+    /// [`Controller::accept`] takes should the step be accepted.
+    #[inline]
+    pub fn factor(&self, ratio: f64) -> (f64, f64) {
+        if !ratio.is_finite() {
+            return (0.2, f64::NAN);
+        }
+        if ratio <= 0.0 {
+            return (4.0, f64::NEG_INFINITY);
+        }
+        let ln_ratio = ratio.ln();
+        let f = 0.9 * (BETA * self.last_ln - ALPHA * ln_ratio).exp();
+        (f.clamp(0.2, 4.0), ln_ratio)
     }
-    (0.9 * ratio.powf(-ALPHA) * last_ratio.max(1e-4).powf(BETA)).clamp(0.2, 4.0)
+
+    /// The step whose [`Controller::factor`] gave `ln_ratio` was accepted.
+    #[inline]
+    pub fn accept(&mut self, ln_ratio: f64) {
+        // ρ_last at least 10⁻⁴ (ln 10⁻⁴).
+        self.last_ln = ln_ratio.max(-9.210340371976182);
+    }
 }
 
 #[cfg(test)]
@@ -306,13 +332,38 @@ mod tests {
         }
     }
 
+    /// The controller after an accepted step of ratio `last`.
+    fn after(last: f64) -> Controller {
+        let mut c = Controller::new();
+        c.accept(c.factor(last).1);
+        c
+    }
+
     #[test]
     fn controller_bounds() {
-        assert_eq!(factor(0.0, 1.0), 4.0);
-        assert_eq!(factor(f64::NAN, 1.0), 0.2);
-        assert!(factor(1.0, 1.0) < 1.0 && factor(1.0, 1.0) > 0.8);
-        assert_eq!(factor(1e9, 1.0), 0.2);
+        let c = Controller::new();
+        assert_eq!(c.factor(0.0).0, 4.0);
+        assert_eq!(c.factor(f64::NAN).0, 0.2);
+        assert!(c.factor(1.0).0 < 1.0 && c.factor(1.0).0 > 0.8);
+        assert_eq!(c.factor(1e9).0, 0.2);
         // A large error last time holds the growth back (the integral part).
-        assert!(factor(0.5, 1.0) > factor(0.5, 0.5));
+        assert!(after(1.0).factor(0.5).0 > after(0.5).factor(0.5).0);
+        // A step of no error counts as ρ_last = 10⁻⁴.
+        assert_eq!(after(0.0).last_ln, after(1e-4).last_ln);
+    }
+
+    // The factor is the controller's formula, 0.9 ρ^−α ρ_last^β, to round-off.
+    #[test]
+    fn controller_factor_is_gustafssons_formula() {
+        for last in [1e-6, 1e-4, 0.03, 0.5, 1.0] {
+            for ratio in [1e-3_f64, 0.1, 0.7, 1.0, 1.3, 20.0] {
+                let direct = (0.9 * ratio.powf(-ALPHA) * f64::max(last, 1e-4).powf(BETA)).clamp(0.2, 4.0);
+                let f = after(last).factor(ratio).0;
+                assert!(
+                    (f - direct).abs() <= 1e-15 * direct,
+                    "{ratio} after {last}: {f} against {direct}"
+                );
+            }
+        }
     }
 }

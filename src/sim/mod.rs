@@ -448,10 +448,10 @@ pub fn run<D: Dynamics + ?Sized>(
         )),
         Some(spec) => Shaft::Typed(Drive::steady(spec, start.propeller_rps)),
     };
-    // The step the error controller proposes next, and the error ratio of the last accepted
-    // step (Dormand–Prince only).
+    // The step the error controller proposes next, and the controller, which remembers the
+    // error of the last accepted step (Dormand–Prince only).
     let mut h_ctrl = dt;
-    let mut last_ratio = 1.0_f64;
+    let mut controller = dopri::Controller::new();
     let mut ex = Executor {
         program,
         next: 0,
@@ -559,10 +559,10 @@ pub fn run<D: Dynamics + ?Sized>(
                 loop {
                     let st = dopri::step(model, &state, &deriv, &act, h, &scales);
                     let ratio = st.error / tolerance;
-                    let f = dopri::factor(ratio, last_ratio);
+                    let (f, ln_ratio) = controller.factor(ratio);
                     // Accept, or retry shorter; a step already at the time tolerance is taken.
                     if ratio <= 1.0 || h <= 1e3 * ex.eps_t {
-                        last_ratio = ratio;
+                        controller.accept(ln_ratio);
                         // A step cut short (by a kink or an order) says nothing against the
                         // controller's longer proposal.
                         h_ctrl = if h < planned { h_ctrl.max(h * f) } else { h * f };
