@@ -165,7 +165,9 @@ impl Track {
             return 0.0;
         }
         // Speed over ground at local time t: |d/dt (x, y)| of the Hermite position,
-        // i.e. the interpolated velocity; 3-point Gauss–Legendre is exact to degree 5.
+        // i.e. the interpolated velocity; 3-point Gauss–Legendre is exact to degree 5. (A
+        // ship's velocities cannot overflow a square: √(ẋ² + ẏ²) in place of `hypot`, which
+        // guards against that at several times the cost.)
         let xs = self.segment(k, Component::X);
         let ys = self.segment(k, Component::Y);
         let nodes = [
@@ -176,7 +178,8 @@ impl Track {
         let mut s = 0.0;
         for (xi, w) in nodes {
             let t = 0.5 * h * (xi + 1.0);
-            s += w * xs.slope(t).hypot(ys.slope(t));
+            let (dx, dy) = (xs.slope(t), ys.slope(t));
+            s += w * (dx * dx + dy * dy).sqrt();
         }
         0.5 * h * s
     }
