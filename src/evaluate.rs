@@ -36,6 +36,10 @@ pub struct Options {
     /// error is still recorded): the uncertainty samples, where one sample's stalled turn must
     /// not take its zig-zags with it.
     pub keep_going: bool,
+    /// On a mirror-symmetric model ([`ShipModel::is_mirror_symmetric`]), reflect a turning
+    /// circle's or zig-zag's track from its twin to the other side instead of integrating it
+    /// (the same track to the last bit; tested). `false` integrates every trial.
+    pub reflect_sides: bool,
 }
 
 impl Default for Options {
@@ -49,6 +53,7 @@ impl Default for Options {
             samples: None,
             gate: crate::criteria::Gate::Nominal,
             keep_going: false,
+            reflect_sides: true,
         }
     }
 }
@@ -221,6 +226,20 @@ pub fn run_trial(
     propeller_rps: Option<f64>,
     opts: &Options,
 ) -> Result<TrialResult, Error> {
+    run_trial_reflecting(model, spec, approach_speed_m_s, propeller_rps, opts, None).map(|(r, _)| r)
+}
+
+/// [`run_trial`], given `mirror`: the track, as integrated, of the same trial to the other
+/// side on this mirror-symmetric model, which a turning circle or zig-zag reflects in place of
+/// integrating. Gives back the track as integrated (or reflected) beside the result.
+fn run_trial_reflecting(
+    model: &ShipModel,
+    spec: &TrialSpec,
+    approach_speed_m_s: f64,
+    propeller_rps: Option<f64>,
+    opts: &Options,
+    mirror: Option<&Track>,
+) -> Result<(TrialResult, Track), Error> {
     let v = model.vessel();
     let l = v.length_pp_m;
     let (approach_speed_m_s, propeller_rps) = match spec.manoeuvre {
@@ -257,9 +276,10 @@ pub fn run_trial(
         length_m: l,
         step_l_over_u: opts.step_l_over_u,
         tolerance: opts.tolerance,
+        mirror,
     })?;
     let (time_limit, metrics, track, spiral_points) = (out.time_limit_s, out.metrics, out.track, out.spiral);
-    Ok(TrialResult {
+    let result = TrialResult {
         spec: spec.clone(),
         approach_speed_m_s,
         propeller_rps: rps,
@@ -270,7 +290,7 @@ pub fn run_trial(
         track: opts.keep_tracks.then(|| {
             // Rows and figure points at least every RK4 step, whatever the scheme's steps, and
             // twenty a natural roll period for a rolling ship.
-            let mut track = track;
+            let mut track = track.clone();
             let rows_s = model.roll_period_s().map_or(dt, |t| dt.min(t / 20.0));
             track.densify(rows_s * (1.0 + 1e-9));
             track
@@ -289,7 +309,8 @@ pub fn run_trial(
         },
         environment: *model.environment(),
         elapsed_s: None,
-    })
+    };
+    Ok((result, track))
 }
 
 /// Run every trial of a trial file and judge the criteria.
@@ -442,12 +463,27 @@ pub fn run_specs(
         stability,
         uncertainty: None,
     };
+    // A mirror-symmetric ship's turn to one side is its turn to the other reflected: each
+    // turning circle and zig-zag whose twin to the other side has run is reflected from it.
+    let symmetric = opts.reflect_sides
+        && !vessel.low_speed_only
+        && propeller_rps
+            .or_else(|| model.self_propulsion_rps(speed_m_s))
+            .is_some_and(|n| model.is_mirror_symmetric(speed_m_s, n));
+    let mut integrated: Vec<(&TrialSpec, Track)> = Vec::new();
     for spec in specs {
         let started = opts.time_trials.then(std::time::Instant::now);
-        match run_trial(&model, spec, speed_m_s, propeller_rps, opts) {
-            Ok(mut r) => {
+        let twin = integrated
+            .iter()
+            .find(|(other, _)| mirror_twins(spec, other))
+            .map(|(_, track)| track);
+        match run_trial_reflecting(&model, spec, speed_m_s, propeller_rps, opts, twin) {
+            Ok((mut r, track)) => {
                 r.elapsed_s = started.map(|t| t.elapsed().as_secs_f64());
-                out.trials.push(r)
+                out.trials.push(r);
+                if symmetric && twin.is_none() && reflectable(spec) {
+                    integrated.push((spec, track));
+                }
             }
             Err(e) => {
                 out.error
@@ -464,6 +500,23 @@ pub fn run_specs(
         v.warnings.extend(implausible);
     }
     out
+}
+
+/// Whether a trial's track can stand for its twin to the other side on a mirror-symmetric
+/// model: a turning circle or zig-zag, on its own time limit (the others either turn both ways
+/// already, as a spiral or pull-out, or move the engines, which a single screw's rotation makes
+/// one-sided at low speed).
+fn reflectable(spec: &TrialSpec) -> bool {
+    spec.script.is_none() && matches!(spec.manoeuvre, Manoeuvre::Turning { .. } | Manoeuvre::Zigzag { .. })
+}
+
+/// Whether `a` is `b` to the other side (same manoeuvre, parameters and time limit).
+fn mirror_twins(a: &TrialSpec, b: &TrialSpec) -> bool {
+    reflectable(a)
+        && reflectable(b)
+        && a.side != b.side
+        && a.manoeuvre == b.manoeuvre
+        && a.time_limit_s == b.time_limit_s
 }
 
 /// A vessel that could not be loaded, as a result carrying its error.

@@ -8,6 +8,7 @@ pub mod environment;
 pub mod four_quadrant;
 pub mod hull;
 pub mod lowspeed;
+pub mod mirror;
 pub mod mmg_roll;
 pub mod propeller;
 pub mod rudder;

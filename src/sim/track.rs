@@ -313,6 +313,31 @@ impl Track {
         }
     }
 
+    /// The track reflected in the centre plane (see [`State::mirrored`]): motion, heading,
+    /// heel and rudder change sign, the shafts change sides; times, orders and the end stay.
+    /// For a mirror-symmetric model ([`crate::physics::ShipModel::is_mirror_symmetric`]) this
+    /// is the track of the same program with every rudder order reflected.
+    pub fn mirrored(&self) -> Track {
+        Track {
+            samples: self
+                .samples
+                .iter()
+                .map(|s| Sample {
+                    t: s.t,
+                    state: s.state.mirrored(),
+                    deriv: s.deriv.mirrored(),
+                    rudder_rad: 0.0 - s.rudder_rad,
+                    rudder_order_rad: 0.0 - s.rudder_order_rad,
+                    propeller_rps: s.propeller_rps_port,
+                    propeller_rps_port: s.propeller_rps,
+                })
+                .collect(),
+            fired: self.fired.clone(),
+            end: self.end,
+            roll: self.roll,
+        }
+    }
+
     /// The last sample. Every track `sim::run` returns holds its initial sample, whatever the
     /// input, so this panics only on an empty `Track` built by hand.
     pub fn last(&self) -> &Sample {

@@ -28,6 +28,10 @@ pub struct Context<'a> {
     pub step_l_over_u: f64,
     /// Dormand–Prince's tolerance for the MMG runs, `None` for RK4 throughout.
     pub tolerance: Option<f64>,
+    /// The track of this trial to the other side, on a mirror-symmetric model
+    /// ([`ShipModel::is_mirror_symmetric`]): a turning circle or zig-zag reflects it in place of
+    /// integrating (the kinds that cannot ignore it).
+    pub mirror: Option<&'a Track>,
 }
 
 /// What a manoeuvre's run produced.
@@ -58,6 +62,19 @@ impl Outcome {
 }
 
 impl Context<'_> {
+    /// Run `program` to `set` and `stop`, or reflect [`Context::mirror`] when it is given.
+    pub fn run_or_reflect(
+        &self,
+        program: &crate::sim::program::Program,
+        set: &Settings,
+        stop: &mut dyn crate::sim::StopRule,
+    ) -> Result<Track, Error> {
+        match self.mirror {
+            Some(other_side) => Ok(other_side.mirrored()),
+            None => crate::sim::run(self.model, &self.start, program, set, stop),
+        }
+    }
+
     /// L/U at the approach \[s\].
     pub fn l_over_u(&self) -> f64 {
         self.length_m / self.approach_speed_m_s

@@ -204,7 +204,7 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let program = plan(rudder_rad, c.spec.side);
     let set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
     let mut stop = stop_rule(c.spec.side, c.length_m, c.approach_speed_m_s);
-    let track = crate::sim::run(c.model, &c.start, &program, &set, &mut stop)?;
+    let track = c.run_or_reflect(&program, &set, &mut stop)?;
     let metrics = measure(&track, c.spec.side, c.model, set.time_limit_s);
     Ok(super::context::Outcome::new(set.time_limit_s, metrics, track, false))
 }

@@ -174,7 +174,7 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let program = plan(rudder_rad, check_rad, c.spec.side, executes);
     let set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
     let mut stop = stop_rule(executes);
-    let track = crate::sim::run(c.model, &c.start, &program, &set, &mut stop)?;
+    let track = c.run_or_reflect(&program, &set, &mut stop)?;
     let mut metrics = measure(&track, c.spec.side, check_rad, executes, c.length_m, set.time_limit_s);
     if c.model.rolls() {
         super::heel::zigzag(&mut metrics, &track);
