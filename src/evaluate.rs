@@ -447,12 +447,11 @@ pub fn run_specs(
     opts: &Options,
 ) -> VesselResult {
     let model = ShipModel::new(vessel).with_environment(*environment);
-    let stability = propeller_rps
-        .or_else(|| model.self_propulsion_rps(speed_m_s))
-        .map(|n| CourseStability {
-            hull_only: stability::hull_only(&model),
-            whole_ship: stability::whole_ship(&model, speed_m_s, n),
-        });
+    let approach_rps = propeller_rps.or_else(|| model.self_propulsion_rps(speed_m_s));
+    let stability = approach_rps.map(|n| CourseStability {
+        hull_only: stability::hull_only(&model),
+        whole_ship: stability::whole_ship(&model, speed_m_s, n),
+    });
     let mut out = VesselResult {
         index,
         file: vessel.file.clone(),
@@ -467,9 +466,7 @@ pub fn run_specs(
     // turning circle and zig-zag whose twin to the other side has run is reflected from it.
     let symmetric = opts.reflect_sides
         && !vessel.low_speed_only
-        && propeller_rps
-            .or_else(|| model.self_propulsion_rps(speed_m_s))
-            .is_some_and(|n| model.is_mirror_symmetric(speed_m_s, n));
+        && approach_rps.is_some_and(|n| model.is_mirror_symmetric(speed_m_s, n));
     let mut integrated: Vec<(&TrialSpec, Track)> = Vec::new();
     for spec in specs {
         let started = opts.time_trials.then(std::time::Instant::now);
