@@ -9,8 +9,9 @@
 # the JSON written, the same with --junit (time and peak resident memory), and the peak
 # resident memory of a 20 000-vessel check with --junit --json (one run: it should stay flat);
 # and, when valgrind is installed, the instructions executed by a 300-vessel check on one thread
-# (with the JSON, then also with --junit): a count that does not wander with the machine's load
-# as wall times do on a shared virtual machine.
+# (with the JSON, then also with --junit) and by a check of the example fleet (trials/fleet/, 20
+# estimated designs): a count that does not wander with the machine's load as wall times do on a
+# shared virtual machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rev="${1:-HEAD~1}"
@@ -61,6 +62,9 @@ if command -v valgrind >/dev/null; then
     count() { valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=/dev/null "$@" 2>&1 >/dev/null | awk '/I *refs/ {print $NF}'; }
     json=$(count "$b" check "$work/fleet300" --jobs 1 -q --json "$work/r.json")
     junit=$(count "$b" check "$work/fleet300" --jobs 1 -q --json "$work/r.json" --junit "$work/r.xml")
-    printf '  %-20s JSON %16s   JSON + JUnit %16s\n' "$name" "$json" "$junit"
+    # The example fleet: 20 estimated designs (mirror-symmetric, where the synthetic ones, scaled
+    # KVLCC2s with its one-sided γ_R, are not).
+    example=$(count "$b" check trials/fleet --jobs 1 -q --json "$work/r.json" || true)
+    printf '  %-20s JSON %16s   JSON + JUnit %16s   example fleet %14s\n' "$name" "$json" "$junit" "$example"
   done
 fi

@@ -131,6 +131,9 @@ fn the_probe_tells_one_sided_ships() {
     assert!(symmetric(&load("trials/fleet/12-roro.toml"), calm));
     assert!(symmetric(&load("trials/vessels/container-son-nomoto.toml"), calm));
     assert!(symmetric(&load("trials/vessels/container-ship-roll.toml"), calm));
+    // A mirrored twin pair: its two units' forces summed before the hull's, so either order of
+    // the pair gives the same bits.
+    assert!(symmetric(&load("trials/vessels/twin-screw-ferry.toml"), calm));
     // … and not in a current, which is fixed in the earth frame.
     let current = Environment {
         current_m_s: Environment::current(0.5, 1.0),

@@ -481,6 +481,10 @@ impl ShipModel {
         // cheaper call; atan2 keeps the quadrant anywhere else.
         let beta = if s.u > 0.0 { (-s.v / s.u).atan() } else { s.drift() };
         let (sd, cd) = c.rudder_sin_cos();
+        // The units' forces are summed among themselves, then added to the hull's: a sum of two
+        // is the same whichever comes first, so a twin pair's forces reflect exactly (to the last
+        // bit) with the state (`mirror.rs`), where hull + starboard + port would not.
+        let mut units = Forces::default();
         for (k, unit) in self.units.iter().enumerate() {
             let (p, r) = (&unit.prop, &unit.rudder);
             let u_k = s.u - unit.y_p * s.r;
@@ -508,12 +512,17 @@ impl ShipModel {
             let f_n = rudder::normal_force_per_half_rho_a_f(r, &inflow, k * sd, k * cd);
             let x_p = (1.0 - p.thrust_deduction) * thrust;
             let x_r = -(1.0 - r.t_r) * f_n * sd;
-            f.x += x_p + x_r;
-            f.y -= (1.0 + r.a_h) * f_n * cd;
-            f.n += -self.rudder_lever * f_n * cd - unit.y_p * x_p - unit.y_r * x_r;
-            f.thrust += thrust;
-            f.rudder_normal += f_n;
+            units.x += x_p + x_r;
+            units.y -= (1.0 + r.a_h) * f_n * cd;
+            units.n += -self.rudder_lever * f_n * cd - unit.y_p * x_p - unit.y_r * x_r;
+            units.thrust += thrust;
+            units.rudder_normal += f_n;
         }
+        f.x += units.x;
+        f.y += units.y;
+        f.n += units.n;
+        f.thrust = units.thrust;
+        f.rudder_normal = units.rudder_normal;
         f
     }
 
