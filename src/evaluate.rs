@@ -226,12 +226,13 @@ pub fn run_trial(
     propeller_rps: Option<f64>,
     opts: &Options,
 ) -> Result<TrialResult, Error> {
-    run_trial_reflecting(model, spec, approach_speed_m_s, propeller_rps, opts, None).map(|(r, _)| r)
+    run_trial_reflecting(model, spec, approach_speed_m_s, propeller_rps, opts, None, false).map(|(r, _)| r)
 }
 
 /// [`run_trial`], given `mirror`: the track, as integrated, of the same trial to the other
 /// side on this mirror-symmetric model, which a turning circle or zig-zag reflects in place of
-/// integrating. Gives back the track as integrated (or reflected) beside the result.
+/// integrating. With `keep_raw`, gives back the track as integrated beside the result (for
+/// the twin still to come).
 fn run_trial_reflecting(
     model: &ShipModel,
     spec: &TrialSpec,
@@ -239,7 +240,8 @@ fn run_trial_reflecting(
     propeller_rps: Option<f64>,
     opts: &Options,
     mirror: Option<&Track>,
-) -> Result<(TrialResult, Track), Error> {
+    keep_raw: bool,
+) -> Result<(TrialResult, Option<Track>), Error> {
     let v = model.vessel();
     let l = v.length_pp_m;
     let (approach_speed_m_s, propeller_rps) = match spec.manoeuvre {
@@ -279,6 +281,12 @@ fn run_trial_reflecting(
         mirror,
     })?;
     let (time_limit, metrics, track, spiral_points) = (out.time_limit_s, out.metrics, out.track, out.spiral);
+    // The track is copied only when both the result and the twin to come need it.
+    let (kept, raw) = match (opts.keep_tracks, keep_raw) {
+        (true, true) => (Some(track.clone()), Some(track)),
+        (true, false) => (Some(track), None),
+        (false, keep_raw) => (None, keep_raw.then_some(track)),
+    };
     let result = TrialResult {
         spec: spec.clone(),
         approach_speed_m_s,
@@ -287,10 +295,9 @@ fn run_trial_reflecting(
         time_limit_s: time_limit,
         dt_s: dt,
         metrics,
-        track: opts.keep_tracks.then(|| {
+        track: kept.map(|mut track| {
             // Rows and figure points at least every RK4 step, whatever the scheme's steps, and
             // twenty a natural roll period for a rolling ship.
-            let mut track = track.clone();
             let rows_s = model.roll_period_s().map_or(dt, |t| dt.min(t / 20.0));
             track.densify(rows_s * (1.0 + 1e-9));
             track
@@ -310,7 +317,7 @@ fn run_trial_reflecting(
         environment: *model.environment(),
         elapsed_s: None,
     };
-    Ok((result, track))
+    Ok((result, raw))
 }
 
 /// Run every trial of a trial file and judge the criteria.
@@ -474,11 +481,12 @@ pub fn run_specs(
             .iter()
             .find(|(other, _)| mirror_twins(spec, other))
             .map(|(_, track)| track);
-        match run_trial_reflecting(&model, spec, speed_m_s, propeller_rps, opts, twin) {
-            Ok((mut r, track)) => {
+        let keep_raw = symmetric && twin.is_none() && reflectable(spec);
+        match run_trial_reflecting(&model, spec, speed_m_s, propeller_rps, opts, twin, keep_raw) {
+            Ok((mut r, raw)) => {
                 r.elapsed_s = started.map(|t| t.elapsed().as_secs_f64());
                 out.trials.push(r);
-                if symmetric && twin.is_none() && reflectable(spec) {
+                if let Some(track) = raw {
                     integrated.push((spec, track));
                 }
             }

@@ -31,11 +31,6 @@ impl State {
     }
 }
 
-/// Whether two derivatives are equal to the last bit (±0 equal; a NaN equals nothing).
-fn same(a: &State, b: &State) -> bool {
-    a == b
-}
-
 impl ShipModel {
     /// Whether this model's derivative is exactly (to the last bit) mirror-symmetric at
     /// approach speed `speed_m_s` and revolutions `rps` on every shaft: f(M s, M c) = M f(s, c)
@@ -71,10 +66,8 @@ impl ShipModel {
             let rudder = sign(2) * (0.08 + 0.16 * big);
             let c = Controls::uniform(rudder, rps);
             let mc = Controls::uniform(0.0 - rudder, rps);
-            same(
-                &self.derivative(&s.mirrored(), &mc),
-                &self.derivative(&s, &c).mirrored(),
-            )
+            // Equal to the last bit (±0 equal; a NaN equals nothing).
+            self.derivative(&s.mirrored(), &mc) == self.derivative(&s, &c).mirrored()
         })
     }
 }
