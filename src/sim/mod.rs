@@ -27,12 +27,12 @@ use program::{Action, Program, Trigger};
 use track::{End, Fired, Sample, Track};
 
 /// Default time step as a fraction of L/U. Chosen by the convergence study in
-/// `tests/validation.rs`: halving it changes the KVLCC2 advance and tactical
+/// `tests/integration/validation.rs`: halving it changes the KVLCC2 advance and tactical
 /// diameter by far less than 0.001 L.
 pub const DEFAULT_STEP_L_OVER_U: f64 = 0.2;
 
 /// Default local error tolerance of the Dormand–Prince scheme (in L, U, U/L and
-/// radians; see [`dopri`]). Chosen by the convergence study in `tests/convergence.rs`:
+/// radians; see [`dopri`]). Chosen by the convergence study in `tests/integration/convergence.rs`:
 /// halving it moves no reported IMO figure by more than 0.001 L or 0.01°.
 pub const DEFAULT_TOLERANCE: f64 = 1e-4;
 

@@ -29,7 +29,7 @@
 //! ratio of advance to pitch speed): continuous through zero pitch (the locked propeller's
 //! drag), the astern bollard thrust 0.78 of ahead at f = −1, and the engine's power at a pitch
 //! is that of the equivalent propeller. Against the B-series at reduced pitch ahead it is
-//! measured in `tests/engines.rs` (and reported in the method notes); blade drag at zero pitch
+//! measured in `tests/integration/engines.rs` (and reported in the method notes); blade drag at zero pitch
 //! is not modelled.
 //!
 //! No source we found says how these times scale with the size of the ship, so they do not;

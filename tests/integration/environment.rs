@@ -1,7 +1,7 @@
 //! Wind and current: bit-identity without windage, still-air drag, beam wind,
 //! and the current's exact displacement of the ground track.
 
-mod common;
+use crate::common;
 
 use seatrial::evaluate::{Options, run_trial};
 use seatrial::physics::environment::Environment;

@@ -2,7 +2,7 @@
 //! every page, the crash stop in a layout of its own, a requested stopping limit named as a
 //! request.
 
-mod common;
+use crate::common;
 use assert_cmd::Command;
 
 fn stdout(args: &[&str]) -> String {

@@ -4,7 +4,7 @@
 //! routine (classical RK4 at a fixed 0.05 s step, written from the published equations in
 //! this file, not calling the simulator's model), held to 1e-3 L and 0.05°.
 
-mod common;
+use crate::common;
 
 use common::{get, run_at, vessel};
 use seatrial::physics::ShipModel;

@@ -2,7 +2,7 @@
 //! conversion checked by a free-roll decay, a stiff ship reproducing its 3-DOF figures, mirror
 //! symmetry, and the bad input.
 
-mod common;
+use crate::common;
 
 use common::{get, run, vessel};
 use seatrial::physics::ShipModel;

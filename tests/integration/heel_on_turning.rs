@@ -1,7 +1,7 @@
 //! The 2008 IS Code's heel on turning (Part A, 3.1, passenger ships), against a hand
 //! calculation, with a GZ curve against the wall-sided lever, and its bad input.
 
-mod common;
+use crate::common;
 
 use std::path::Path;
 

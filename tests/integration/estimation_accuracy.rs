@@ -3,7 +3,7 @@
 //! its source publishes, the tags checked against the regressions they name, and bad reference
 //! input.
 
-mod common;
+use crate::common;
 use assert_cmd::Command;
 use seatrial::accuracy::{self, METHODS};
 use seatrial::evaluate::Options;

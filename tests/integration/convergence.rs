@@ -108,7 +108,7 @@ fn the_default_scheme_agrees_with_fine_rk4_on_the_mmg_figures() {
             },
         );
         // The crash stop runs RK4 in both; its own step convergence is tested above and in
-        // `tests/crash_stop.rs`.
+        // `tests/integration/crash_stop.rs`.
         let mmg = |trial: &str| !trial.starts_with("crash");
         assert!(assert_close(&base, &fine, "fine RK4", &mmg) > 10);
     }

@@ -8,7 +8,7 @@ use seatrial::physics::{ShipModel, State};
 use seatrial::trial::{Manoeuvre, Metrics, Side, TrialSpec};
 use seatrial::vessel::Vessel;
 
-mod common;
+use crate::common;
 
 /// The bundled KVLCC2 ship with its `[engine]` section replaced by `engine` (the lines after
 /// the header).

@@ -2,7 +2,7 @@
 //! so a script that spells out a standard trial gives its figures exactly; orders fire at
 //! their heading or surge-speed trigger to round-off; and bad scripts are refused.
 
-mod common;
+use crate::common;
 
 use common::{get, run};
 use seatrial::evaluate::{Options, run_file};

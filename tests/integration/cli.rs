@@ -1030,7 +1030,8 @@ fn no_tracked_file_cites_a_path_outside_the_repository() {
     let files = String::from_utf8(out.stdout).unwrap();
     let mut offenders = Vec::new();
     for f in files.lines().filter(|f| {
-        (f.ends_with(".rs") || f.ends_with(".toml") || f.ends_with(".md") || f.ends_with(".sh")) && *f != "tests/cli.rs"
+        (f.ends_with(".rs") || f.ends_with(".toml") || f.ends_with(".md") || f.ends_with(".sh"))
+            && *f != "tests/integration/cli.rs"
     }) {
         let text = std::fs::read_to_string(f).unwrap_or_default();
         // The outside notes by name, too (their file names mean nothing to a reader of this tree).

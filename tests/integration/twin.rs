@@ -4,7 +4,7 @@
 //! The example ferry (trials/vessels/twin-screw-ferry.toml) is assumed throughout: no public
 //! twin-screw coefficient set exists, so these are checks of the model, not of a ship.
 
-mod common;
+use crate::common;
 
 use common::{get, run};
 use seatrial::physics::{Controls, Regime, ShipModel, State};

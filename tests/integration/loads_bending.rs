@@ -2,7 +2,7 @@
 //! calculation, the distribution factor at its break points, still-water loads of box barges
 //! against closed forms, and bad input.
 
-mod common;
+use crate::common;
 use assert_cmd::Command;
 use seatrial::loads::bending::{self, G};
 

@@ -4,7 +4,7 @@
 //! and against the same KVLCC2 with its open-water K_T curve and the four-quadrant
 //! B4-70 astern (vessels/kvlcc2-seed.toml against vessels/kvlcc2.toml).
 
-mod common;
+use crate::common;
 
 use common::{get, vessel as load};
 use seatrial::physics::{Controls, ShipModel, State};

@@ -5,7 +5,7 @@
 use seatrial::vessel::Vessel;
 use std::path::Path;
 
-mod common;
+use crate::common;
 
 fn load(text: &str) -> Result<Vessel, seatrial::Error> {
     let d = tempfile::tempdir().unwrap();

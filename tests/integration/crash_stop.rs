@@ -3,7 +3,7 @@
 //! engine reversal timing, propeller-rotation mirror symmetry, and the KVLCC2
 //! crash stop with its stated assumptions.
 
-mod common;
+use crate::common;
 
 use seatrial::evaluate::{Options, run_trial};
 use seatrial::physics::{Controls, ShipModel, State};

@@ -1,0 +1,34 @@
+//! The integration tests, one module per concern, linked into a single test binary (one link
+//! instead of thirty keeps `cargo test` quick to build). Run one module with
+//! `cargo test --test integration validation::`.
+
+mod common;
+
+mod applicability;
+mod cli;
+mod convergence;
+mod course_stability;
+mod crash_stop;
+mod engines;
+mod environment;
+mod estimation;
+mod estimation_accuracy;
+mod fleet;
+mod form;
+mod gate;
+mod heel_on_turning;
+mod loads;
+mod loads_bending;
+mod mirror;
+mod mmg_roll;
+mod no_panic;
+mod output_safety;
+mod roll;
+mod rough_edges;
+mod scale_effect;
+mod script;
+mod seed;
+mod twin;
+mod uncertainty;
+mod validation;
+mod zigzag;
