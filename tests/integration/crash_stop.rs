@@ -19,13 +19,7 @@ fn kvlcc2() -> Vessel {
 
 /// The crash stop (rudder amidships) of a vessel from its test speed, track kept.
 fn crash_run(v: &Vessel) -> seatrial::evaluate::TrialResult {
-    let spec = TrialSpec {
-        name: "crash-stop".into(),
-        manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
-        side: Side::Starboard,
-        time_limit_s: None,
-        script: None,
-    };
+    let spec = crate::common::crash_stop_spec();
     run_trial(&ShipModel::new(v), &spec, v.test_speed_m_s, None, &Options::default()).unwrap()
 }
 
@@ -322,13 +316,7 @@ fn gathers_sternway_through_zero_speed() {
 fn crash_stop_converges_in_the_time_step() {
     let v = kvlcc2();
     let model = ShipModel::new(&v);
-    let spec = TrialSpec {
-        name: "crash-stop".into(),
-        manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
-        side: Side::Starboard,
-        time_limit_s: None,
-        script: None,
-    };
+    let spec = crate::common::crash_stop_spec();
     let run = |step: f64| {
         let opts = Options {
             step_l_over_u: step,

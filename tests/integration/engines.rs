@@ -5,7 +5,7 @@
 
 use seatrial::evaluate::{Options, run_trial};
 use seatrial::physics::{ShipModel, State};
-use seatrial::trial::{Manoeuvre, Metrics, Side, TrialSpec};
+use seatrial::trial::Metrics;
 use seatrial::vessel::Vessel;
 
 use crate::common;
@@ -36,13 +36,7 @@ fn load(text: &str) -> Result<Vessel, seatrial::Error> {
 }
 
 fn crash(v: &Vessel, step_l_over_u: f64) -> (Metrics, seatrial::sim::track::Track) {
-    let spec = TrialSpec {
-        name: "crash-stop".into(),
-        manoeuvre: Manoeuvre::CrashStop { rudder_rad: 0.0 },
-        side: Side::Starboard,
-        time_limit_s: None,
-        script: None,
-    };
+    let spec = common::crash_stop_spec();
     let opts = Options {
         step_l_over_u,
         ..Options::default()

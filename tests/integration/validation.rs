@@ -37,15 +37,7 @@ fn spec(side: Side, rudder_deg: f64) -> TrialSpec {
 /// Turn a vessel at a speed [m/s] with the default options, or RK4 at a given step.
 fn turn(v: &Vessel, speed: f64, side: Side, step: Option<f64>) -> Metrics {
     let model = ShipModel::new(v);
-    let mut opts = Options {
-        keep_tracks: false,
-        ..Options::default()
-    };
-    // A given step means fixed-step RK4 at it (the default is Dormand–Prince).
-    if let Some(s) = step {
-        opts.step_l_over_u = s;
-        opts.tolerance = None;
-    }
+    let opts = crate::common::options_at(step);
     run_trial(&model, &spec(side, 35.0), speed, None, &opts)
         .expect("turning runs")
         .metrics

@@ -16,15 +16,7 @@ fn model_vessel() -> Vessel {
 
 fn zigzag(v: &Vessel, delta: f64, psi_c: f64, side: Side, step: Option<f64>) -> Metrics {
     let model = ShipModel::new(v);
-    let mut opts = Options {
-        keep_tracks: false,
-        ..Options::default()
-    };
-    // A given step means fixed-step RK4 at it (the default is Dormand–Prince).
-    if let Some(s) = step {
-        opts.step_l_over_u = s;
-        opts.tolerance = None;
-    }
+    let opts = crate::common::options_at(step);
     let spec = TrialSpec {
         name: "zz".into(),
         manoeuvre: Manoeuvre::Zigzag {

@@ -39,6 +39,39 @@ pub fn run_at(v: &Vessel, manoeuvre: Manoeuvre, side: Side, speed_m_s: f64, tole
         .metrics
 }
 
+/// A trial to starboard named `name`, with the default time limit and no script.
+pub fn spec(name: &str, manoeuvre: Manoeuvre) -> TrialSpec {
+    TrialSpec {
+        name: name.into(),
+        manoeuvre,
+        side: Side::Starboard,
+        time_limit_s: None,
+        script: None,
+    }
+}
+
+/// The crash stop with the rudder amidships.
+pub fn crash_stop_spec() -> TrialSpec {
+    spec("crash-stop", Manoeuvre::CrashStop { rudder_rad: 0.0 })
+}
+
+/// The default options without tracks, or fixed-step RK4 at `step_l_over_u` when one is given
+/// (the default is Dormand–Prince on the MMG runs).
+pub fn options_at(step_l_over_u: Option<f64>) -> Options {
+    let opts = Options {
+        keep_tracks: false,
+        ..Options::default()
+    };
+    match step_l_over_u {
+        Some(step_l_over_u) => Options {
+            step_l_over_u,
+            tolerance: None,
+            ..opts
+        },
+        None => opts,
+    }
+}
+
 /// A metric that must be determined.
 pub fn get(m: &Metrics, k: &str) -> f64 {
     m.value(k).unwrap_or_else(|| panic!("{k}: {:?}", m.get(k)))
