@@ -113,3 +113,36 @@ fn the_default_scheme_agrees_with_fine_rk4_on_the_mmg_figures() {
         assert!(assert_close(&base, &fine, "fine RK4", &mmg) > 10);
     }
 }
+
+/// The crash stop (RK4 at the default step) against RK4 at 1/16 of it: within 0.002 L on the
+/// same ships (measured: 0.0013 L at most, the container feeder and the ro-pax ferry). Halving
+/// the step moves it less (≤ 0.0007 L, above): the low-speed model switches with the signs of
+/// u, v and n, and RK4's error across a switch does not fall steadily with the step, so the
+/// halving test alone would understate the crash stop's discretisation error.
+#[test]
+fn the_crash_stop_lies_within_two_thousandths_of_l_of_a_sixteenth_of_its_step() {
+    let mut compared = 0;
+    for f in FILES {
+        let v = Vessel::load(Path::new(f)).unwrap();
+        let base = check(&v, Options::default());
+        let fine = check(
+            &v,
+            Options {
+                step_l_over_u: seatrial::sim::DEFAULT_STEP_L_OVER_U / 16.0,
+                ..Options::default()
+            },
+        );
+        for (x, y) in base.criteria.iter().zip(&fine.criteria) {
+            if !x.trial.starts_with("crash") || x.unit != "L" {
+                continue;
+            }
+            let (Some(p), Some(q)) = (x.value, y.value) else {
+                panic!("{f} {}: undetermined", x.id);
+            };
+            println!("{f} {}: {p:.5} vs {q:.5} L", x.id);
+            assert!((p - q).abs() <= 2e-3, "{f} {}: {p} vs {q} L at 1/16 of the step", x.id);
+            compared += 1;
+        }
+    }
+    assert!(compared >= 5, "{compared} crash-stop figures compared");
+}
