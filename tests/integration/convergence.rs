@@ -33,9 +33,9 @@ fn check(v: &Vessel, opts: Options) -> VesselResult {
     r
 }
 
-/// Every judged figure of `a` against the same of `b`, within 0.001 L or 0.01° (and 0.01 s
+/// Every judged figure of `a` against the same of `b`, within `tol_l` in L or 0.01° (and 0.01 s
 /// for the few judged in time), on the criteria that `only` selects.
-fn assert_close(a: &VesselResult, b: &VesselResult, what: &str, only: &dyn Fn(&str) -> bool) -> usize {
+fn assert_close(a: &VesselResult, b: &VesselResult, what: &str, only: &dyn Fn(&str) -> bool, tol_l: f64) -> usize {
     let mut n = 0;
     assert_eq!(a.criteria.len(), b.criteria.len());
     for (x, y) in a.criteria.iter().zip(&b.criteria) {
@@ -48,7 +48,7 @@ fn assert_close(a: &VesselResult, b: &VesselResult, what: &str, only: &dyn Fn(&s
             continue;
         };
         let tol = match x.unit {
-            "L" => 1e-3,
+            "L" => tol_l,
             "deg" => 1e-2,
             _ => 1e-2,
         };
@@ -89,14 +89,21 @@ fn halving_the_tolerance_or_the_step_moves_no_judged_figure() {
             },
         );
         let all = |_: &str| true;
-        compared += assert_close(&base, &half_tol, "tolerance halved", &all);
-        compared += assert_close(&base, &half_step, "RK4 step halved", &all);
+        compared += assert_close(&base, &half_tol, "tolerance halved", &all, 1e-3);
+        compared += assert_close(&base, &half_step, "RK4 step halved", &all, 1e-3);
     }
     assert!(compared > 200, "{compared} figures compared");
 }
 
+/// The default scheme against RK4 at 1/16 of its step: the MMG figures within 0.001 L and 0.01°,
+/// and the crash stop (RK4 in both) within 0.002 L (measured: 0.0013 L at most, the container
+/// feeder and the ro-pax ferry). Halving the step moves the crash stop less (≤ 0.0007 L, above):
+/// the low-speed model switches with the signs of u, v and n, and RK4's error across a switch does
+/// not fall steadily with the step, so the halving test alone would understate its
+/// discretisation error.
 #[test]
 fn the_default_scheme_agrees_with_fine_rk4_on_the_mmg_figures() {
+    let mut crash_compared = 0;
     for f in FILES {
         let v = Vessel::load(Path::new(f)).unwrap();
         let base = check(&v, Options::default());
@@ -107,42 +114,10 @@ fn the_default_scheme_agrees_with_fine_rk4_on_the_mmg_figures() {
                 ..Options::rk4()
             },
         );
-        // The crash stop runs RK4 in both; its own step convergence is tested above and in
-        // `tests/integration/crash_stop.rs`.
         let mmg = |trial: &str| !trial.starts_with("crash");
-        assert!(assert_close(&base, &fine, "fine RK4", &mmg) > 10);
+        assert!(assert_close(&base, &fine, "fine RK4", &mmg, 1e-3) > 10);
+        let crash = |trial: &str| trial.starts_with("crash");
+        crash_compared += assert_close(&base, &fine, "1/16 of the RK4 step", &crash, 2e-3);
     }
-}
-
-/// The crash stop (RK4 at the default step) against RK4 at 1/16 of it: within 0.002 L on the
-/// same ships (measured: 0.0013 L at most, the container feeder and the ro-pax ferry). Halving
-/// the step moves it less (≤ 0.0007 L, above): the low-speed model switches with the signs of
-/// u, v and n, and RK4's error across a switch does not fall steadily with the step, so the
-/// halving test alone would understate the crash stop's discretisation error.
-#[test]
-fn the_crash_stop_lies_within_two_thousandths_of_l_of_a_sixteenth_of_its_step() {
-    let mut compared = 0;
-    for f in FILES {
-        let v = Vessel::load(Path::new(f)).unwrap();
-        let base = check(&v, Options::default());
-        let fine = check(
-            &v,
-            Options {
-                step_l_over_u: seatrial::sim::DEFAULT_STEP_L_OVER_U / 16.0,
-                ..Options::default()
-            },
-        );
-        for (x, y) in base.criteria.iter().zip(&fine.criteria) {
-            if !x.trial.starts_with("crash") || x.unit != "L" {
-                continue;
-            }
-            let (Some(p), Some(q)) = (x.value, y.value) else {
-                panic!("{f} {}: undetermined", x.id);
-            };
-            println!("{f} {}: {p:.5} vs {q:.5} L", x.id);
-            assert!((p - q).abs() <= 2e-3, "{f} {}: {p} vs {q} L at 1/16 of the step", x.id);
-            compared += 1;
-        }
-    }
-    assert!(compared >= 5, "{compared} crash-stop figures compared");
+    assert!(crash_compared >= 5, "{crash_compared} crash-stop figures compared");
 }
