@@ -93,11 +93,16 @@ impl Controls {
     /// n \[1/s\] of the single or starboard shaft and of the port shaft (unused with one
     /// propeller).
     pub fn new(rudder_rad: f64, propeller_rps: f64, propeller_rps_port: f64) -> Controls {
-        Controls::with_rudder_sin_cos(rudder_rad, rudder_rad.sin_cos(), propeller_rps, propeller_rps_port)
+        Controls::with_rudder_sin_cos(
+            rudder_rad,
+            crate::numeric::sin_cos(rudder_rad),
+            propeller_rps,
+            propeller_rps_port,
+        )
     }
 
     /// [`Controls::new`] with sin δ and cos δ known already (`rudder_sin_cos` must be
-    /// `rudder_rad.sin_cos()`, as the simulator's steady rudder keeps it).
+    /// `numeric::sin_cos(rudder_rad)`, as the simulator's steady rudder keeps it).
     #[inline]
     pub(crate) fn with_rudder_sin_cos(
         rudder_rad: f64,
@@ -105,7 +110,7 @@ impl Controls {
         propeller_rps: f64,
         propeller_rps_port: f64,
     ) -> Controls {
-        debug_assert_eq!(rudder_sin_cos, rudder_rad.sin_cos());
+        debug_assert_eq!(rudder_sin_cos, crate::numeric::sin_cos(rudder_rad));
         Controls {
             rudder_rad,
             rudder_sin_cos,
@@ -539,7 +544,7 @@ impl ShipModel {
         {
             return self.derivative_rolling(s, c, f, roll);
         }
-        let (sp, cp) = s.psi.sin_cos();
+        let (sp, cp) = crate::numeric::sin_cos(s.psi);
         let (c_north, c_east) = self.env.current_m_s;
         self.add_wind(s, sp, cp, &mut f);
         let [u_dot, v_dot, r_dot] = self.accelerations(s, &f);
@@ -565,7 +570,7 @@ impl ShipModel {
         let p_dot = roll.roll_acceleration(s, hull_y, rudder_y);
         f.y += self.half_rho_l_d * q * roll.y_phi * s.phi;
         f.n += self.half_rho_l2_d * q * roll.n_phi * s.phi;
-        let (sp, cp) = s.psi.sin_cos();
+        let (sp, cp) = crate::numeric::sin_cos(s.psi);
         let (c_north, c_east) = self.env.current_m_s;
         self.add_wind(s, sp, cp, &mut f);
         let [u_dot, v_dot, r_dot] = self.accelerations(s, &f);
@@ -590,7 +595,7 @@ impl ShipModel {
             let (c_north, c_east) = self.env.current_m_s;
             let u_g = s.u + c_north * cp + c_east * sp;
             let v_g = s.v - c_north * sp + c_east * cp;
-            let (sr, cr) = (from - s.psi).sin_cos();
+            let (sr, cr) = crate::numeric::sin_cos(from - s.psi);
             let (xa, ya, na) = w.forces(u_g + v_true * cr, v_g + v_true * sr);
             f.x += xa;
             f.y += ya;

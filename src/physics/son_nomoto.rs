@@ -300,7 +300,7 @@ impl SonNomoto {
         let l = self.length_m;
         let big_u = s.speed();
         let (u2l, u2l2) = (big_u * big_u / l, big_u * big_u / (l * l));
-        let (sp, cp) = s.psi.sin_cos();
+        let (sp, cp) = crate::numeric::sin_cos(s.psi);
         let cphi = s.phi.cos();
         State {
             u: f.x * u2l / m.m11,

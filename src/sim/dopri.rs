@@ -67,6 +67,14 @@ pub struct Scales {
 /// `s + h Σ a_i k_i`.
 #[inline]
 fn combo(s: &State, h: f64, terms: &[(f64, &State)]) -> State {
+    combo_of::<true>(s, h, terms)
+}
+
+/// [`combo`], of the roll rate and heel too only when `ROLL`: a model without roll keeps p and
+/// φ zero and its derivatives of them zero, so leaving them as in `s` is exact (the same bits:
+/// 0 + w·0 is 0), and a step of a planar model does a quarter less of this arithmetic.
+#[inline]
+fn combo_of<const ROLL: bool>(s: &State, h: f64, terms: &[(f64, &State)]) -> State {
     let mut o = *s;
     for &(a, k) in terms {
         let w = h * a;
@@ -76,8 +84,10 @@ fn combo(s: &State, h: f64, terms: &[(f64, &State)]) -> State {
         o.x += w * k.x;
         o.y += w * k.y;
         o.psi += w * k.psi;
-        o.p += w * k.p;
-        o.phi += w * k.phi;
+        if ROLL {
+            o.p += w * k.p;
+            o.phi += w * k.phi;
+        }
     }
     o
 }
@@ -153,6 +163,24 @@ pub(super) fn step<D: Dynamics + ?Sized>(
     h: f64,
     sc: &Scales,
 ) -> Step {
+    if model.roll_coupled() {
+        step_of::<D, true>(model, s, k1, act, h, sc)
+    } else {
+        step_of::<D, false>(model, s, k1, act, h, sc)
+    }
+}
+
+/// [`step`], with the roll components integrated only when `ROLL` (see [`combo_of`]).
+#[inline]
+fn step_of<D: Dynamics + ?Sized, const ROLL: bool>(
+    model: &D,
+    s: &State,
+    k1: &State,
+    act: &Actuators,
+    h: f64,
+    sc: &Scales,
+) -> Step {
+    let combo = combo_of::<ROLL>;
     let k2 = model.derivative(&combo(s, h, &[(A21, k1)]), &act.after(C2 * h));
     let k3 = model.derivative(&combo(s, h, &[(A31, k1), (A32, &k2)]), &act.after(C3 * h));
     let k4 = model.derivative(&combo(s, h, &[(A41, k1), (A42, &k2), (A43, &k3)]), &act.after(C4 * h));

@@ -265,7 +265,7 @@ impl Actuators {
         let sin_cos = if rudder_rad.to_bits() == order.to_bits() {
             sin_cos
         } else {
-            rudder_rad.sin_cos()
+            roots::sin_cos(rudder_rad)
         };
         Controls::with_rudder_sin_cos(rudder_rad, sin_cos, propeller_rps, propeller_rps_port)
     }
@@ -273,7 +273,7 @@ impl Actuators {
     /// Order the rudder to `angle_rad`.
     fn order_rudder(&mut self, angle_rad: f64) {
         self.rudder.order = angle_rad;
-        self.rudder_order_sin_cos = (angle_rad, angle_rad.sin_cos());
+        self.rudder_order_sin_cos = (angle_rad, roots::sin_cos(angle_rad));
     }
 
     /// The shafts that are solved (the port shaft of a single screw follows the first).
@@ -462,7 +462,7 @@ pub fn run<D: Dynamics + ?Sized>(
                 order: start.rudder_rad,
                 rate: model.rudder_rate_rad_s(),
             },
-            rudder_order_sin_cos: (start.rudder_rad, start.rudder_rad.sin_cos()),
+            rudder_order_sin_cos: (start.rudder_rad, roots::sin_cos(start.rudder_rad)),
             engine,
             engine_port: engine,
             twin: model.twin_shafts(),
