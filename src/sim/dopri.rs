@@ -153,26 +153,10 @@ impl Step {
     }
 }
 
-/// One Dormand–Prince step of length `h` from `s` (derivative `k1`).
+/// One Dormand–Prince step of length `h` from `s` (derivative `k1`); the roll components are
+/// integrated only when `ROLL` (the model's [`Dynamics::roll_coupled`], see [`combo_of`]).
 #[inline]
-pub(super) fn step<D: Dynamics + ?Sized>(
-    model: &D,
-    s: &State,
-    k1: &State,
-    act: &Actuators,
-    h: f64,
-    sc: &Scales,
-) -> Step {
-    if model.roll_coupled() {
-        step_of::<D, true>(model, s, k1, act, h, sc)
-    } else {
-        step_of::<D, false>(model, s, k1, act, h, sc)
-    }
-}
-
-/// [`step`], with the roll components integrated only when `ROLL` (see [`combo_of`]).
-#[inline]
-fn step_of<D: Dynamics + ?Sized, const ROLL: bool>(
+pub(super) fn step<D: Dynamics + ?Sized, const ROLL: bool>(
     model: &D,
     s: &State,
     k1: &State,
@@ -341,7 +325,7 @@ mod tests {
         let mut errors = Vec::new();
         for h in [0.4, 0.2, 0.1] {
             let k1 = Linear.derivative(&s0, &actuators().after(0.0));
-            let st = step(&Linear, &s0, &k1, &actuators(), h, &sc);
+            let st = step::<_, false>(&Linear, &s0, &k1, &actuators(), h, &sc);
             let dense = st.dense(&s0, &k1, h);
             assert_eq!(dense.at(0.0), s0);
             let end = dense.at(1.0);

@@ -472,11 +472,13 @@ pub fn run<D: Dynamics + ?Sized>(
     let psi0 = ex.psi0;
     let mut t = 0.0_f64;
     let mut state = start.state;
+    // Whether the state's roll components move (a planar model's stay zero and are not summed).
+    let roll = model.roll_coupled();
     let mut track = Track {
         samples: Vec::with_capacity(512),
         fired: Vec::new(),
         end: End::TimeLimit,
-        roll: model.roll_coupled(),
+        roll,
     };
     ex.fire_due(t, &state, false, 0, &mut track.fired);
     let mut deriv = model.derivative(&state, &ex.controls());
@@ -557,7 +559,11 @@ pub fn run<D: Dynamics + ?Sized>(
             Scheme::DormandPrince { tolerance, scales, .. } => {
                 let planned = h;
                 loop {
-                    let st = dopri::step(model, &state, &deriv, &act, h, &scales);
+                    let st = if roll {
+                        dopri::step::<_, true>(model, &state, &deriv, &act, h, &scales)
+                    } else {
+                        dopri::step::<_, false>(model, &state, &deriv, &act, h, &scales)
+                    };
                     let ratio = st.error / tolerance;
                     let (f, ln_ratio) = controller.factor(ratio);
                     // Accept, or retry shorter; a step already at the time tolerance is taken.
