@@ -333,6 +333,12 @@ impl ShipModel {
         &self.env
     }
 
+    /// Whether the wind acts on this ship (a wind in the environment and `[windage]` in the
+    /// vessel): its forces then depend on the heading, and a turn has no steady state.
+    pub fn feels_wind(&self) -> bool {
+        self.env.wind.is_some() && self.vessel.windage.is_some()
+    }
+
     /// The force model in use.
     pub fn regime(&self) -> Regime {
         self.regime
@@ -689,6 +695,14 @@ impl ShipModel {
         if let Some(sn) = &self.vessel.son_nomoto {
             return sn.steady_turn(guess, controls);
         }
+        self.planar_steady_turn(guess, controls).map(|(s, _)| s)
+    }
+
+    /// The planar (3-DOF) steady turn of [`Self::steady_turn`] with the Jacobian
+    /// ∂(u̇, v̇, ṙ)/∂(u, v, r) \[SI\] of Newton's last iteration: central differences at an
+    /// iterate within about 10⁻⁶ of the scales from the answer, so the linearisation there
+    /// (its eigenvalues decide the equilibrium's stability). The heel stays at `guess`'s.
+    pub fn planar_steady_turn(&self, guess: &State, controls: &Controls) -> Option<(State, Matrix3<f64>)> {
         let acc = |s: &State| {
             let d = self.derivative(s, controls);
             Vector3::new(d.u, d.v, d.r)
@@ -731,7 +745,7 @@ impl ShipModel {
             // shows (a step below 1e-10 of the scales and 1e-4 of the one before), when the
             // next correction would be about norm³/last² ≤ 1e-18 and is not worth a Jacobian.
             if norm <= 1e-13 || (norm <= 1e-10 && norm <= 1e-4 * last_norm) {
-                return Some(s);
+                return Some((s, jac));
             }
             last_norm = norm;
         }

@@ -479,6 +479,7 @@ pub fn run<D: Dynamics + ?Sized>(
         fired: Vec::new(),
         end: End::TimeLimit,
         roll,
+        equilibrium: None,
     };
     ex.fire_due(t, &state, false, 0, &mut track.fired);
     let mut deriv = model.derivative(&state, &ex.controls());

@@ -62,6 +62,9 @@ pub struct Track {
     pub end: End,
     /// Whether the model rolls (heel and roll rate are part of the state).
     pub roll: bool,
+    /// The equilibrium the run was shown to settle onto, when its stop rule found one (a
+    /// turning circle's, see `trial::settle::Attraction`); reflected with the track.
+    pub equilibrium: Option<crate::physics::State>,
 }
 
 /// Which state component to interpolate.
@@ -310,6 +313,7 @@ impl Track {
             fired,
             end: self.end,
             roll: self.roll,
+            equilibrium: self.equilibrium,
         }
     }
 
@@ -335,6 +339,7 @@ impl Track {
             fired: self.fired.clone(),
             end: self.end,
             roll: self.roll,
+            equilibrium: self.equilibrium.map(|e| e.mirrored()),
         }
     }
 

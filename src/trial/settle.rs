@@ -90,8 +90,21 @@ pub fn steady_of_rolling(model: &ShipModel, track: &crate::sim::track::Track) ->
 /// fold of an instability loop it could otherwise land on the unstable branch,
 /// which no trial can reach. Otherwise the simulated state is returned.
 pub fn steady_state(model: &ShipModel, s: &Sample) -> State {
+    steady_state_from(model, s, None)
+}
+
+/// [`steady_state`] with Newton started from `guess` when given (an equilibrium already
+/// found at the same controls), else from the sample; the closeness is still judged against
+/// the sample.
+pub fn steady_state_from(model: &ShipModel, s: &Sample, guess: Option<State>) -> State {
     let c = s.controls();
-    let Some(eq) = model.steady_turn(&s.state, &c) else {
+    let start = guess.map_or(s.state, |g| State {
+        x: s.state.x,
+        y: s.state.y,
+        psi: s.state.psi,
+        ..g
+    });
+    let Some(eq) = model.steady_turn(&start, &c) else {
         return s.state;
     };
     let u = s.state.speed();
@@ -100,4 +113,86 @@ pub fn steady_state(model: &ShipModel, s: &Sample) -> State {
         && ((eq.v - s.state.v) / u).abs() <= 0.01
         && ((eq.u - s.state.u) / u).abs() <= 0.01;
     if close { eq } else { s.state }
+}
+
+/// Bound on each nondimensional distance of a state from its equilibrium turn (|Δu|/U,
+/// |Δv|/U, |Δr|·L/U) for [`Attraction`] to call the turn settled: the bound within which
+/// [`steady_state`] accepts Newton's answer.
+pub const ATTRACTION_DISTANCE: f64 = 0.01;
+
+/// Bound on the linearisation's relative error at the state for [`Attraction`]: the
+/// accelerations predicted by the Jacobian at the equilibrium from the state's distance to it
+/// must match the simulated ones to this fraction.
+pub const ATTRACTION_LINEARITY: f64 = 0.1;
+
+/// A settling rule for a planar ship in still air, shown rather than waited for: the turn has
+/// settled once its state lies close to the equilibrium turn at the held controls
+/// ([`ATTRACTION_DISTANCE`]), that equilibrium is linearly stable (every eigenvalue of the
+/// Jacobian ∂(u̇, v̇, ṙ)/∂(u, v, r) there has a negative real part) and the linearisation holds
+/// at the state (the simulated accelerations are the Jacobian's prediction within
+/// [`ATTRACTION_LINEARITY`]). From there the motion decays onto the equilibrium; the steady
+/// figures are that equilibrium's whichever rule ends the run.
+///
+/// The equilibrium is found once, by Newton from the first state fed; a sample at other
+/// controls (an engine at its torque limit moving the revolutions) or a Newton that fails or
+/// lands on an unstable equilibrium gives the rule up ([`Attraction::update`] returns `None`),
+/// and the run is left to [`Settle`].
+#[derive(Debug, Clone)]
+pub struct Attraction<'a> {
+    model: &'a ShipModel,
+    found: Option<(State, nalgebra::Matrix3<f64>, crate::physics::Controls)>,
+    shown: bool,
+}
+
+impl<'a> Attraction<'a> {
+    /// The rule for `model`, or `None` where it does not apply: a rolling ship (its largest
+    /// heel is read from the simulated approach) or a ship in wind (no steady turn exists).
+    pub fn new(model: &'a ShipModel) -> Option<Attraction<'a>> {
+        (!model.rolls() && !model.feels_wind()).then_some(Attraction {
+            model,
+            found: None,
+            shown: false,
+        })
+    }
+
+    /// The equilibrium turn, once the rule has shown the turn settling onto it.
+    pub fn equilibrium(&self) -> Option<State> {
+        self.found.filter(|_| self.shown).map(|(eq, _, _)| eq)
+    }
+
+    /// Feed the newest sample: `Some(true)` once the turn is shown to settle, `Some(false)`
+    /// while it is not yet close enough, `None` when the rule has given up.
+    pub fn update(&mut self, s: &Sample) -> Option<bool> {
+        let c = s.controls();
+        let (eq, jac, at) = match self.found {
+            Some(f) => f,
+            None => {
+                let (eq, jac) = self.model.planar_steady_turn(&s.state, &c)?;
+                let stable = jac.complex_eigenvalues().iter().all(|z| z.re < 0.0);
+                if !stable {
+                    return None;
+                }
+                *self.found.insert((eq, jac, c))
+            }
+        };
+        if at != c {
+            return None;
+        }
+        let u = s.state.speed();
+        let l = self.model.length_m();
+        let d = nalgebra::Vector3::new(s.state.u - eq.u, s.state.v - eq.v, s.state.r - eq.r);
+        let close = (d[0] / u).abs() <= ATTRACTION_DISTANCE
+            && (d[1] / u).abs() <= ATTRACTION_DISTANCE
+            && (d[2] * l / u).abs() <= ATTRACTION_DISTANCE;
+        if !close {
+            return Some(false);
+        }
+        let predicted = jac * d;
+        let simulated = nalgebra::Vector3::new(s.deriv.u, s.deriv.v, s.deriv.r);
+        // Nondimensional accelerations: u̇·L/U², v̇·L/U², ṙ·L²/U².
+        let nd = nalgebra::Vector3::new(l / (u * u), l / (u * u), l * l / (u * u));
+        let error = (simulated - predicted).component_mul(&nd).amax();
+        self.shown = error <= ATTRACTION_LINEARITY * predicted.component_mul(&nd).amax();
+        Some(self.shown)
+    }
 }

@@ -1,16 +1,18 @@
 //! Turning circle (MSC.137(76) §5.3.1; MSC/Circ.1053; ITTC 7.5-04-02-01).
 //!
 //! Program: rudder to δ on the chosen side at t = 0, held. The run ends once the
-//! heading has changed 360° and the turn has settled: the nondimensional yaw and
-//! surge accelerations |ṙ|·L²/U² and |u̇|·L/U² both stay below
-//! [`SETTLED_ACCELERATION`](super::settle::SETTLED_ACCELERATION) for one L/U of time; the steady figures are then
-//! those of the exact equilibrium turn (see [`measure`]). Figures are of the midship
+//! heading has changed 360° and the turn has settled: shown to settle onto a linearly
+//! stable equilibrium turn ([`Attraction`], a planar ship in still air), or the
+//! nondimensional yaw and surge accelerations |ṙ|·L²/U² and |u̇|·L/U² both below
+//! [`SETTLED_ACCELERATION`](super::settle::SETTLED_ACCELERATION) for one L/U of time
+//! ([`Settle`]); the steady figures are then those of the exact equilibrium turn (see
+//! [`measure`]). Figures are of the midship
 //! point, in the frame of the original heading, from the position at the order.
 
 use super::Manoeuvre;
 use super::load::{LoadCx, not_engine, not_script, not_spin, reject, within_max, zigzag_only};
 use super::schema::{SideSpec, TrialKindName};
-use super::settle::{Settle, steady_state};
+use super::settle::{Attraction, Settle, steady_state_from};
 use super::{Metrics, Side};
 use crate::physics::{ShipModel, State};
 use crate::sim::program::{Action, Program, Trigger};
@@ -33,13 +35,47 @@ pub fn plan(rudder_rad: f64, side: Side) -> Program {
     )
 }
 
-/// The stop rule: 360° of heading change, then settled for one L/U.
-pub fn stop_rule(side: Side, length_m: f64, speed0_m_s: f64) -> impl FnMut(&Track) -> bool {
-    let mut settle = Settle::new(length_m, length_m / speed0_m_s);
-    move |track: &Track| {
+/// The stop rule: 360° of heading change, then settled: shown to settle by
+/// [`Attraction`] (a planar ship in still air), or settled for one L/U by [`Settle`],
+/// whichever comes first.
+pub struct StopRule<'a> {
+    side: Side,
+    settle: Settle,
+    attraction: Option<Attraction<'a>>,
+}
+
+impl<'a> StopRule<'a> {
+    /// The rule for a turn of `model` to `side` from an approach at `speed0_m_s`.
+    pub fn new(model: &'a ShipModel, side: Side, speed0_m_s: f64) -> StopRule<'a> {
+        let length_m = model.length_m();
+        StopRule {
+            side,
+            settle: Settle::new(length_m, length_m / speed0_m_s),
+            attraction: Attraction::new(model),
+        }
+    }
+
+    /// The equilibrium turn [`Attraction`] showed the run settling onto, when that rule ended
+    /// it: kept in the track as the start for [`measure`]'s Newton, which then confirms it in
+    /// one iteration.
+    pub fn equilibrium(&self) -> Option<State> {
+        self.attraction.as_ref().and_then(Attraction::equilibrium)
+    }
+}
+
+impl crate::sim::StopRule for StopRule<'_> {
+    fn done(&mut self, track: &Track) -> bool {
         let s = track.last();
         let psi0 = track.samples[0].state.psi;
-        side.sign() * (s.state.psi - psi0) >= 2.0 * PI && settle.update(s)
+        if self.side.sign() * (s.state.psi - psi0) < 2.0 * PI {
+            return false;
+        }
+        // Both rules see every sample from 360° on, so that either can end the run.
+        let shown = self.attraction.as_mut().and_then(|a| a.update(s));
+        if shown.is_none() {
+            self.attraction = None;
+        }
+        self.settle.update(s) || shown == Some(true)
     }
 }
 
@@ -73,8 +109,9 @@ pub(crate) fn never_reached(deg: f64, time_limit_s: f64, reached_rad: f64) -> St
 /// Measure the turning-circle figures from a track. The steady figures are
 /// those of the exact equilibrium turn at the final controls, found by Newton's
 /// method from the settled end of the track (so they do not depend on the
-/// instant the settling rule fired); the simulated approach to it is the
-/// evidence that the turn does settle.
+/// instant the settling rule fired), or from the track's `equilibrium` when the
+/// stop rule found it (the same root, confirmed in one iteration); the simulated
+/// approach to it is the evidence that the turn does settle.
 pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) -> Metrics {
     let length_m = model.length_m();
     let mut m = Metrics::new();
@@ -147,7 +184,7 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
         "steady_drift_deg",
         "steady_yaw_rate_deg_s",
     ];
-    let mut steady = (track.end == End::Complete).then(|| steady_state(model, track.last()));
+    let mut steady = (track.end == End::Complete).then(|| steady_state_from(model, track.last(), track.equilibrium));
     if steady.is_none()
         && reached >= 2.0 * PI
         && model.rolls()
@@ -203,8 +240,11 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     };
     let program = plan(rudder_rad, c.spec.side);
     let set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
-    let mut stop = stop_rule(c.spec.side, c.length_m, c.approach_speed_m_s);
-    let track = c.run_or_reflect(&program, &set, &mut stop)?;
+    let mut stop = StopRule::new(c.model, c.spec.side, c.approach_speed_m_s);
+    let mut track = c.run_or_reflect(&program, &set, &mut stop)?;
+    if c.mirror.is_none() {
+        track.equilibrium = stop.equilibrium();
+    }
     let metrics = measure(&track, c.spec.side, c.model, set.time_limit_s);
     Ok(super::context::Outcome::new(set.time_limit_s, metrics, track, false))
 }

@@ -28,6 +28,7 @@ mod rough_edges;
 mod scale_effect;
 mod script;
 mod seed;
+mod settling;
 mod twin;
 mod uncertainty;
 mod validation;
