@@ -10,8 +10,8 @@
 # resident memory of a 20 000-vessel check with --junit --json (one run: it should stay flat);
 # and, when valgrind is installed, the instructions executed by a 300-vessel check on one thread
 # (with the JSON, then also with --junit) and by a check of the example fleet (trials/fleet/, 20
-# estimated designs): a count that does not wander with the machine's load as wall times do on a
-# shared virtual machine.
+# estimated designs), SHA-256's own instructions left out (see `count`): a count that does not
+# wander with the machine's load as wall times do on a shared virtual machine.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rev="${1:-HEAD~1}"
@@ -56,10 +56,16 @@ for which in "$rev:$work/old-target/release/seatrial" "this checkout:target/rele
   printf '  %-48s %8.3f s %8d kB\n' "20 000 vessels, --junit --json (one run)" "${t% *}" "${t#* }"
 done
 if command -v valgrind >/dev/null; then
-  echo "instructions executed (valgrind), 300 vessels, --jobs 1"
+  echo "instructions executed (valgrind, SHA-256 left out), 300 vessels, --jobs 1"
   for which in "$rev:$work/old-target/release/seatrial" "this checkout:target/release/seatrial"; do
     name=${which%%:*}; b=$(realpath "${which#*:}")
-    count() { valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file=/dev/null "$@" 2>&1 >/dev/null | awk '/I *refs/ {print $NF}'; }
+    # Valgrind's simulated CPU has no SHA extensions, so the digests of the JSON entries and
+    # the inputs run in software there (about 30 % of the count; about 2 % of the time on a
+    # CPU with SHA-NI, by perf): the count is printed without SHA-256's own instructions.
+    count() {
+      valgrind --tool=cachegrind --cache-sim=no --cachegrind-out-file="$work/cg.out" "$@" >/dev/null 2>&1 || true
+      cg_annotate "$work/cg.out" | awk '/PROGRAM TOTALS/ {gsub(",","",$1); t=$1} /sha2::sha256/ {gsub(",","",$1); s+=$1} END {printf "%d\n", t-s}'
+    }
     json=$(count "$b" check "$work/fleet300" --jobs 1 -q --json "$work/r.json")
     junit=$(count "$b" check "$work/fleet300" --jobs 1 -q --json "$work/r.json" --junit "$work/r.xml")
     # The example fleet: 20 estimated designs (mirror-symmetric, where the synthetic ones, scaled
