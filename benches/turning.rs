@@ -1,5 +1,6 @@
 //! KVLCC2 benchmarks at the default (converged) step: one 35° turning circle,
-//! one 10°/10° zig-zag, one crash stop, and the whole `check` programme for one vessel;
+//! one 10°/10° zig-zag, one crash stop, and the whole `check` programme for one vessel (on one
+//! thread, and on all cores with its trials side by side);
 //! and the twin-screw ferry's spin on the spot (half ahead against half astern).
 
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -59,7 +60,13 @@ fn bench(c: &mut Criterion) {
     c.bench_function("crash_stop_kvlcc2", |b| {
         b.iter(|| run_trial(black_box(&full_model), &crash, full.test_speed_m_s, None, &opts).unwrap())
     });
+    // The programme's compute on one thread (its trials in turn, as before they ran side by
+    // side), and its wall time on every core of rayon's global pool, as `check` of one vessel.
+    let one_thread = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a pool");
     c.bench_function("check_programme_kvlcc2", |b| {
+        b.iter(|| one_thread.install(|| seatrial::evaluate::check_vessel(black_box(&full), 0, &opts)))
+    });
+    c.bench_function("check_programme_kvlcc2_all_cores", |b| {
         b.iter(|| seatrial::evaluate::check_vessel(black_box(&full), 0, &opts))
     });
     let ferry =

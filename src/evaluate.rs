@@ -474,17 +474,40 @@ pub fn run_specs(
     let symmetric = opts.reflect_sides
         && !vessel.low_speed_only
         && approach_rps.is_some_and(|n| model.is_mirror_symmetric(speed_m_s, n));
-    let mut integrated: Vec<(&TrialSpec, Track)> = Vec::new();
-    for spec in specs {
+    let timed = |spec: &TrialSpec, twin: Option<&Track>, keep_raw: bool| {
         let started = opts.time_trials.then(std::time::Instant::now);
+        let run = run_trial_reflecting(&model, spec, speed_m_s, propeller_rps, opts, twin, keep_raw);
+        run.map(|(mut r, raw)| {
+            r.elapsed_s = started.map(|t| t.elapsed().as_secs_f64());
+            (r, raw)
+        })
+    };
+    // The trials that integrate (all but those reflecting a twin) run side by side on the
+    // current pool first; the loop below then takes their results in order and reflects the
+    // rest, exactly as if every trial had run in turn (where a twin failed, the trial that was
+    // to reflect it is integrated there instead).
+    let mut ahead: Vec<Option<_>> = {
+        use rayon::prelude::*;
+        let integrates = integrating(specs, symmetric);
+        specs
+            .par_iter()
+            .zip(integrates)
+            .map(|(spec, integrates)| integrates.then(|| timed(spec, None, symmetric && reflectable(spec))))
+            .collect()
+    };
+    let mut integrated: Vec<(&TrialSpec, Track)> = Vec::new();
+    for (spec, ran) in specs.iter().zip(ahead.iter_mut()) {
         let twin = integrated
             .iter()
             .find(|(other, _)| mirror_twins(spec, other))
             .map(|(_, track)| track);
         let keep_raw = symmetric && twin.is_none() && reflectable(spec);
-        match run_trial_reflecting(&model, spec, speed_m_s, propeller_rps, opts, twin, keep_raw) {
-            Ok((mut r, raw)) => {
-                r.elapsed_s = started.map(|t| t.elapsed().as_secs_f64());
+        let result = match ran.take() {
+            Some(result) if twin.is_none() => result,
+            _ => timed(spec, twin, keep_raw),
+        };
+        match result {
+            Ok((r, raw)) => {
                 out.trials.push(r);
                 if let Some(track) = raw {
                     integrated.push((spec, track));
@@ -511,6 +534,22 @@ pub fn run_specs(
 /// model: a turning circle or zig-zag, on its own time limit (the others either turn both ways
 /// already, as a spiral or pull-out, or move the engines, which a single screw's rotation makes
 /// one-sided at low speed).
+/// Which of `specs` integrate when every trial succeeds: all but those that find a twin to the
+/// other side integrated before them (on a mirror-symmetric ship), as [`run_specs`] decides.
+fn integrating(specs: &[TrialSpec], symmetric: bool) -> Vec<bool> {
+    let mut sources: Vec<&TrialSpec> = Vec::new();
+    specs
+        .iter()
+        .map(|spec| {
+            let reflects = sources.iter().any(|other| mirror_twins(spec, other));
+            if !reflects && symmetric && reflectable(spec) {
+                sources.push(spec);
+            }
+            !reflects
+        })
+        .collect()
+}
+
 fn reflectable(spec: &TrialSpec) -> bool {
     spec.script.is_none() && matches!(spec.manoeuvre, Manoeuvre::Turning { .. } | Manoeuvre::Zigzag { .. })
 }
@@ -568,4 +607,45 @@ pub fn judge_all(vessel: &Vessel, trials: &[TrialResult], standards: Selection) 
         vessel.track_reach_limit_l,
         standards,
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::trial::Side;
+
+    fn spec(manoeuvre: Manoeuvre, side: Side) -> TrialSpec {
+        TrialSpec {
+            name: "t".into(),
+            manoeuvre,
+            side,
+            time_limit_s: None,
+            script: None,
+        }
+    }
+
+    // The trials run ahead on the pool are those the loop integrates: on a mirror-symmetric ship
+    // the first of each pair (to either side), every one that has no twin before it, and every
+    // trial of a one-sided ship.
+    #[test]
+    fn integrating_is_what_the_loop_integrates() {
+        let turn = Manoeuvre::Turning { rudder_rad: 0.6 };
+        let zz = Manoeuvre::Zigzag {
+            rudder_rad: 0.17,
+            check_rad: 0.17,
+            executes: 5,
+        };
+        let crash = Manoeuvre::CrashStop { rudder_rad: 0.0 };
+        let specs = [
+            spec(turn, Side::Port),
+            spec(turn, Side::Starboard),
+            spec(zz, Side::Starboard),
+            spec(crash, Side::Starboard),
+            spec(zz, Side::Starboard),
+            spec(zz, Side::Port),
+            spec(turn, Side::Port),
+        ];
+        assert_eq!(integrating(&specs, true), [true, false, true, true, true, false, true]);
+        assert_eq!(integrating(&specs, false), [true; 7]);
+    }
 }

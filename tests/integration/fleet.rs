@@ -575,3 +575,50 @@ fn a_result_rendered_for_less_still_reaches_every_target() {
     assert!(whole[1].contains("testcase") && whole[2].contains("broken.toml"));
     assert_eq!(whole, less);
 }
+
+/// The trials of one file run side by side on the pool (the integrated ones first, the reflected
+/// ones from their twins after): `run` on one thread and on three gives the same JSON and the same
+/// tracks, byte for byte, for a mirror-symmetric ship (an estimated VLCC, whose port trials are
+/// reflected) with trials of every kind the programme has.
+#[test]
+fn one_files_trials_side_by_side_are_byte_identical() {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::copy("trials/fleet/01-vlcc.toml", d.path().join("v.toml")).unwrap();
+    let script = "vessel = \"v.toml\"\n\
+        [[trial]]\nkind = \"turning\"\nrudder_deg = 35\nside = \"both\"\n\
+        [[trial]]\nkind = \"zigzag\"\nrudder_deg = 10\ncheck_deg = 10\nside = \"both\"\n\
+        [[trial]]\nkind = \"crash-stop\"\n\
+        [[trial]]\nkind = \"zigzag\"\nrudder_deg = 20\ncheck_deg = 20\nside = \"both\"\n\
+        [[trial]]\nkind = \"turning\"\nrudder_deg = 20\nside = \"both\"\n";
+    std::fs::write(d.path().join("t.toml"), script).unwrap();
+    let mut outs = Vec::new();
+    for threads in ["1", "3"] {
+        let out = d.path().join(format!("out{threads}"));
+        let json = seatrial()
+            .current_dir(d.path())
+            .env("RAYON_NUM_THREADS", threads)
+            .args(["run", "t.toml", "--format", "json", "--out"])
+            .arg(&out)
+            .output()
+            .unwrap();
+        assert!(
+            json.status.code().is_some_and(|c| c <= 1),
+            "{}",
+            String::from_utf8_lossy(&json.stderr)
+        );
+        let mut tracks: Vec<(String, String)> = std::fs::read_dir(out.join("t"))
+            .unwrap()
+            .map(|e| {
+                let p = e.unwrap().path();
+                (p.file_name().unwrap().to_string_lossy().into_owned(), read(&p))
+            })
+            .collect();
+        tracks.sort();
+        let text = String::from_utf8(json.stdout)
+            .unwrap()
+            .replace(&format!("out{threads}"), "out");
+        outs.push((text, tracks));
+    }
+    assert_eq!(outs[0].1.len(), 9, "one track a trial");
+    assert_eq!(outs[0], outs[1]);
+}
