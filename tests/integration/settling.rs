@@ -11,7 +11,7 @@ use seatrial::sim::Start;
 use seatrial::sim::track::{End, Track};
 use seatrial::trial::context::Context;
 use seatrial::trial::settle::{Attraction, Settle, steady_state};
-use seatrial::trial::{Manoeuvre, Side, TrialSpec, turning};
+use seatrial::trial::{Manoeuvre, Side, turning};
 use seatrial::vessel::Vessel;
 use std::f64::consts::PI;
 use std::path::Path;
@@ -37,15 +37,12 @@ const SHIPS: [&str; 11] = [
 fn turn(v: &Vessel, model: &ShipModel, stop: &mut dyn seatrial::sim::StopRule) -> Track {
     let u = v.test_speed_m_s;
     let rps = model.self_propulsion_rps(u).unwrap();
-    let spec = TrialSpec {
-        name: "t".into(),
-        manoeuvre: Manoeuvre::Turning {
+    let spec = crate::common::spec(
+        "t",
+        Manoeuvre::Turning {
             rudder_rad: 35f64.to_radians(),
         },
-        side: Side::Starboard,
-        time_limit_s: None,
-        script: None,
-    };
+    );
     let opts = Options::default();
     let c = Context {
         model,
