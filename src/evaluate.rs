@@ -530,10 +530,6 @@ pub fn run_specs(
     out
 }
 
-/// Whether a trial's track can stand for its twin to the other side on a mirror-symmetric
-/// model: a turning circle or zig-zag, on its own time limit (the others either turn both ways
-/// already, as a spiral or pull-out, or move the engines, which a single screw's rotation makes
-/// one-sided at low speed).
 /// Which of `specs` integrate when every trial succeeds: all but those that find a twin to the
 /// other side integrated before them (on a mirror-symmetric ship), as [`run_specs`] decides.
 fn integrating(specs: &[TrialSpec], symmetric: bool) -> Vec<bool> {
@@ -550,6 +546,10 @@ fn integrating(specs: &[TrialSpec], symmetric: bool) -> Vec<bool> {
         .collect()
 }
 
+/// Whether a trial's track can stand for its twin to the other side on a mirror-symmetric
+/// model: a turning circle or zig-zag, on its own time limit (the others either turn both ways
+/// already, as a spiral or pull-out, or move the engines, which a single screw's rotation makes
+/// one-sided at low speed).
 fn reflectable(spec: &TrialSpec) -> bool {
     spec.script.is_none() && matches!(spec.manoeuvre, Manoeuvre::Turning { .. } | Manoeuvre::Zigzag { .. })
 }

@@ -486,6 +486,8 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
+
     /// `indented` as `str::lines` defines it, for the comparison.
     fn indented_by_lines(text: &str) -> String {
         text.lines().map(|l| format!("    {l}")).collect::<Vec<_>>().join("\n")
@@ -518,8 +520,6 @@ mod tests {
             assert_eq!(indented(text), indented_by_lines(text), "{text:?}");
         }
     }
-
-    use super::*;
 
     #[test]
     fn streamed_document_equals_pretty_printing_the_whole() {

@@ -77,11 +77,7 @@ pub fn steady_of_rolling(model: &ShipModel, track: &crate::sim::track::Track) ->
         .map(|s| s.state.phi)
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
     let eq = model.steady_turn(&last.state, &last.controls())?;
-    let u = last.state.speed();
-    let close = ((eq.r - last.state.r) * model.length_m() / u).abs() <= 0.01
-        && ((eq.v - last.state.v) / u).abs() <= 0.01
-        && ((eq.u - last.state.u) / u).abs() <= 0.01;
-    close.then_some((eq, 0.5 * (hi - lo)))
+    near_equilibrium(model, &last.state, &eq).then_some((eq, 0.5 * (hi - lo)))
 }
 
 /// The exact equilibrium (u̇ = v̇ = ṙ = 0) at the controls of a settled sample,
@@ -107,18 +103,26 @@ pub fn steady_state_from(model: &ShipModel, s: &Sample, guess: Option<State>) ->
     let Some(eq) = model.steady_turn(&start, &c) else {
         return s.state;
     };
-    let u = s.state.speed();
-    let l = model.length_m();
-    let close = ((eq.r - s.state.r) * l / u).abs() <= 0.01
-        && ((eq.v - s.state.v) / u).abs() <= 0.01
-        && ((eq.u - s.state.u) / u).abs() <= 0.01;
-    if close { eq } else { s.state }
+    if near_equilibrium(model, &s.state, &eq) {
+        eq
+    } else {
+        s.state
+    }
 }
 
-/// Bound on each nondimensional distance of a state from its equilibrium turn (|Δu|/U,
-/// |Δv|/U, |Δr|·L/U) for [`Attraction`] to call the turn settled: the bound within which
-/// [`steady_state`] accepts Newton's answer.
-pub const ATTRACTION_DISTANCE: f64 = 0.01;
+/// Whether a simulated state lies within [`NEAR_EQUILIBRIUM`] of an equilibrium in each
+/// nondimensional distance (|Δr|·L/U, |Δv|/U, |Δu|/U, U the state's speed).
+fn near_equilibrium(model: &ShipModel, s: &State, eq: &State) -> bool {
+    let u = s.speed();
+    ((eq.r - s.r) * model.length_m() / u).abs() <= NEAR_EQUILIBRIUM
+        && ((eq.v - s.v) / u).abs() <= NEAR_EQUILIBRIUM
+        && ((eq.u - s.u) / u).abs() <= NEAR_EQUILIBRIUM
+}
+
+/// Bound on each nondimensional distance of a simulated state from an equilibrium turn
+/// (|Δu|/U, |Δv|/U, |Δr|·L/U): within it [`steady_state`] and [`steady_of_rolling`] accept
+/// Newton's answer, and [`Attraction`] may call the turn settled.
+pub const NEAR_EQUILIBRIUM: f64 = 0.01;
 
 /// Bound on the linearisation's relative error at the state for [`Attraction`]: the
 /// accelerations predicted by the Jacobian at the equilibrium from the state's distance to it
@@ -127,7 +131,7 @@ pub const ATTRACTION_LINEARITY: f64 = 0.1;
 
 /// A settling rule for a planar ship in still air, shown rather than waited for: the turn has
 /// settled once its state lies close to the equilibrium turn at the held controls
-/// ([`ATTRACTION_DISTANCE`]), that equilibrium is linearly stable (every eigenvalue of the
+/// ([`NEAR_EQUILIBRIUM`]), that equilibrium is linearly stable (every eigenvalue of the
 /// Jacobian ∂(u̇, v̇, ṙ)/∂(u, v, r) there has a negative real part) and the linearisation holds
 /// at the state (the simulated accelerations are the Jacobian's prediction within
 /// [`ATTRACTION_LINEARITY`]). From there the motion decays onto the equilibrium; the steady
@@ -178,15 +182,12 @@ impl<'a> Attraction<'a> {
         if at != c {
             return None;
         }
+        if !near_equilibrium(self.model, &s.state, &eq) {
+            return Some(false);
+        }
         let u = s.state.speed();
         let l = self.model.length_m();
         let d = nalgebra::Vector3::new(s.state.u - eq.u, s.state.v - eq.v, s.state.r - eq.r);
-        let close = (d[0] / u).abs() <= ATTRACTION_DISTANCE
-            && (d[1] / u).abs() <= ATTRACTION_DISTANCE
-            && (d[2] * l / u).abs() <= ATTRACTION_DISTANCE;
-        if !close {
-            return Some(false);
-        }
         let predicted = jac * d;
         let simulated = nalgebra::Vector3::new(s.deriv.u, s.deriv.v, s.deriv.r);
         // Nondimensional accelerations: u̇·L/U², v̇·L/U², ṙ·L²/U².
