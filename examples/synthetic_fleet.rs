@@ -1,7 +1,9 @@
 //! Writes a synthetic fleet for benchmarks: `cargo run --release --example
 //! synthetic_fleet -- DIR N`. Each vessel is the KVLCC2 (its sourced MMG
 //! coefficients) Froude-scaled to a length between 100 and 350 m, with the
-//! rudder area varied ±20 % and x_G ±1 % L — variants for timing, not real ships.
+//! rudder area varied ±20 % and x_G ±1 % L — variants for timing, not real ships, though each
+//! loads without a warning (its steering gear meets SOLAS, its coefficients come from the one
+//! KVLCC2 model), so a fleet's timing is the check's, not its warnings'.
 //! Deterministic: vessel i is the same file on every run.
 
 use std::path::PathBuf;
@@ -54,7 +56,12 @@ fn vessel(base: &str, i: usize) -> String {
     s = set(s, "diameter_m", 9.86 * k);
     s = set(s, "area_m2", 112.5 * k * k * rudder);
     s = set(s, "span_m", 15.8 * k);
-    s = set(s, "rate_deg_s", 2.337 / k.sqrt());
+    // Froude-scaled, but never slower than SOLAS II-1/29.3.2's 28 s for 35° to 30° (2.32 °/s),
+    // which a real steering gear meets at any size.
+    s = set(s, "rate_deg_s", (2.337 / k.sqrt()).max(2.337));
     s = set(s, "reversal_time_s", 120.0 * k.sqrt());
+    // The coefficients stay those of the one 7 m KVLCC2 model (its Reynolds number, hence its
+    // friction line and the extrapolation's C_R, the same for every variant).
+    s = set(s, "measured_at_scale_ratio", 45.714 * k);
     s + "\n"
 }

@@ -264,9 +264,8 @@ fn check_member(index: usize, m: &Member, opts: &Options, tracks: Option<&TrackO
         }
         Err(e) => return evaluate::failed(&shown, index, &e),
     };
-    for w in &v.warnings {
-        crate::errln!("warning: {shown}: {w}");
-    }
+    // The load warnings travel in the result (`vessel.warnings`): the caller prints them in input
+    // order (`check` as it writes each vessel), not this worker as it happens to finish loading.
     if let Some(kn) = m.speed_kn {
         v.test_speed_m_s = kn * KNOT_M_S;
     }

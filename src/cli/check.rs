@@ -94,6 +94,7 @@ pub(super) fn check(
                         || start.map(|s| check(s..(s + chunk).min(range.end))),
                         || -> Result<(), Error> {
                             for p in written.into_iter().flatten() {
+                                print_load_warnings(p.result());
                                 sink.push_prepared(p)?;
                             }
                             Ok(())
@@ -116,5 +117,13 @@ pub(super) fn check(
     match &pool {
         Some(p) => p.install(whole),
         None => whole(),
+    }
+}
+
+/// A vessel's load warnings (`warning: FILE: …` on stderr), printed as its results are written, so
+/// they come in input order whatever the number of threads.
+fn print_load_warnings(r: &crate::evaluate::VesselResult) {
+    for w in r.vessel.iter().flat_map(|v| &v.warnings) {
+        crate::errln!("warning: {}: {w}", r.file);
     }
 }

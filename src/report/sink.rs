@@ -70,6 +70,11 @@ pub struct Prepared {
 pub const FORM_FIELD: &str = "form_markdown";
 
 impl Prepared {
+    /// The result behind the rendered reports.
+    pub fn result(&self) -> &VesselResult {
+        &self.result
+    }
+
     /// Render what `wants` asks of a result: its JSON entry's text, summary row, and JUnit
     /// testsuite and Markdown form when asked for, all from the result's fields (no JSON value
     /// is built).

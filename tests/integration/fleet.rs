@@ -622,3 +622,47 @@ fn one_files_trials_side_by_side_are_byte_identical() {
     assert_eq!(outs[0].1.len(), 9, "one track a trial");
     assert_eq!(outs[0], outs[1]);
 }
+
+/// `check` prints each vessel's load warnings in input order, whatever the thread count, so a
+/// gate's log reads the same on every run (they were printed as each worker loaded its vessel).
+#[test]
+fn load_warnings_in_input_order_for_any_thread_count() {
+    let d = tempfile::tempdir().unwrap();
+    let base = read(Path::new("trials/vessels/kvlcc2.toml"));
+    // Eight vessels whose steering gear is slower than SOLAS asks (one warning each, naming the
+    // file); the first two also sample their uncertainty, so the first worker is the slowest.
+    for i in 0..8 {
+        let slow = base.replace("rate_deg_s = 2.337", &format!("rate_deg_s = 2.{}", 10 + i));
+        assert_ne!(slow, base);
+        let text = if i < 2 {
+            format!("{slow}\n[uncertainty]\nsamples = 8\n[uncertainty.hull]\nY_v = 0.05\n")
+        } else {
+            slow
+        };
+        std::fs::write(d.path().join(format!("v{i}.toml")), text).unwrap();
+    }
+    let mut logs = Vec::new();
+    for jobs in ["1", "2", "3"] {
+        let out = seatrial()
+            .arg("check")
+            .arg(d.path())
+            .args(["--quiet", "--jobs", jobs, "--format", "json"])
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8(out.stderr).unwrap();
+        let named: Vec<String> = stderr
+            .lines()
+            .filter(|l| l.starts_with("warning:") && l.contains("rate_deg_s"))
+            .filter_map(|l| {
+                l.split(".toml")
+                    .next()
+                    .and_then(|s| s.rsplit('v').next())
+                    .map(String::from)
+            })
+            .collect();
+        let want: Vec<String> = (0..8).map(|i| i.to_string()).collect();
+        assert_eq!(named, want, "--jobs {jobs}:\n{stderr}");
+        logs.push(stderr);
+    }
+    assert!(logs.windows(2).all(|w| w[0] == w[1]), "{logs:#?}");
+}
