@@ -128,6 +128,9 @@ pub struct VesselResult {
     pub stability: Option<CourseStability>,
     /// The uncertainty sampling behind the criteria's bands, when sampled.
     pub uncertainty: Option<Sampled>,
+    /// How many of `vessel.warnings`, from the first, came with the vessel as loaded; the rest
+    /// were found by its trials (an implausible estimate, a poster trial that could not run).
+    pub load_warnings: usize,
 }
 
 /// What an uncertainty sampling (`--uncertainty N`, [`crate::uncertainty`]) records beside the
@@ -468,6 +471,7 @@ pub fn run_specs(
         error: None,
         stability,
         uncertainty: None,
+        load_warnings: vessel.warnings.len(),
     };
     // A mirror-symmetric ship's turn to one side is its turn to the other reflected: each
     // turning circle and zig-zag whose twin to the other side has run is reflected from it.
@@ -574,6 +578,7 @@ pub fn failed(file: &str, index: usize, e: &Error) -> VesselResult {
         error: Some(error_record(e, file, "")),
         stability: None,
         uncertainty: None,
+        load_warnings: 0,
     }
 }
 

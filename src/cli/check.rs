@@ -121,9 +121,11 @@ pub(super) fn check(
 }
 
 /// A vessel's load warnings (`warning: FILE: …` on stderr), printed as its results are written, so
-/// they come in input order whatever the number of threads.
+/// they come in input order whatever the number of threads. The warnings its trials found are in
+/// its JSON and form, as before, not here.
 fn print_load_warnings(r: &crate::evaluate::VesselResult) {
-    for w in r.vessel.iter().flat_map(|v| &v.warnings) {
+    let loaded = r.vessel.iter().flat_map(|v| v.warnings.iter().take(r.load_warnings));
+    for w in loaded {
         crate::errln!("warning: {}: {w}", r.file);
     }
 }

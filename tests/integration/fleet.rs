@@ -666,3 +666,29 @@ fn load_warnings_in_input_order_for_any_thread_count() {
     }
     assert!(logs.windows(2).all(|w| w[0] == w[1]), "{logs:#?}");
 }
+
+/// What `check` prints on stderr is the vessel's load warnings; the warnings its trials find (an
+/// implausible estimate) are in its JSON `warnings` and its form, not repeated there.
+#[test]
+fn stderr_has_the_load_warnings_the_json_has_the_trials_too() {
+    let out = seatrial()
+        .args(["check", "trials/fleet/06-capesize.toml", "--format", "json"])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8(out.stderr).unwrap();
+    let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let warnings: Vec<&str> = doc["vessels"][0]["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap())
+        .collect();
+    assert!(warnings.iter().any(|w| w.starts_with("C_b = 0.840")), "{warnings:?}");
+    assert!(
+        warnings.iter().any(|w| w.starts_with("implausible estimate")),
+        "{warnings:?}"
+    );
+    let printed: Vec<&str> = stderr.lines().filter(|l| l.starts_with("warning:")).collect();
+    assert_eq!(printed.len(), 1, "{stderr}");
+    assert!(printed[0].contains("06-capesize.toml: C_b = 0.840"), "{stderr}");
+}
