@@ -4,7 +4,11 @@
 //! change reaches ψc to that side, rudder δ to the other side (second execute);
 //! when it passes ψc to the other side, reverse again (third execute); and so on
 //! for `executes` executes in all. Executes are located inside the step. The run
-//! ends at the heading extremum (yaw rate through zero) after the last execute.
+//! ends at the heading extremum (yaw rate through zero) after the last execute when a
+//! figure is measured there (an overshoot, after the 2nd to 4th execute) or the ship
+//! rolls (its largest heel may come after the last reversal); otherwise (the fifth
+//! execute on, of a planar ship) at the last execute itself, whose time is the last
+//! figure (see [`ends_at_extremum`]).
 
 use super::Manoeuvre;
 use super::load::{LoadCx, not_engine, not_script, not_spin, within_max};
@@ -49,11 +53,24 @@ pub fn plan(rudder_rad: f64, check_rad: f64, side: Side, executes: u32) -> Progr
     p
 }
 
-/// The stop rule: the yaw rate has passed through zero after the last execute.
-pub fn stop_rule(executes: u32) -> impl FnMut(&Track) -> bool {
+/// Whether a zig-zag of `executes` executes runs on to the heading extremum after its last
+/// execute: when an overshoot is measured there (the last execute is the 2nd, 3rd or 4th) or
+/// the ship rolls ([`super::heel::zigzag`] reads the largest heel from the whole track, and the
+/// last reversal swings the heel). Past the fourth execute nothing is measured after the last
+/// one, so a planar ship's run ends at it (the figures are the same; the track is shorter).
+pub fn ends_at_extremum(executes: u32, rolls: bool) -> bool {
+    rolls || executes as usize <= OVERSHOOT.len() + 1
+}
+
+/// The stop rule: the yaw rate has passed through zero after the last execute, or (when not
+/// `at_extremum`, see [`ends_at_extremum`]) the last execute has fired.
+pub fn stop_rule(executes: u32, at_extremum: bool) -> impl FnMut(&Track) -> bool {
     move |track: &Track| {
         if track.fired.len() < executes as usize {
             return false;
+        }
+        if !at_extremum {
+            return true;
         }
         let f = track.fired[executes as usize - 1];
         let r_fire = track.samples[f.sample].state.r;
@@ -173,7 +190,7 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     };
     let program = plan(rudder_rad, check_rad, c.spec.side, executes);
     let set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
-    let mut stop = stop_rule(executes);
+    let mut stop = stop_rule(executes, ends_at_extremum(executes, c.model.rolls()));
     let track = c.run_or_reflect(&program, &set, &mut stop)?;
     let mut metrics = measure(&track, c.spec.side, check_rad, executes, c.length_m, set.time_limit_s);
     if c.model.rolls() {

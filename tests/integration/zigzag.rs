@@ -227,3 +227,101 @@ fn small_rudder_fails_the_right_criteria() {
     assert_eq!(status("MSC.137/5.3.3.1/first_overshoot", Side::Port), Status::Fail);
     assert!(!r.pass());
 }
+
+/// A planar ship's default zig-zag (five executes) ends at its fifth execute, where it ran on to
+/// the heading extremum after it: nothing is measured there (the overshoots are after the 2nd to
+/// 4th executes), so every figure is bit-for-bit the same and the track is the earlier run's
+/// prefix, ending at the execute. Rolling ships and zig-zags of up to four executes still run
+/// to the extremum (an overshoot or the largest heel is read there).
+#[test]
+fn a_planar_zigzag_ends_at_its_last_execute_with_the_same_figures() {
+    use seatrial::sim::{Start, track::End, track::Track};
+    use seatrial::trial::{context::Context, zigzag};
+    let ships = [
+        "trials/vessels/kvlcc2.toml",
+        "trials/vessels/kvlcc2-model.toml",
+        "trials/vessels/twin-screw-ferry.toml",
+        "trials/vessels/estimated-kvlcc2.toml",
+        "trials/fleet/01-vlcc.toml",
+        "trials/fleet/09-ulcv.toml",
+        "trials/fleet/14-ropax-ferry.toml",
+    ];
+    let opts = Options::default();
+    for file in ships {
+        let v = Vessel::load(Path::new(file)).unwrap();
+        let model = ShipModel::new(&v);
+        assert!(!model.rolls(), "{file}");
+        let u = v.test_speed_m_s;
+        let rps = model.self_propulsion_rps(u).unwrap();
+        for (delta, side) in [(10.0, Side::Starboard), (20.0, Side::Port)] {
+            let (rudder_rad, check_rad) = (f64::to_radians(delta), f64::to_radians(delta));
+            let executes = zigzag::DEFAULT_EXECUTES;
+            let spec = crate::common::spec(
+                "zz",
+                Manoeuvre::Zigzag {
+                    rudder_rad,
+                    check_rad,
+                    executes,
+                },
+            );
+            let c = Context {
+                model: &model,
+                spec: &spec,
+                start: Start::approach(u, rps),
+                approach_speed_m_s: u,
+                rps,
+                length_m: v.length_pp_m,
+                step_l_over_u: opts.step_l_over_u,
+                tolerance: opts.tolerance,
+                mirror: None,
+            };
+            let set = c.settings(zigzag::DEFAULT_TIME_LIMIT_L_OVER_U);
+            let program = zigzag::plan(rudder_rad, check_rad, side, executes);
+            let run = |at_extremum: bool| -> Track {
+                let mut stop = zigzag::stop_rule(executes, at_extremum);
+                seatrial::sim::run(&model, &c.start, &program, &set, &mut stop).unwrap()
+            };
+            assert!(!zigzag::ends_at_extremum(executes, false));
+            let (short, long) = (run(false), run(true));
+            let what = format!("{file} {delta}/{delta} {side:?}");
+            assert!(short.end == End::Complete && long.end == End::Complete, "{what}");
+            assert!(short.samples.len() < long.samples.len(), "{what}");
+            assert_eq!(short.samples[..], long.samples[..short.samples.len()], "{what}");
+            assert_eq!(short.fired.len(), executes as usize, "{what}");
+            let last = short.fired[executes as usize - 1];
+            assert_eq!(last.sample, short.samples.len() - 1, "{what}: ends at the last execute");
+            assert_eq!(short.fired[..], long.fired[..], "{what}");
+            let measure = |t: &Track| zigzag::measure(t, side, check_rad, executes, v.length_pp_m, set.time_limit_s);
+            let (a, b) = (measure(&short), measure(&long));
+            assert_eq!(a, b, "{what}");
+            assert!(
+                a.value("third_overshoot_deg").is_some() && a.value("execute_5_s").is_some(),
+                "{what}: {a:?}"
+            );
+        }
+    }
+    for executes in 2..=4 {
+        assert!(zigzag::ends_at_extremum(executes, false), "{executes} executes");
+    }
+    assert!(zigzag::ends_at_extremum(5, true) && zigzag::ends_at_extremum(7, true));
+    // The product on a rolling ship: its default zig-zag still runs on past the last execute.
+    let rolling = Vessel::load(Path::new("trials/vessels/container-ship-roll.toml")).unwrap();
+    let model = ShipModel::new(&rolling);
+    assert!(model.rolls());
+    let spec = crate::common::spec(
+        "zz",
+        Manoeuvre::Zigzag {
+            rudder_rad: 10f64.to_radians(),
+            check_rad: 10f64.to_radians(),
+            executes: zigzag::DEFAULT_EXECUTES,
+        },
+    );
+    let u = rolling.test_speed_m_s;
+    let r = run_trial(&model, &spec, u, model.self_propulsion_rps(u), &Options::default()).unwrap();
+    let track = r.track.unwrap();
+    let last = track.fired.last().unwrap();
+    assert!(
+        last.sample + 1 < track.samples.len(),
+        "a rolling ship runs on to the extremum"
+    );
+}
