@@ -7,7 +7,6 @@ use crate::evaluate::VesselResult;
 use crate::physics::stability::LinearStability;
 use crate::trial::spiral::SpiralPoint;
 use crate::units::to_kn;
-use indexmap::IndexMap;
 use serde::Serialize;
 
 #[derive(Serialize)]
@@ -129,6 +128,16 @@ fn index_json(s: &LinearStability) -> IndexJson {
     }
 }
 
+/// A JSON object from names in order, each once (a trial's figures), written as a map without
+/// building one.
+struct Pairs<V>(Vec<(&'static str, V)>);
+
+impl<V: Serialize> Serialize for Pairs<V> {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_map(self.0.iter().map(|(k, v)| (k, v)))
+    }
+}
+
 #[derive(Serialize)]
 struct TrialJson<'a> {
     name: &'a str,
@@ -142,8 +151,8 @@ struct TrialJson<'a> {
     time_limit_s: f64,
     force_model: &'static str,
     environment: Option<EnvironmentJson>,
-    metrics: IndexMap<&'static str, Option<f64>>,
-    undetermined: IndexMap<&'static str, &'a str>,
+    metrics: Pairs<Option<f64>>,
+    undetermined: Pairs<&'a str>,
     track_csv: Option<&'a str>,
     #[serde(skip_serializing_if = "Option::is_none")]
     spiral_points: Option<&'a [SpiralPoint]>,
@@ -383,16 +392,15 @@ fn vessel(v: &VesselResult) -> VesselJson<'_> {
             .trials
             .iter()
             .map(|t| {
-                let mut metrics = IndexMap::new();
-                let mut undetermined = IndexMap::new();
+                // A trial's figures have distinct names (`Metrics` keeps one entry a name).
+                let mut metrics = Pairs(Vec::with_capacity(t.metrics.len()));
+                let mut undetermined = Pairs(Vec::new());
                 for (k, m) in t.metrics.iter() {
                     match m {
-                        Ok(x) => {
-                            metrics.insert(k, Some(*x));
-                        }
+                        Ok(x) => metrics.0.push((k, Some(*x))),
                         Err(why) => {
-                            metrics.insert(k, None);
-                            undetermined.insert(k, why.as_str());
+                            metrics.0.push((k, None));
+                            undetermined.0.push((k, why.as_str()));
                         }
                     }
                 }
