@@ -153,6 +153,14 @@ impl Source {
                 "this is a hull girder file (`[[weight]]`, no `[hull]`), not a vessel file: use `seatrial loads bending`",
             ));
         }
+        // Likewise an anchoring file (the loads at anchor, no hull model) is for `loads anchor`.
+        if expected == FileKind::Vessel && !doc.has("hull") && doc.has("anchoring") {
+            return Err(Error::input(
+                self.name.clone(),
+                "",
+                "this is an anchoring file (`[anchoring]`, no `[hull]`), not a vessel file: use `seatrial loads anchor`",
+            ));
+        }
         match kind_of(doc) {
             Some(k) if k != expected => Err(Error::input(
                 self.name.clone(),

@@ -85,3 +85,27 @@ fn loads_command() {
         .code(2)
         .stderr(predicate::str::contains("`particulars.draught_m`"));
 }
+
+/// A loads-only file given to `check` (as `check trials/vessels/` finds both) says which command
+/// takes it, instead of an unknown-field error on its `[anchoring]` or `[[weight]]` tables.
+#[test]
+fn a_loads_file_given_to_check_names_the_command_that_takes_it() {
+    for (file, says) in [
+        (
+            "trials/vessels/seed-anchoring-example.toml",
+            "this is an anchoring file (`[anchoring]`, no `[hull]`), not a vessel file: use `seatrial loads anchor`",
+        ),
+        (
+            "trials/vessels/kvlcc2-loading.toml",
+            "this is a hull girder file (`[[weight]]`, no `[hull]`), not a vessel file: use `seatrial loads bending`",
+        ),
+    ] {
+        Command::cargo_bin("seatrial")
+            .unwrap()
+            .args(["check", file, "--quiet"])
+            .assert()
+            .code(2)
+            .stderr(predicate::str::contains(says))
+            .stderr(predicate::str::contains("unknown field").not());
+    }
+}
