@@ -23,6 +23,11 @@ pub fn hull_estimated(v: &Vessel) -> bool {
         .any(|(f, _)| f == "hull.Y_v" || f == "hull.Y_vvv" || f.starts_with("hull.beta_polynomial."))
 }
 
+/// `x` at the resolution it is printed with (`per_unit` steps a unit), as the warning shows it.
+fn printed(x: f64, per_unit: f64) -> f64 {
+    (x * per_unit).round()
+}
+
 /// Warnings on an estimated ship's 35° turning figures beyond the reference hulls' range.
 pub fn warnings<'a>(v: &Vessel, trials: impl IntoIterator<Item = (&'a TrialSpec, &'a Metrics)>) -> Vec<String> {
     if !hull_estimated(v) {
@@ -37,15 +42,18 @@ pub fn warnings<'a>(v: &Vessel, trials: impl IntoIterator<Item = (&'a TrialSpec,
         if (rudder_rad.to_degrees() - 35.0).abs() > 0.5 {
             continue;
         }
+        // The trial named is the first with the most extreme value as printed (0.1°, 0.001): a
+        // later side only when it is further out at that resolution, so sides that agree but for
+        // round-off (a rolling ship's, integrated both ways) always name the first.
         if let Some(d) = metrics.value("steady_drift_deg")
             && d > REFERENCE_MAX_DRIFT_DEG
-            && drift.is_none_or(|(x, _)| d > x)
+            && drift.is_none_or(|(x, _)| printed(d, 1e1) > printed(x, 1e1))
         {
             drift = Some((d, &spec.name));
         }
         if let Some(s) = metrics.value("speed_ratio")
             && s < REFERENCE_MIN_SPEED_RATIO
-            && ratio.is_none_or(|(x, _)| s < x)
+            && ratio.is_none_or(|(x, _)| printed(s, 1e3) < printed(x, 1e3))
         {
             ratio = Some((s, &spec.name));
         }

@@ -237,3 +237,44 @@ fn an_implausible_estimate_is_warned_on_the_form() {
         assert!(!measured.contains("implausible"), "{format}");
     }
 }
+
+/// The warning names the first turn with the most extreme figure as it prints (0.1°, 0.001): two
+/// sides that differ by round-off (a rolling ship's, integrated both ways) name the first, so the
+/// text does not flip with the last bits; a side further out at that resolution is named.
+#[test]
+fn the_implausibility_warning_names_a_side_by_its_printed_figure() {
+    use seatrial::criteria::plausibility::warnings;
+    use seatrial::trial::{Manoeuvre, Metrics};
+    let v = seatrial::vessel::Vessel::load(Path::new("trials/fleet/07-panamax-bulk.toml")).unwrap();
+    let turn = |name: &str| {
+        crate::common::spec(
+            name,
+            Manoeuvre::Turning {
+                rudder_rad: 35f64.to_radians(),
+            },
+        )
+    };
+    let figures = |drift: f64, ratio: f64| {
+        let mut m = Metrics::new();
+        m.set("steady_drift_deg", drift);
+        m.set("speed_ratio", ratio);
+        m
+    };
+    let (stbd, port) = (turn("turning-35-starboard"), turn("turning-35-port"));
+    let d = 23.15710750872733;
+    let r = 0.3281234567;
+    let named = |a: Metrics, b: Metrics| {
+        let w = warnings(&v, [(&stbd, &a), (&port, &b)]);
+        assert_eq!(w.len(), 1, "{w:?}");
+        w[0].clone()
+    };
+    let w = named(
+        figures(d, r),
+        figures(d + 4.0 * f64::EPSILON * d, r - 4.0 * f64::EPSILON * r),
+    );
+    assert!(w.contains("23.2° in turning-35-starboard"), "{w}");
+    assert!(w.contains("0.328 in turning-35-starboard"), "{w}");
+    let w = named(figures(d, r), figures(d + 0.1, r - 0.001));
+    assert!(w.contains("23.3° in turning-35-port"), "{w}");
+    assert!(w.contains("0.327 in turning-35-port"), "{w}");
+}
