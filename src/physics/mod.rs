@@ -699,9 +699,13 @@ impl ShipModel {
     }
 
     /// The planar (3-DOF) steady turn of [`Self::steady_turn`] with the Jacobian
-    /// ∂(u̇, v̇, ṙ)/∂(u, v, r) \[SI\] of Newton's last iteration: central differences at an
-    /// iterate within about 10⁻⁶ of the scales from the answer, so the linearisation there
-    /// (its eigenvalues decide the equilibrium's stability). The heel stays at `guess`'s.
+    /// ∂(u̇, v̇, ṙ)/∂(u, v, r) \[SI\] of Newton's last iteration: one-sided differences (steps of
+    /// 10⁻⁷ of the scales, so about 10⁻⁷ relative; sway and yaw steps towards the turn, so that a
+    /// reflected turn's are reflected too) at an iterate within about 10⁻⁶ of the scales
+    /// from the answer, so the linearisation there (its eigenvalues decide the equilibrium's
+    /// stability). One-sided rather than central differences: three evaluations a Jacobian instead
+    /// of six, and Newton's iterates converge as fast (the Jacobian's 10⁻⁷ error slows the last
+    /// step's contraction to about 10⁻⁷, far below the tolerance). The heel stays at `guess`'s.
     pub fn planar_steady_turn(&self, guess: &State, controls: &Controls) -> Option<(State, Matrix3<f64>)> {
         let acc = |s: &State| {
             let d = self.derivative(s, controls);
@@ -713,25 +717,29 @@ impl ShipModel {
         for _ in 0..30 {
             let f = acc(&s);
             let mut jac = Matrix3::zeros();
+            // The sway and yaw steps point with the turn (their sign flips with the reflection
+            // v, r → −v, −r), so a port turn's differences are its starboard twin's reflected,
+            // bit for bit, as central differences were; surge steps are always forward.
+            let with_turn = if s.r < 0.0 || (s.r == 0.0 && s.v < 0.0) {
+                -1.0
+            } else {
+                1.0
+            };
             for k in 0..3 {
-                let h = 1e-7 * scale[k];
+                let h = 1e-7 * scale[k] * if k == 0 { 1.0 } else { with_turn };
                 let mut p = s;
-                let mut m = s;
                 match k {
-                    0 => {
-                        p.u += h;
-                        m.u -= h
-                    }
-                    1 => {
-                        p.v += h;
-                        m.v -= h
-                    }
-                    _ => {
-                        p.r += h;
-                        m.r -= h
-                    }
+                    0 => p.u += h,
+                    1 => p.v += h,
+                    _ => p.r += h,
                 }
-                jac.set_column(k, &((acc(&p) - acc(&m)) / (2.0 * h)));
+                // The step actually taken (p − s in floating point), so the quotient is exact in it.
+                let dh = match k {
+                    0 => p.u - s.u,
+                    1 => p.v - s.v,
+                    _ => p.r - s.r,
+                };
+                jac.set_column(k, &((acc(&p) - f) / dh));
             }
             let step = jac.lu().solve(&(-f))?;
             s.u += step[0];
