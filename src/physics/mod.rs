@@ -699,14 +699,24 @@ impl ShipModel {
     }
 
     /// The planar (3-DOF) steady turn of [`Self::steady_turn`] with the Jacobian
-    /// ∂(u̇, v̇, ṙ)/∂(u, v, r) \[SI\] of Newton's last iteration: one-sided differences (steps of
-    /// 10⁻⁷ of the scales, so about 10⁻⁷ relative; sway and yaw steps towards the turn, so that a
-    /// reflected turn's are reflected too) at an iterate within about 10⁻⁶ of the scales
-    /// from the answer, so the linearisation there (its eigenvalues decide the equilibrium's
-    /// stability). One-sided rather than central differences: three evaluations a Jacobian instead
-    /// of six, and Newton's iterates converge as fast (the Jacobian's 10⁻⁷ error slows the last
-    /// step's contraction to about 10⁻⁷, far below the tolerance). The heel stays at `guess`'s.
+    /// ∂(u̇, v̇, ṙ)/∂(u, v, r) \[SI\] of Newton's last iteration, at an iterate within about 10⁻⁶
+    /// of the scales from the answer, so the linearisation there (its eigenvalues decide the
+    /// equilibrium's stability). The heel stays at `guess`'s.
+    ///
+    /// Newton first takes its Jacobians by one-sided differences (steps of 10⁻⁷ of the scales;
+    /// sway and yaw steps towards the turn, so that a reflected turn's are reflected too): three
+    /// evaluations a Jacobian instead of six, converging as fast in a turn. Where that does not
+    /// converge — near straight running, where the wake and flow-straightening coefficients
+    /// switch with the sign of the drift and a one-sided difference sees one side only — Newton is
+    /// run again from `guess` with central differences, which average the two.
     pub fn planar_steady_turn(&self, guess: &State, controls: &Controls) -> Option<(State, Matrix3<f64>)> {
+        self.planar_newton(guess, controls, false)
+            .or_else(|| self.planar_newton(guess, controls, true))
+    }
+
+    /// Newton's method for [`Self::planar_steady_turn`], its Jacobians by `central` or one-sided
+    /// differences.
+    fn planar_newton(&self, guess: &State, controls: &Controls, central: bool) -> Option<(State, Matrix3<f64>)> {
         let acc = |s: &State| {
             let d = self.derivative(s, controls);
             Vector3::new(d.u, d.v, d.r)
@@ -717,29 +727,37 @@ impl ShipModel {
         for _ in 0..30 {
             let f = acc(&s);
             let mut jac = Matrix3::zeros();
-            // The sway and yaw steps point with the turn (their sign flips with the reflection
-            // v, r → −v, −r), so a port turn's differences are its starboard twin's reflected,
-            // bit for bit, as central differences were; surge steps are always forward.
+            // One-sided: the sway and yaw steps point with the turn (their sign flips with the
+            // reflection v, r → −v, −r), so a port turn's differences are its starboard twin's
+            // reflected, bit for bit, as central differences are; surge steps are forward.
             let with_turn = if s.r < 0.0 || (s.r == 0.0 && s.v < 0.0) {
                 -1.0
             } else {
                 1.0
             };
             for k in 0..3 {
-                let h = 1e-7 * scale[k] * if k == 0 { 1.0 } else { with_turn };
-                let mut p = s;
-                match k {
-                    0 => p.u += h,
-                    1 => p.v += h,
-                    _ => p.r += h,
-                }
-                // The step actually taken (p − s in floating point), so the quotient is exact in it.
-                let dh = match k {
-                    0 => p.u - s.u,
-                    1 => p.v - s.v,
-                    _ => p.r - s.r,
+                let nudged = |h: f64| {
+                    let mut p = s;
+                    match k {
+                        0 => p.u += h,
+                        1 => p.v += h,
+                        _ => p.r += h,
+                    }
+                    p
                 };
-                jac.set_column(k, &((acc(&p) - f) / dh));
+                if central {
+                    let h = 1e-7 * scale[k];
+                    jac.set_column(k, &((acc(&nudged(h)) - acc(&nudged(-h))) / (2.0 * h)));
+                } else {
+                    let p = nudged(1e-7 * scale[k] * if k == 0 { 1.0 } else { with_turn });
+                    // The step actually taken (p − s in floating point), so the quotient is exact in it.
+                    let dh = match k {
+                        0 => p.u - s.u,
+                        1 => p.v - s.v,
+                        _ => p.r - s.r,
+                    };
+                    jac.set_column(k, &((acc(&p) - f) / dh));
+                }
             }
             let step = jac.lu().solve(&(-f))?;
             s.u += step[0];
@@ -751,7 +769,8 @@ impl ShipModel {
             let norm = (0..3).map(|k| step[k].abs() / scale[k]).fold(0.0, f64::max);
             // Converged: the step is below the tolerance, or Newton's quadratic convergence
             // shows (a step below 1e-10 of the scales and 1e-4 of the one before), when the
-            // next correction would be about norm³/last² ≤ 1e-18 and is not worth a Jacobian.
+            // next correction would be about norm³/last² ≤ 1e-18 (one-sided: also 10⁻⁷ of the
+            // step from the Jacobian's error) and is not worth a Jacobian.
             if norm <= 1e-13 || (norm <= 1e-10 && norm <= 1e-4 * last_norm) {
                 return Some((s, jac));
             }

@@ -86,27 +86,30 @@ pub fn steady_of_rolling(model: &ShipModel, track: &crate::sim::track::Track) ->
 /// fold of an instability loop it could otherwise land on the unstable branch,
 /// which no trial can reach. Otherwise the simulated state is returned.
 pub fn steady_state(model: &ShipModel, s: &Sample) -> State {
-    steady_state_from(model, s, None)
-}
-
-/// [`steady_state`] with Newton started from `guess` when given (an equilibrium already
-/// found at the same controls), else from the sample; the closeness is still judged against
-/// the sample.
-pub fn steady_state_from(model: &ShipModel, s: &Sample, guess: Option<State>) -> State {
-    let c = s.controls();
-    let start = guess.map_or(s.state, |g| State {
-        x: s.state.x,
-        y: s.state.y,
-        psi: s.state.psi,
-        ..g
-    });
-    let Some(eq) = model.steady_turn(&start, &c) else {
+    let Some(eq) = model.steady_turn(&s.state, &s.controls()) else {
         return s.state;
     };
     if near_equilibrium(model, &s.state, &eq) {
         eq
     } else {
         s.state
+    }
+}
+
+/// The steady state of a turn that [`Attraction`] showed settling onto `shown` at the sample `s`
+/// (the run's last): that equilibrium as it is (Newton's answer at `s`'s controls, converged),
+/// with `s`'s position and heading; [`steady_state`] when `shown` is not near `s` (it always is
+/// when the rule ended the run there).
+pub fn steady_state_shown(model: &ShipModel, s: &Sample, shown: State) -> State {
+    if near_equilibrium(model, &s.state, &shown) {
+        State {
+            x: s.state.x,
+            y: s.state.y,
+            psi: s.state.psi,
+            ..shown
+        }
+    } else {
+        steady_state(model, s)
     }
 }
 

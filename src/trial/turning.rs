@@ -12,7 +12,7 @@
 use super::Manoeuvre;
 use super::load::{LoadCx, not_engine, not_script, not_spin, reject, within_max, zigzag_only};
 use super::schema::{SideSpec, TrialKindName};
-use super::settle::{Attraction, Settle, steady_state_from};
+use super::settle::{Attraction, Settle, steady_state, steady_state_shown};
 use super::{Metrics, Side};
 use crate::physics::{ShipModel, State};
 use crate::sim::program::{Action, Program, Trigger};
@@ -56,8 +56,7 @@ impl<'a> StopRule<'a> {
     }
 
     /// The equilibrium turn [`Attraction`] showed the run settling onto, when that rule ended
-    /// it: kept in the track as the start for [`measure`]'s Newton, which then confirms it in
-    /// one iteration.
+    /// it: kept in the track, where [`measure`] takes it as the steady turn (no second Newton).
     pub fn equilibrium(&self) -> Option<State> {
         self.attraction.as_ref().and_then(Attraction::equilibrium)
     }
@@ -109,9 +108,10 @@ pub(crate) fn never_reached(deg: f64, time_limit_s: f64, reached_rad: f64) -> St
 /// Measure the turning-circle figures from a track. The steady figures are
 /// those of the exact equilibrium turn at the final controls, found by Newton's
 /// method from the settled end of the track (so they do not depend on the
-/// instant the settling rule fired), or from the track's `equilibrium` when the
-/// stop rule found it (the same root, confirmed in one iteration); the simulated
-/// approach to it is the evidence that the turn does settle.
+/// instant the settling rule fired), or the track's `equilibrium` when the stop
+/// rule found it there (the same root, Newton's converged answer at the same
+/// controls, taken as it is); the simulated approach to it is the evidence that
+/// the turn does settle.
 pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) -> Metrics {
     let length_m = model.length_m();
     let mut m = Metrics::new();
@@ -184,7 +184,12 @@ pub fn measure(track: &Track, side: Side, model: &ShipModel, time_limit_s: f64) 
         "steady_drift_deg",
         "steady_yaw_rate_deg_s",
     ];
-    let mut steady = (track.end == End::Complete).then(|| steady_state_from(model, track.last(), track.equilibrium));
+    // The equilibrium the stop rule showed the turn settling onto is taken as found (it is
+    // Newton's converged answer at the last sample's controls); otherwise Newton from the end.
+    let mut steady = (track.end == End::Complete).then(|| match track.equilibrium {
+        Some(eq) => steady_state_shown(model, track.last(), eq),
+        None => steady_state(model, track.last()),
+    });
     if steady.is_none()
         && reached >= 2.0 * PI
         && model.rolls()

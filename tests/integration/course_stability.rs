@@ -95,6 +95,10 @@ fn kvlcc2_pull_out_keeps_a_residual_turn_to_one_side() {
     // The model's wake and flow-straightening asymmetry makes it unstable to port only.
     assert!(rp > 0.05, "{rp}");
     assert!(rs.abs() < 0.01, "{rs}");
+    // To starboard the residual is the straight-running equilibrium found by Newton (r' = 0 to
+    // round-off), not the end of the simulated decay (about 1e-4 then): Newton converges there,
+    // at the drift angle's sign switch, by its central-difference fallback.
+    assert!(rs.abs() < 1e-9, "{rs}");
 }
 
 #[test]
