@@ -4,12 +4,9 @@
 //! steady figures are the same equilibrium's.
 
 use crate::common::vessel;
-use seatrial::evaluate::Options;
 use seatrial::physics::environment::Environment;
 use seatrial::physics::{ShipModel, State};
-use seatrial::sim::Start;
 use seatrial::sim::track::{End, Track};
-use seatrial::trial::context::Context;
 use seatrial::trial::settle::{Attraction, Settle, steady_state};
 use seatrial::trial::{Manoeuvre, Side, turning};
 use seatrial::vessel::Vessel;
@@ -43,18 +40,7 @@ fn turn(v: &Vessel, model: &ShipModel, stop: &mut dyn seatrial::sim::StopRule) -
             rudder_rad: 35f64.to_radians(),
         },
     );
-    let opts = Options::default();
-    let c = Context {
-        model,
-        spec: &spec,
-        start: Start::approach(u, rps),
-        approach_speed_m_s: u,
-        rps,
-        length_m: v.length_pp_m,
-        step_l_over_u: opts.step_l_over_u,
-        tolerance: opts.tolerance,
-        mirror: None,
-    };
+    let c = crate::common::context(model, v, &spec, rps);
     let set = c.settings(turning::DEFAULT_TIME_LIMIT_L_OVER_U);
     seatrial::sim::run(
         model,

@@ -235,8 +235,8 @@ fn small_rudder_fails_the_right_criteria() {
 /// to the extremum (an overshoot or the largest heel is read there).
 #[test]
 fn a_planar_zigzag_ends_at_its_last_execute_with_the_same_figures() {
-    use seatrial::sim::{Start, track::End, track::Track};
-    use seatrial::trial::{context::Context, zigzag};
+    use seatrial::sim::track::{End, Track};
+    use seatrial::trial::zigzag;
     let ships = [
         "trials/vessels/kvlcc2.toml",
         "trials/vessels/kvlcc2-model.toml",
@@ -246,7 +246,6 @@ fn a_planar_zigzag_ends_at_its_last_execute_with_the_same_figures() {
         "trials/fleet/09-ulcv.toml",
         "trials/fleet/14-ropax-ferry.toml",
     ];
-    let opts = Options::default();
     for file in ships {
         let v = Vessel::load(Path::new(file)).unwrap();
         let model = ShipModel::new(&v);
@@ -264,17 +263,7 @@ fn a_planar_zigzag_ends_at_its_last_execute_with_the_same_figures() {
                     executes,
                 },
             );
-            let c = Context {
-                model: &model,
-                spec: &spec,
-                start: Start::approach(u, rps),
-                approach_speed_m_s: u,
-                rps,
-                length_m: v.length_pp_m,
-                step_l_over_u: opts.step_l_over_u,
-                tolerance: opts.tolerance,
-                mirror: None,
-            };
+            let c = crate::common::context(&model, &v, &spec, rps);
             let set = c.settings(zigzag::DEFAULT_TIME_LIMIT_L_OVER_U);
             let program = zigzag::plan(rudder_rad, check_rad, side, executes);
             let run = |at_extremum: bool| -> Track {

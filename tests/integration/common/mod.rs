@@ -134,3 +134,26 @@ pub fn conditions_refused(stem: &str, conditions: &str, expect: &[&str]) {
     .unwrap();
     refused_by_binary(&["run".as_ref(), t.as_os_str()], expect);
 }
+
+/// The context the product runs `spec` in on `model` (the vessel `v` at its test speed, the
+/// approach at `rps`, the default step and tolerance, nothing reflected).
+pub fn context<'a>(
+    model: &'a ShipModel,
+    v: &Vessel,
+    spec: &'a TrialSpec,
+    rps: f64,
+) -> seatrial::trial::context::Context<'a> {
+    let opts = Options::default();
+    let u = v.test_speed_m_s;
+    seatrial::trial::context::Context {
+        model,
+        spec,
+        start: seatrial::sim::Start::approach(u, rps),
+        approach_speed_m_s: u,
+        rps,
+        length_m: v.length_pp_m,
+        step_l_over_u: opts.step_l_over_u,
+        tolerance: opts.tolerance,
+        mirror: None,
+    }
+}
