@@ -751,11 +751,8 @@ impl ShipModel {
                 } else {
                     let p = nudged(1e-7 * scale[k] * if k == 0 { 1.0 } else { with_turn });
                     // The step actually taken (p − s in floating point), so the quotient is exact in it.
-                    let dh = match k {
-                        0 => p.u - s.u,
-                        1 => p.v - s.v,
-                        _ => p.r - s.r,
-                    };
+                    let part = |st: &State| [st.u, st.v, st.r][k];
+                    let dh = part(&p) - part(&s);
                     jac.set_column(k, &((acc(&p) - f) / dh));
                 }
             }
