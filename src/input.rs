@@ -78,6 +78,23 @@ impl TopLevel for toml::de::DeTable<'_> {
     }
 }
 
+/// The loads files (no `[hull]`): the top-level keys that tell one, what it is, the table its
+/// message shows, and the command that takes it.
+const LOADS_FILES: [(&[&str], &str, &str, &str); 2] = [
+    (
+        &["weight", "hull_girder"],
+        "a hull girder file",
+        "[[weight]]",
+        "seatrial loads bending",
+    ),
+    (
+        &["anchoring"],
+        "an anchoring file",
+        "[anchoring]",
+        "seatrial loads anchor",
+    ),
+];
+
 fn kind_of(doc: &impl TopLevel) -> Option<FileKind> {
     if doc.names_a_vessel() || doc.has("trial") {
         Some(FileKind::Trial)
@@ -145,21 +162,18 @@ impl Source {
 
     /// [`Source::expect_kind`] on the top-level keys of `doc`.
     fn kind_error(&self, doc: &impl TopLevel, expected: FileKind) -> Result<(), Error> {
-        // A hull girder file (weights, no hull model) is for `loads bending`, not a vessel to run.
-        if expected == FileKind::Vessel && !doc.has("hull") && (doc.has("weight") || doc.has("hull_girder")) {
-            return Err(Error::input(
-                self.name.clone(),
-                "",
-                "this is a hull girder file (`[[weight]]`, no `[hull]`), not a vessel file: use `seatrial loads bending`",
-            ));
-        }
-        // Likewise an anchoring file (the loads at anchor, no hull model) is for `loads anchor`.
-        if expected == FileKind::Vessel && !doc.has("hull") && doc.has("anchoring") {
-            return Err(Error::input(
-                self.name.clone(),
-                "",
-                "this is an anchoring file (`[anchoring]`, no `[hull]`), not a vessel file: use `seatrial loads anchor`",
-            ));
+        // A loads file shares a vessel file's `[particulars]` but has no hull model: it is for
+        // `seatrial loads`, not a vessel to run.
+        if expected == FileKind::Vessel && !doc.has("hull") {
+            for (keys, what, table, command) in LOADS_FILES {
+                if keys.iter().any(|k| doc.has(k)) {
+                    return Err(Error::input(
+                        self.name.clone(),
+                        "",
+                        format!("this is {what} (`{table}`, no `[hull]`), not a vessel file: use `{command}`"),
+                    ));
+                }
+            }
         }
         match kind_of(doc) {
             Some(k) if k != expected => Err(Error::input(
