@@ -52,7 +52,7 @@ fn fourier_sc(a: &[f64; 21], b: &[f64; 21], s1: f64, c1: f64) -> f64 {
     // Even harmonics k = 2m, m = 10 … 1, and odd ones k = 2m + 1, m = 9 … 0, side by side.
     let (mut ea1, mut ea2, mut eb1, mut eb2) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
     let (mut oa1, mut oa2, mut ob1, mut ob2) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0_f64);
-    for m in (1..=10).rev() {
+    for m in (1..11).rev() {
         // (c_m − y_{m+2}) is ready a step ahead: one product and one sum on each chain.
         let ea = (a[2 * m] - ea2) + alpha * ea1;
         let eb = (b[2 * m] - eb2) + alpha * eb1;
