@@ -244,6 +244,12 @@ struct Actuators {
     twin: bool,
 }
 
+/// Revolutions \[1/s\] that stand for a shaft just leaving zero astern: every force of the
+/// models is then its value at n = 0 from that side to round-off (terms in n vanish; the
+/// astern side force's coefficient in J_s = u/(nD) is taken with its factor n², so the product
+/// vanishes too), and none of their expressions overflows, as the smallest numbers would.
+const ONSET_RPS: f64 = 1e-100;
+
 impl Actuators {
     /// The controls `t` seconds from now.
     #[inline]
@@ -280,6 +286,29 @@ impl Actuators {
     fn shafts_mut(&mut self) -> impl Iterator<Item = (usize, &mut Shaft)> {
         let n = if self.twin { 2 } else { 1 };
         [(0, &mut self.engine), (1, &mut self.engine_port)].into_iter().take(n)
+    }
+
+    /// The controls now, taken on the side of n = 0 that the shafts run on over the next `h`
+    /// seconds (the side at its midpoint), when that is not the side of their revolutions
+    /// now; `None` when no shaft leaves zero the other way.
+    fn reversal_onset(&self, h: f64) -> Option<Controls> {
+        let side = |e: &Shaft| {
+            let n0 = e.value();
+            if !e.may_reverse_within(h) {
+                return n0;
+            }
+            let mid = e.value_after(0.5 * h);
+            match (n0 >= 0.0, mid >= 0.0) {
+                (true, false) => -ONSET_RPS,
+                (false, true) => 0.0,
+                _ => n0,
+            }
+        };
+        let stbd = side(&self.engine);
+        let port = if self.twin { side(&self.engine_port) } else { stbd };
+        let now = (self.engine.value(), self.engine_port.value());
+        (stbd.to_bits() != now.0.to_bits() || port.to_bits() != now.1.to_bits())
+            .then(|| self.controls_at(self.rudder.value, stbd, port))
     }
 
     /// After the first shaft has moved: a single screw's port shaft is the same again.
@@ -551,6 +580,15 @@ pub fn run<D: Dynamics + ?Sized>(
             && t_s - t < h
         {
             h = (t_s - t).max(0.0);
+        }
+        // The force models switch at n = 0. A step that leaves a shaft standing at zero (its
+        // revolutions just off zero on the side it came from, where the last step was cut)
+        // takes its first stage on the side it runs on: the one-sided limit there, with
+        // revolutions of the new sign too small to count ([`ONSET_RPS`]). A first stage on the
+        // other side would be an error of the order of the step in every figure after the
+        // reversal.
+        if let Some(onset) = ex.act.reversal_onset(h) {
+            deriv = model.derivative(&state, &onset);
         }
         let act = ex.act;
         // The accepted Dormand–Prince step, kept for its continuous extension.

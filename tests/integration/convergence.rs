@@ -95,12 +95,11 @@ fn halving_the_tolerance_or_the_step_moves_no_judged_figure() {
     assert!(compared > 200, "{compared} figures compared");
 }
 
-/// The default scheme against RK4 at 1/16 of its step: the MMG figures within 0.001 L and 0.01°,
-/// and the crash stop (RK4 in both) within 0.002 L (measured: 0.0013 L at most, the container
-/// feeder and the ro-pax ferry). Halving the step moves the crash stop less (≤ 0.0007 L, above):
-/// the low-speed model switches with the signs of u, v and n, and RK4's error across a switch does
-/// not fall steadily with the step, so the halving test alone would understate its
-/// discretisation error.
+/// The default scheme against RK4 at 1/16 of its step: every figure within 0.001 L and 0.01°,
+/// the crash stop's (RK4 in both) too (measured: 5.2e-4 L at most, the coaster's track reach).
+/// Until the step after a reversal took its first stage on the astern side, the crash stop's
+/// error fell only in proportion to the step (1.3e-3 L against this reference) and this test
+/// allowed it 0.002 L.
 #[test]
 fn the_default_scheme_agrees_with_fine_rk4_on_the_mmg_figures() {
     let mut crash_compared = 0;
@@ -117,7 +116,7 @@ fn the_default_scheme_agrees_with_fine_rk4_on_the_mmg_figures() {
         let mmg = |trial: &str| !trial.starts_with("crash");
         assert!(assert_close(&base, &fine, "fine RK4", &mmg, 1e-3) > 10);
         let crash = |trial: &str| trial.starts_with("crash");
-        crash_compared += assert_close(&base, &fine, "1/16 of the RK4 step", &crash, 2e-3);
+        crash_compared += assert_close(&base, &fine, "1/16 of the RK4 step", &crash, 1e-3);
     }
     assert!(crash_compared >= 5, "{crash_compared} crash-stop figures compared");
 }

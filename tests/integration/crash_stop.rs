@@ -84,6 +84,82 @@ fn straight_stop(program: &Program) -> Metrics {
     crash_stop::measure(&track, 100.0, 5000.0)
 }
 
+/// A surge acceleration that jumps where the revolutions change sign (`ahead` for n ≥ 0,
+/// `astern` for n < 0), as the low-speed model's thrust deduction and race direction do.
+struct SwitchAtZero {
+    ahead: f64,
+    astern: f64,
+}
+
+impl Dynamics for SwitchAtZero {
+    fn derivative(&self, s: &State, c: &Controls) -> State {
+        State {
+            u: if c.propeller_rps() >= 0.0 {
+                self.ahead
+            } else {
+                self.astern
+            },
+            x: s.u,
+            ..State::default()
+        }
+    }
+    fn rudder_rate_rad_s(&self) -> f64 {
+        1.0
+    }
+    fn ahead_only(&self) -> bool {
+        false
+    }
+}
+
+/// Through a reversal RK4 integrates the switch exactly: the step is cut where the revolutions
+/// pass zero, and the step after it takes even its first stage on the astern side. The
+/// acceleration is piecewise constant, so the speed and the distance are exact to round-off
+/// at any step; a first stage on the ahead side (as before this was fixed) left an error of
+/// (ahead − astern)·h/6 in the speed, one of the order of the step in every figure after it.
+#[test]
+fn a_reversal_is_integrated_exactly_on_either_side_of_zero() {
+    let (ahead, astern) = (-0.01, -0.05);
+    let (n0, rate) = (1.3, 0.061);
+    let t0 = n0 / rate;
+    for dt_s in [4.0, 1.7, 0.5] {
+        let program = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Engine { rps: -n0 });
+        let settings = Settings {
+            dt_s,
+            time_limit_s: 60.0,
+            approach_speed_m_s: V0,
+            engine: sim::EngineResponse {
+                ramp_rps_per_s: rate,
+                ..Default::default()
+            },
+            scheme: Default::default(),
+        };
+        let model = SwitchAtZero { ahead, astern };
+        let track = sim::run(
+            &model,
+            &Start::approach(V0, n0),
+            &program,
+            &settings,
+            &mut |_: &sim::track::Track| false,
+        )
+        .unwrap();
+        let end = track.last();
+        let t = end.t;
+        assert!((t - 60.0).abs() < 1e-9);
+        let u = V0 + ahead * t0 + astern * (t - t0);
+        let x = V0 * t + 0.5 * ahead * t0 * t0 + ahead * t0 * (t - t0) + 0.5 * astern * (t - t0).powi(2);
+        assert!(
+            (end.state.u - u).abs() < 1e-12,
+            "step {dt_s}: u {} against {u}",
+            end.state.u
+        );
+        assert!(
+            (end.state.x - x).abs() < 1e-9,
+            "step {dt_s}: x {} against {x}",
+            end.state.x
+        );
+    }
+}
+
 /// MSC/Circ.1053 Appendix 3: constant astern thrust T_a from t = 0 stops in
 /// s = (M/2k) ln(1 + kV₀²/T_a) after t = (M/√(kT_a)) atan(V₀√(k/T_a)); to 1e-4.
 #[test]
