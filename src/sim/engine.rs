@@ -118,6 +118,31 @@ impl DriveSpec {
         }
     }
 
+    /// Which side of its limits a fuelled engine commanded to `n_cmd` at inflow `v_a` is on:
+    /// the same tests, in the same order, as [`DriveSpec::fuelled_rps`] makes.
+    fn regime(&self, v_a: f64, n_cmd: f64) -> Regime {
+        if n_cmd == 0.0 || self.limit_excess(v_a, n_cmd) <= 0.0 {
+            Regime::Command
+        } else if self.lock_excess(v_a, n_cmd) >= 0.0 {
+            Regime::Locked
+        } else {
+            Regime::Limited
+        }
+    }
+
+    /// How far the command's load is past the limits (> 0: the revolutions are limited).
+    #[inline]
+    fn limit_excess(&self, v_a: f64, n_cmd: f64) -> f64 {
+        self.excess(v_a, n_cmd) - (1.0 + 1e-12)
+    }
+
+    /// How far the locked shaft's load is past the limits, just off zero in the command's
+    /// direction (≥ 0: the shaft stands).
+    #[inline]
+    fn lock_excess(&self, v_a: f64, n_cmd: f64) -> f64 {
+        self.excess(v_a, n_cmd * 1e-9) - 1.0
+    }
+
     /// Revolutions of a fuelled engine commanded to `n_cmd` at inflow `v_a`: the command, or
     /// where the load meets the limit.
     pub fn fuelled_rps(&self, v_a: f64, n_cmd: f64) -> f64 {
@@ -125,23 +150,30 @@ impl DriveSpec {
     }
 
     /// [`DriveSpec::fuelled_rps`] started from `guess` (the revolutions a moment ago).
+    #[inline]
     fn fuelled_rps_near(&self, v_a: f64, n_cmd: f64, guess: f64) -> f64 {
-        if n_cmd == 0.0 || self.excess(v_a, n_cmd) <= 1.0 + 1e-12 {
-            return n_cmd;
+        self.fuelled_rps_regime(v_a, n_cmd, guess).0
+    }
+
+    /// [`DriveSpec::fuelled_rps_near`] and the regime it found the revolutions in.
+    fn fuelled_rps_regime(&self, v_a: f64, n_cmd: f64, guess: f64) -> (f64, Regime) {
+        if n_cmd == 0.0 || self.limit_excess(v_a, n_cmd) <= 0.0 {
+            return (n_cmd, Regime::Command);
         }
         // Just off zero in the command's direction: the locked shaft's load.
-        let tiny = n_cmd * 1e-9;
-        if self.excess(v_a, tiny) >= 1.0 {
-            return 0.0;
+        if self.lock_excess(v_a, n_cmd) >= 0.0 {
+            return (0.0, Regime::Locked);
         }
-        crate::numeric::newton_near(
+        let tiny = n_cmd * 1e-9;
+        let n = crate::numeric::newton_near(
             |n| self.excess_and_slope(v_a, n),
             guess,
             tiny,
             n_cmd,
             1e-12 * n_cmd.abs(),
         )
-        .unwrap_or(0.0)
+        .unwrap_or(0.0);
+        (n, Regime::Limited)
     }
 
     /// Revolutions of a windmilling shaft (no engine torque) at inflow `v_a`: where the flow's
@@ -184,6 +216,17 @@ impl DriveSpec {
     }
 }
 
+/// Where a fuelled engine's revolutions come from; they kink where this changes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Regime {
+    /// The governor's command: within the limits.
+    Command,
+    /// Where the load meets the torque or power limit.
+    Limited,
+    /// Zero: even the locked shaft's load is past the limits.
+    Locked,
+}
+
 /// Where in its sequence an engine is.
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Phase {
@@ -222,6 +265,8 @@ pub struct Drive {
     /// `value` is the revolutions at `inflow_m_s` in the present phase (set by [`Drive::sync`],
     /// cleared by an order), so [`Drive::prepare`] need not solve for them again.
     fresh: bool,
+    /// The fuelled regime `value` was solved in (`None`: not known, or not fuelled).
+    regime: Option<Regime>,
 }
 
 impl Drive {
@@ -239,6 +284,7 @@ impl Drive {
             inflow_m_s: 0.0,
             inflow_rate_m_s2: 0.0,
             fresh: false,
+            regime: None,
         }
     }
 
@@ -258,6 +304,7 @@ impl Drive {
     /// A telegraph order.
     pub fn order(&mut self, rps: f64) {
         self.fresh = false;
+        self.regime = None;
         let Some(n_b) = self.spec.brake_air_rps else {
             // An engine that ramps through zero (reversing gear, electric drive, astern turbine).
             self.command.value = self.command.value_after(0.0);
@@ -300,7 +347,7 @@ impl Drive {
         // `sync` has just found them there.
         if !known && !matches!(self.phase, Phase::AirStart { .. }) {
             self.fresh = false;
-            self.value = self.value_after(0.0);
+            (self.value, self.regime) = self.solve_after(0.0);
         }
         if let Phase::Windmilling {
             target,
@@ -331,7 +378,7 @@ impl Drive {
         self.inflow_m_s = inflow_m_s;
         if !matches!(self.phase, Phase::AirStart { .. }) {
             self.fresh = false;
-            self.value = self.value_after(0.0);
+            (self.value, self.regime) = self.solve_after(0.0);
         }
         self.fresh = true;
     }
@@ -358,21 +405,30 @@ impl Drive {
     /// Shaft revolutions `dt` seconds from now.
     #[inline]
     pub fn value_after(&self, dt: f64) -> f64 {
+        self.solve_after(dt).0
+    }
+
+    /// [`Drive::value_after`] and, fuelled, the regime of the revolutions.
+    #[inline]
+    fn solve_after(&self, dt: f64) -> (f64, Option<Regime>) {
         if dt == 0.0 && self.fresh {
             // Solved at this inflow already.
-            return self.value;
+            return (self.value, self.regime);
         }
         let v_a = self.inflow_m_s + self.inflow_rate_m_s2 * dt;
         match self.phase {
-            Phase::Fuelled => self
-                .spec
-                .fuelled_rps_near(v_a, self.command.value_after(dt), self.value),
-            Phase::Windmilling { .. } => self.spec.windmill_rps_near(v_a, self.value),
+            Phase::Fuelled => {
+                let (n, regime) = self
+                    .spec
+                    .fuelled_rps_regime(v_a, self.command.value_after(dt), self.value);
+                (n, Some(regime))
+            }
+            Phase::Windmilling { .. } => (self.spec.windmill_rps_near(v_a, self.value), None),
             Phase::AirStart {
                 from, to, elapsed_s, ..
             } => {
                 let f = ((elapsed_s + dt) / self.spec.air_start_s).min(1.0);
-                from + (to - from) * f
+                (from + (to - from) * f, None)
             }
         }
     }
@@ -405,6 +461,62 @@ impl Drive {
         }
     }
 
+    /// Seconds from now to the first kink of a fuelled engine's revolutions within `dt`: its
+    /// command passing into or out of the limits, or a locked shaft starting or ceasing to
+    /// turn, on the step's extrapolated inflow and the command's ramp (both linear in time);
+    /// `None` when the regime at `dt` is the regime now. Only a change between the two ends is
+    /// seen (a limit left and met again inside one step is not).
+    pub fn limit_kink_within(&self, dt: f64) -> Option<f64> {
+        if self.phase != Phase::Fuelled {
+            return None;
+        }
+        let at = |t: f64| (self.inflow_m_s + self.inflow_rate_m_s2 * t, self.command.value_after(t));
+        let regime = |t: f64| {
+            let (v_a, n_cmd) = at(t);
+            self.spec.regime(v_a, n_cmd)
+        };
+        // The regime now is the one the revolutions were last solved in, at this inflow.
+        let r0 = match (self.fresh, self.regime) {
+            (true, Some(r)) => r,
+            _ => regime(0.0),
+        };
+        let r1 = regime(dt);
+        if r0 == r1 {
+            return None;
+        }
+        // The boundaries the regime may have crossed: the command's limit, the locked shaft's.
+        let limit = |t: f64| {
+            let (v_a, n_cmd) = at(t);
+            if n_cmd == 0.0 {
+                -1.0
+            } else {
+                self.spec.limit_excess(v_a, n_cmd)
+            }
+        };
+        let lock = |t: f64| {
+            let (v_a, n_cmd) = at(t);
+            if n_cmd == 0.0 {
+                -1.0
+            } else {
+                self.spec.lock_excess(v_a, n_cmd)
+            }
+        };
+        let crossing = |g: &dyn Fn(f64) -> f64| {
+            let (a, b) = (g(0.0), g(dt));
+            ((a > 0.0) != (b > 0.0))
+                .then(|| crate::numeric::bisect_secant(g, 0.0, dt, 1e-12 * dt))
+                .flatten()
+        };
+        let touches_command = r0 == Regime::Command || r1 == Regime::Command;
+        let touches_locked = r0 == Regime::Locked || r1 == Regime::Locked;
+        let by_limit = if touches_command { crossing(&limit) } else { None };
+        let by_lock = if touches_locked { crossing(&lock) } else { None };
+        match (by_limit, by_lock) {
+            (Some(a), Some(b)) => Some(a.min(b)),
+            (a, b) => a.or(b),
+        }
+    }
+
     /// [`Drive::advance`]; `solve`: also take the revolutions at the step's end on the
     /// extrapolated inflow (not needed when [`Drive::sync`] follows at once).
     fn step(&mut self, dt: f64, solve: bool) {
@@ -418,7 +530,9 @@ impl Drive {
             Phase::AirStart { .. } => true,
         };
         if needed {
-            self.value = self.value_after(dt);
+            (self.value, self.regime) = self.solve_after(dt);
+        } else {
+            self.regime = None;
         }
         self.inflow_m_s += self.inflow_rate_m_s2 * dt;
         match &mut self.phase {
@@ -441,6 +555,7 @@ impl Drive {
                         rate: self.spec.ramp_rps_per_s,
                     };
                     self.phase = Phase::Fuelled;
+                    self.regime = None;
                     if solve {
                         self.value = self.spec.fuelled_rps(self.inflow_m_s, to);
                     }
@@ -509,6 +624,15 @@ impl Shaft {
         match self {
             Shaft::Ramp(_) => true,
             Shaft::Typed(d) => d.may_reverse_within(dt),
+        }
+    }
+
+    /// Seconds to the next kink of a typed engine's revolutions at its limits within `dt`
+    /// ([`Drive::limit_kink_within`]); a ramp has none there.
+    pub fn limit_kink_within(&self, dt: f64) -> Option<f64> {
+        match self {
+            Shaft::Ramp(_) => None,
+            Shaft::Typed(d) => d.limit_kink_within(dt),
         }
     }
 
@@ -588,6 +712,42 @@ mod tests {
         // At the bollard (no inflow) the astern load is heavier still (β = 180°), so it holds less.
         let bollard = s.fuelled_rps(0.0, -1.30);
         assert!(bollard > n && bollard < 0.0, "{bollard} vs {n}");
+    }
+
+    /// The revolutions kink where the ramping command meets the limit (located inside the
+    /// step on the command's ramp), and where a locked shaft starts to turn as the inflow falls.
+    #[test]
+    fn kinks_at_the_limits_are_located_inside_the_step() {
+        let s = spec(None);
+        // Astern from −0.5 rps at 5.3 m/s: the command ramps into the torque limit.
+        let mut d = Drive::steady(s, -0.5);
+        d.order(-1.30);
+        d.prepare(5.3, 0.0);
+        let meet = crate::numeric::bisect_secant(|n| s.excess(5.3, n) - 1.0, -0.5, -1.30, 1e-13).unwrap();
+        let t_meet = (meet + 0.5) / -s.ramp_rps_per_s;
+        assert!(t_meet > 1.0 && t_meet < 40.0, "{t_meet}");
+        let t0 = d.limit_kink_within(40.0).expect("a kink within the step");
+        assert!((t0 - t_meet).abs() < 1e-6, "{t0} against {t_meet}");
+        assert!(d.limit_kink_within(0.9 * t_meet).is_none());
+        // The revolutions follow the command up to it, and fall short of it after.
+        assert!((d.value_after(0.999 * t0) - d.command.value_after(0.999 * t0)).abs() < 1e-12);
+        assert!(d.value_after(1.001 * t0) > d.command.value_after(1.001 * t0));
+        // A shaft held at zero by the flow, the inflow falling: it starts to turn astern where
+        // the locked shaft's load comes within the limit.
+        let locked_load = -s.curve.torque_nm(5.3, -1.30e-9) + s.friction_nm;
+        let weak = DriveSpec {
+            torque_astern_nm: 0.8 * locked_load,
+            ..s
+        };
+        let mut d = Drive::steady(weak, -1.30);
+        d.prepare(5.3, -0.05);
+        assert_eq!(d.value, 0.0, "held at zero at 5.3 m/s");
+        let free = crate::numeric::bisect_secant(|v| weak.excess(v, -1.30e-9) - 1.0, 0.0, 5.3, 1e-13).unwrap();
+        let t_free = (5.3 - free) / 0.05;
+        let t0 = d.limit_kink_within(t_free + 5.0).expect("the shaft starts to turn");
+        assert!((t0 - t_free).abs() < 1e-6, "{t0} against {t_free}");
+        assert_eq!(d.value_after(0.999 * t0), 0.0);
+        assert!(d.value_after(1.001 * t0) < 0.0);
     }
 
     #[test]

@@ -576,6 +576,20 @@ pub fn run<D: Dynamics + ?Sized>(
                 }
             }
         }
+        // A typed engine's revolutions kink where its command passes into or out of its limits
+        // and where a locked shaft starts to turn: cut the step there too, so no step
+        // straddles one (RK4 across a kink is of the second order only). One found in the
+        // first hundredth of the step is the kink the last step was cut at, seen again on the
+        // actual inflow (the cut was located on the extrapolated one, whose error moves it by
+        // about a thousandth of a step): not worth a step of its own.
+        for (_, e) in ex.act.shafts_mut() {
+            if let Some(t0) = e.limit_kink_within(h)
+                && t0 > 1e-2 * h
+                && t0 < h
+            {
+                h = t0;
+            }
+        }
         if let Some(Trigger::AtTime { t_s }) = ex.pending()
             && t_s - t < h
         {

@@ -1,14 +1,14 @@
 //! The default integration is converged: halving Dormand–Prince's tolerance (the MMG runs)
 //! or RK4's step (the low-speed runs: crash stop, stopping, spin) moves no judged IMO figure
 //! by more than 0.001 L or 0.01°, on the KVLCC2 at model and full scale, the Esso Osaka, the
-//! twin-screw ferry and five ships of the example fleet. The default scheme also agrees with
+//! twin-screw ferry and six ships of the example fleet. The default scheme also agrees with
 //! fine-step RK4 (1/16 of its default step) to the same bounds on the MMG figures.
 
 use seatrial::evaluate::{Options, VesselResult, check_vessel};
 use seatrial::vessel::Vessel;
 use std::path::Path;
 
-const FILES: [&str; 9] = [
+const FILES: [&str; 10] = [
     "trials/vessels/kvlcc2.toml",
     "trials/vessels/kvlcc2-model.toml",
     "trials/vessels/esso-osaka-model.toml",
@@ -16,6 +16,9 @@ const FILES: [&str; 9] = [
     "trials/fleet/01-vlcc.toml",
     "trials/fleet/07-panamax-bulk.toml",
     "trials/fleet/11-feeder.toml",
+    // Its geared diesel's command meets the astern limit inside a step: 1.5e-3 L of crash-stop
+    // error at the default step until the step was cut there.
+    "trials/fleet/12-roro.toml",
     "trials/fleet/14-ropax-ferry.toml",
     "trials/fleet/18-coaster.toml",
 ];

@@ -138,7 +138,10 @@ fn a_torque_limited_engine_holds_what_its_limit_allows_astern() {
     let held = get(&m, "astern_revolutions_of_full_ahead");
     // Ordered −1.0 × full ahead; the crash-astern load is heavier than the ahead rating.
     assert!(held < 1.0 && held > 0.7, "{held}");
-    // Wherever the shaft turns astern slower than ordered (fuelled), the load is on the limit.
+    // Wherever the shaft turns astern slower than ordered (fuelled), the load is within the
+    // limit, and on it (to Newton's tolerance) once the command has gone past what it allows.
+    // (The sample where the command meets the limit sits just below it, 0.9999 of it: the step
+    // is cut at that kink as located on the step's extrapolated inflow.)
     let mut on_limit = 0;
     for x in &track.samples {
         let n = x.propeller_rps;
@@ -147,8 +150,8 @@ fn a_torque_limited_engine_holds_what_its_limit_allows_astern() {
             let load = -spec.curve.torque_nm(v_a, n) + spec.friction_nm;
             let power = 2.0 * std::f64::consts::PI * n.abs() * load;
             let ratio = (load / spec.torque_astern_nm).max(power / spec.power_astern_w);
-            if ratio > 0.999 {
-                assert!((ratio - 1.0).abs() < 1e-6, "t {}: {ratio}", x.t);
+            assert!(ratio < 1.0 + 1e-6, "t {}: {ratio}", x.t);
+            if (ratio - 1.0).abs() < 1e-6 {
                 on_limit += 1;
             }
         }
