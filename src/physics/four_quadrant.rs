@@ -159,6 +159,54 @@ pub fn torque_and_slope(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> (f64,
     (k * cq * r2, k * (-dcq * v_a * w + cq * 2.0 * vr * w))
 }
 
+/// Σ a_k cos kβ + b_k sin kβ and its first two derivatives at β = ±π/2 (`sign` ±1), where
+/// cos kβ and sin kβ are 0 and ±1 (computed at compile time).
+const fn at_quarter(a: &[f64; 21], b: &[f64; 21], sign: f64) -> [f64; 3] {
+    let mut out = [0.0; 3];
+    let mut k = 0;
+    while k < 21 {
+        // cos(kπ/2) and sin(kπ/2) for k mod 4 = 0, 1, 2, 3; sin kβ flips with β.
+        let (c, sn) = match k % 4 {
+            0 => (1.0, 0.0),
+            1 => (0.0, 1.0),
+            2 => (-1.0, 0.0),
+            _ => (0.0, -1.0),
+        };
+        let sn = sn * sign;
+        let kf = k as f64;
+        out[0] += a[k] * c + b[k] * sn;
+        // d/dβ (a cos kβ + b sin kβ) = k(−a sin kβ + b cos kβ); d²/dβ² = −k²(a cos kβ + b sin kβ).
+        out[1] += kf * (-a[k] * sn + b[k] * c);
+        out[2] += -kf * kf * (a[k] * c + b[k] * sn);
+        k += 1;
+    }
+    out
+}
+
+/// C_Q* and its two derivatives at β = +π/2 (a shaft nearly at rest in a flow from ahead).
+const CQ_AHEAD_FLOW: [f64; 3] = at_quarter(&A_Q, &B_Q, 1.0);
+/// The same at β = −π/2 (a flow from astern).
+const CQ_ASTERN_FLOW: [f64; 3] = at_quarter(&A_Q, &B_Q, -1.0);
+
+/// [`torque`] of a shaft turning much slower than the flow, |0.7πnD| ≤ 10⁻⁶|V_A| (the locked
+/// shaft's load just off zero, above a few cm/s of inflow), without the series: with
+/// v_r = 0.7πnD and β = ±π/2 − v_r/V_A + O((v_r/V_A)³), R²C_Q*(β) = C V_A² − C′V_A v_r +
+/// (C + C″/2) v_r² + O(v_r³/V_A), the constants at β = ±π/2. The term left out is of relative
+/// order (v_r/V_A)³ ≤ 10⁻¹⁸, so the value is the series' to its round-off (a test); outside that
+/// range it is [`torque`] itself.
+#[inline]
+pub fn slow_torque(v_a: f64, n: f64, d: f64, rho: f64, scale: f64) -> f64 {
+    let vr = 0.7 * PI * n * d;
+    // (Also the series for a NaN, which the comparison does not admit.)
+    if vr.abs() <= 1e-6 * v_a.abs() {
+        let [c0, c1, c2] = if v_a > 0.0 { CQ_AHEAD_FLOW } else { CQ_ASTERN_FLOW };
+        let r2c = c0 * v_a * v_a - c1 * v_a * vr + (c0 + 0.5 * c2) * vr * vr;
+        scale * r2c * 0.5 * rho * 0.25 * PI * d * d * d
+    } else {
+        torque(v_a, n, d, rho, scale)
+    }
+}
+
 /// K_Q of the Fourier model at advance ratio J = V_A/(nD) for n > 0.
 pub fn kq(j: f64) -> f64 {
     cq_star(j.atan2(0.7 * PI)) * PI / 8.0 * (j * j + 0.49 * PI * PI)
@@ -180,6 +228,41 @@ pub fn scale_to(kt_ship_at_j0: f64, j0: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The slow shaft's torque without the series agrees with the series to the series' own
+    /// round-off, ahead and astern, with the flow from ahead and from astern, at the locked-shaft
+    /// guard's revolutions and up to the edge of its range; outside that range it is the series.
+    /// Near β = ±π/2 Clenshaw's recurrence multiplies by 2 cos 2β ≈ −2, where its rounding errors
+    /// add up over a chain's ten terms: 4e-15 relative (about 18 units in the last place) bounds
+    /// them; the expansion's own error is of relative order 10⁻¹⁸.
+    #[test]
+    fn the_slow_torque_is_the_series() {
+        let (d, rho, scale) = (9.86, 1025.0, 0.93);
+        let (mut fast, mut worst) = (0, 0.0_f64);
+        for v_a in [5.3, 0.4, 0.05, -0.7, -4.0] {
+            for n in [1.3e-9, -1.3e-9, 2e-7, -2e-7] {
+                let vr: f64 = 0.7 * PI * n * d;
+                if vr.abs() > 1e-6 * f64::abs(v_a) {
+                    continue;
+                }
+                fast += 1;
+                let (q, exact) = (slow_torque(v_a, n, d, rho, scale), torque(v_a, n, d, rho, scale));
+                worst = worst.max((q - exact).abs() / exact.abs());
+                assert!(
+                    (q - exact).abs() <= 4e-15 * exact.abs(),
+                    "V_A {v_a}, n {n}: {q} against {exact}"
+                );
+            }
+        }
+        assert!(fast >= 12, "{fast}");
+        // At the edge of the range the term left out is of relative order 10⁻¹⁸ still.
+        let n = 1e-6 * 5.3 / (0.7 * PI * d);
+        let (q, exact) = (slow_torque(5.3, n, d, rho, scale), torque(5.3, n, d, rho, scale));
+        assert!((q - exact).abs() <= 4e-15 * exact.abs(), "{q} against {exact}");
+        println!("largest relative difference {worst:.1e}");
+        assert_eq!(slow_torque(5.3, 1.3, d, rho, scale), torque(5.3, 1.3, d, rho, scale));
+        assert_eq!(slow_torque(0.0, 1e-9, d, rho, scale), torque(0.0, 1e-9, d, rho, scale));
+    }
 
     #[test]
     fn the_torque_slope_is_the_derivative_of_the_torque() {

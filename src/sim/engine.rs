@@ -89,12 +89,18 @@ impl DriveSpec {
     /// How far the load at `n` exceeds the limits in its direction (1 on the limit).
     #[inline]
     fn excess(&self, v_a: f64, n: f64) -> f64 {
+        self.limit_ratio(self.load_nm(v_a, n), n)
+    }
+
+    /// The larger of `load` against the torque limit and its power at `n` against the power
+    /// limit, in the direction of `n`.
+    #[inline]
+    fn limit_ratio(&self, load: f64, n: f64) -> f64 {
         let (q_max, p_max) = if n > 0.0 {
             (self.torque_ahead_nm, self.power_ahead_w)
         } else {
             (self.torque_astern_nm, self.power_astern_w)
         };
-        let load = self.load_nm(v_a, n);
         (load / q_max).max(load * 2.0 * PI * n.abs() / p_max)
     }
 
@@ -137,10 +143,14 @@ impl DriveSpec {
     }
 
     /// How far the locked shaft's load is past the limits, just off zero in the command's
-    /// direction (≥ 0: the shaft stands).
+    /// direction (≥ 0: the shaft stands). The torque there is the slow shaft's
+    /// ([`four_quadrant::slow_torque`]: the series' value to its round-off, without it).
     #[inline]
     fn lock_excess(&self, v_a: f64, n_cmd: f64) -> f64 {
-        self.excess(v_a, n_cmd * 1e-9) - 1.0
+        let n = n_cmd * 1e-9;
+        let c = &self.curve;
+        let q = four_quadrant::slow_torque(v_a, n, c.diameter_m, c.rho_kg_m3, c.scale);
+        self.limit_ratio(n.signum() * q + self.friction_nm, n) - 1.0
     }
 
     /// Revolutions of a fuelled engine commanded to `n_cmd` at inflow `v_a`: the command, or
@@ -618,11 +628,11 @@ impl Shaft {
         }
     }
 
-    /// Whether the revolutions may pass through zero within `dt` seconds (always asked of a
-    /// ramp, whose revolutions cost nothing to evaluate).
+    /// Whether the revolutions may pass through zero within `dt` seconds (asked of a ramp
+    /// unless it runs steadily at its order, since its revolutions cost nothing to evaluate).
     pub fn may_reverse_within(&self, dt: f64) -> bool {
         match self {
-            Shaft::Ramp(_) => true,
+            Shaft::Ramp(e) => !(e.value == e.command.order && e.command.value == e.command.order),
             Shaft::Typed(d) => d.may_reverse_within(dt),
         }
     }
