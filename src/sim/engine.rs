@@ -494,23 +494,19 @@ impl Drive {
         if r0 == r1 {
             return None;
         }
-        // The boundaries the regime may have crossed: the command's limit, the locked shaft's.
-        let limit = |t: f64| {
-            let (v_a, n_cmd) = at(t);
-            if n_cmd == 0.0 {
-                -1.0
-            } else {
-                self.spec.limit_excess(v_a, n_cmd)
+        // The boundaries the regime may have crossed: the command's limit, the locked shaft's
+        // (a zero command has neither).
+        let edge = |excess: fn(&DriveSpec, f64, f64) -> f64| {
+            move |t: f64| {
+                let (v_a, n_cmd) = at(t);
+                if n_cmd == 0.0 {
+                    -1.0
+                } else {
+                    excess(&self.spec, v_a, n_cmd)
+                }
             }
         };
-        let lock = |t: f64| {
-            let (v_a, n_cmd) = at(t);
-            if n_cmd == 0.0 {
-                -1.0
-            } else {
-                self.spec.lock_excess(v_a, n_cmd)
-            }
-        };
+        let (limit, lock) = (edge(DriveSpec::limit_excess), edge(DriveSpec::lock_excess));
         let crossing = |g: &dyn Fn(f64) -> f64| {
             let (a, b) = (g(0.0), g(dt));
             ((a > 0.0) != (b > 0.0))

@@ -513,6 +513,8 @@ pub fn run<D: Dynamics + ?Sized>(
     ex.fire_due(t, &state, false, 0, &mut track.fired);
     let mut deriv = model.derivative(&state, &ex.controls());
     track.samples.push(ex.sample(t, state, deriv));
+    // Each typed shaft's propeller inflow at the state the last step ended on.
+    let mut inflow_at_end: [Option<f64>; 2] = [None; 2];
 
     while t < limit - ex.eps_t {
         // The step: at most dt (and what the error controller allows), cut where the rudder
@@ -527,11 +529,13 @@ pub fn run<D: Dynamics + ?Sized>(
             // When the revolutions at the actual inflow differ from those the last step ended on
             // (its extrapolation, or an order just given), the derivative and the predicted
             // inflow are taken again with them.
+            // The inflow now is the one the last step's end was synced to, at this same state.
+            let mut now = inflow_at_end;
             for _ in 0..2 {
                 let ahead = state.add_scaled(&deriv, h);
                 let before = ex.controls();
                 for (unit, e) in ex.act.shafts_mut() {
-                    let v0 = model.propeller_inflow(&state, unit);
+                    let v0 = *now[unit].get_or_insert_with(|| model.propeller_inflow(&state, unit));
                     let v1 = model.propeller_inflow(&ahead, unit);
                     e.prepare(v0, if h > 0.0 { (v1 - v0) / h } else { 0.0 });
                 }
@@ -700,10 +704,13 @@ pub fn run<D: Dynamics + ?Sized>(
             }
         }
         ex.act.rudder.advance(h);
+        inflow_at_end = [None; 2];
         for (unit, e) in ex.act.shafts_mut() {
             if e.needs_inflow() {
                 // The revolutions at the inflow the step arrived at (it ran on an extrapolation).
-                e.advance_to_inflow(h, model.propeller_inflow(&new, unit));
+                let v_a = model.propeller_inflow(&new, unit);
+                inflow_at_end[unit] = Some(v_a);
+                e.advance_to_inflow(h, v_a);
             } else {
                 e.advance(h);
             }
