@@ -350,7 +350,7 @@ pub enum Command {
     GmSweep {
         /// A vessel file with `[roll]` (GM, and for the heel on turning KG).
         vessel: PathBuf,
-        /// The GM values [m], comma separated.
+        /// The GM values in metres, comma separated.
         #[arg(long = "gm-m", value_delimiter = ',', required = true, num_args = 1..)]
         gm_m: Vec<f64>,
         /// Output format on standard output (text or json).

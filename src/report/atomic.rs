@@ -16,7 +16,7 @@
 //!   rename ([`Durability::Synced`]); tracks and figures are not
 //!   ([`Durability::Renamed`]): a crash of the process cannot leave half a file,
 //!   a power loss right after a run may leave a track empty or missing. A file past
-//!   32 MB is written back by a thread of its own as it grows ([`WriteBehind`]), so the
+//!   32 MB is written back by a thread of its own as it grows (`WriteBehind`), so the
 //!   sync at its commit is short.
 
 use crate::error::Error;
