@@ -219,12 +219,7 @@ fn the_form_and_json_name_the_engine_assumptions() {
     let e = &j["vessels"][0]["engine"];
     assert_eq!(e["type"], "steam-turbine");
     assert_eq!(e["astern_power_fraction"], 0.4);
-    let a: Vec<&str> = e["assumptions"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|x| x.as_str().unwrap())
-        .collect();
+    let a = common::strings(&e["assumptions"]);
     assert!(a.iter().any(|x| x.contains("astern power 40 %")), "{a:?}");
     assert!(a.iter().any(|x| x.contains("rated power")), "{a:?}");
     let form = assert_cmd::Command::cargo_bin("seatrial")
@@ -439,11 +434,9 @@ fn the_cpp_is_named_on_the_form_and_in_the_json() {
     assert_eq!(e["full_astern_pitch_fraction"], -0.8);
     assert!(e["sequence"].as_str().unwrap().contains("pitch reversed"));
     assert!(
-        e["assumptions"]
-            .as_array()
-            .unwrap()
+        common::strings(&e["assumptions"])
             .iter()
-            .any(|a| a.as_str().unwrap().contains("pitch full ahead to full astern in 30 s"))
+            .any(|a| a.contains("pitch full ahead to full astern in 30 s"))
     );
     let out = assert_cmd::Command::cargo_bin("seatrial")
         .unwrap()

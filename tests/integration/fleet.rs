@@ -677,12 +677,7 @@ fn stderr_has_the_load_warnings_the_json_has_the_trials_too() {
         .unwrap();
     let stderr = String::from_utf8(out.stderr).unwrap();
     let doc: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    let warnings: Vec<&str> = doc["vessels"][0]["warnings"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(|w| w.as_str().unwrap())
-        .collect();
+    let warnings = crate::common::strings(&doc["vessels"][0]["warnings"]);
     assert!(warnings.iter().any(|w| w.starts_with("C_b = 0.840")), "{warnings:?}");
     assert!(
         warnings.iter().any(|w| w.starts_with("implausible estimate")),

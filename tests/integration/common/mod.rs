@@ -157,3 +157,13 @@ pub fn context<'a>(
         mirror: None,
     }
 }
+
+/// The strings of a JSON array (a vessel's `warnings`, an engine's `assumptions`); panics on
+/// anything else, as a test should.
+pub fn strings(v: &serde_json::Value) -> Vec<&str> {
+    v.as_array()
+        .unwrap_or_else(|| panic!("not an array: {v}"))
+        .iter()
+        .map(|x| x.as_str().unwrap_or_else(|| panic!("not a string: {x}")))
+        .collect()
+}
