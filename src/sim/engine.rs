@@ -124,8 +124,8 @@ impl DriveSpec {
         }
     }
 
-    /// Which side of its limits a fuelled engine commanded to `n_cmd` at inflow `v_a` is on:
-    /// the same tests, in the same order, as [`DriveSpec::fuelled_rps`] makes.
+    /// Which side of its limits a fuelled engine commanded to `n_cmd` at inflow `v_a` is on
+    /// (the tests [`DriveSpec::fuelled_rps`] makes before it solves).
     fn regime(&self, v_a: f64, n_cmd: f64) -> Regime {
         if n_cmd == 0.0 || self.limit_excess(v_a, n_cmd) <= 0.0 {
             Regime::Command
@@ -167,23 +167,21 @@ impl DriveSpec {
 
     /// [`DriveSpec::fuelled_rps_near`] and the regime it found the revolutions in.
     fn fuelled_rps_regime(&self, v_a: f64, n_cmd: f64, guess: f64) -> (f64, Regime) {
-        if n_cmd == 0.0 || self.limit_excess(v_a, n_cmd) <= 0.0 {
-            return (n_cmd, Regime::Command);
-        }
-        // Just off zero in the command's direction: the locked shaft's load.
-        if self.lock_excess(v_a, n_cmd) >= 0.0 {
-            return (0.0, Regime::Locked);
-        }
-        let tiny = n_cmd * 1e-9;
-        let n = crate::numeric::newton_near(
-            |n| self.excess_and_slope(v_a, n),
-            guess,
-            tiny,
-            n_cmd,
-            1e-12 * n_cmd.abs(),
-        )
-        .unwrap_or(0.0);
-        (n, Regime::Limited)
+        let regime = self.regime(v_a, n_cmd);
+        let n = match regime {
+            Regime::Command => n_cmd,
+            Regime::Locked => 0.0,
+            // Between the locked shaft (just off zero in the command's direction) and the command.
+            Regime::Limited => crate::numeric::newton_near(
+                |n| self.excess_and_slope(v_a, n),
+                guess,
+                n_cmd * 1e-9,
+                n_cmd,
+                1e-12 * n_cmd.abs(),
+            )
+            .unwrap_or(0.0),
+        };
+        (n, regime)
     }
 
     /// Revolutions of a windmilling shaft (no engine torque) at inflow `v_a`: where the flow's
