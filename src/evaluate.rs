@@ -229,7 +229,20 @@ pub fn run_trial(
     propeller_rps: Option<f64>,
     opts: &Options,
 ) -> Result<TrialResult, Error> {
-    run_trial_reflecting(model, spec, approach_speed_m_s, propeller_rps, opts, None, false).map(|(r, _)| r)
+    let rps = propeller_rps.map_or(ApproachRps::Solve, ApproachRps::Given);
+    run_trial_reflecting(model, spec, approach_speed_m_s, rps, opts, None, false).map(|(r, _)| r)
+}
+
+/// The revolutions a run approaches at.
+#[derive(Debug, Clone, Copy)]
+enum ApproachRps {
+    /// Given by the caller (a trial file's `propeller_rps`).
+    Given(f64),
+    /// The self-propulsion point at the approach speed, to be solved.
+    Solve,
+    /// The self-propulsion point at the approach speed on the same model, solved already
+    /// (once per vessel in [`run_specs`], not once per trial).
+    Solved(f64),
 }
 
 /// [`run_trial`], given `mirror`: the track, as integrated, of the same trial to the other
@@ -240,21 +253,22 @@ fn run_trial_reflecting(
     model: &ShipModel,
     spec: &TrialSpec,
     approach_speed_m_s: f64,
-    propeller_rps: Option<f64>,
+    approach_rps: ApproachRps,
     opts: &Options,
     mirror: Option<&Track>,
     keep_raw: bool,
 ) -> Result<(TrialResult, Option<Track>), Error> {
     let v = model.vessel();
     let l = v.length_pp_m;
-    let (approach_speed_m_s, propeller_rps) = match spec.manoeuvre {
+    let (approach_speed_m_s, approach_rps) = match spec.manoeuvre {
         // A stopping run has its own approach speed, at its own self-propulsion point.
-        Manoeuvre::Stopping { approach_speed_m_s, .. } => (approach_speed_m_s, None),
-        _ => (approach_speed_m_s, propeller_rps),
+        Manoeuvre::Stopping { approach_speed_m_s, .. } => (approach_speed_m_s, ApproachRps::Solve),
+        _ => (approach_speed_m_s, approach_rps),
     };
-    let (rps, solved) = match propeller_rps {
-        Some(n) => (n, false),
-        None => (
+    let (rps, solved) = match approach_rps {
+        ApproachRps::Given(n) => (n, false),
+        ApproachRps::Solved(n) => (n, true),
+        ApproachRps::Solve => (
             model.self_propulsion_rps(approach_speed_m_s).ok_or_else(|| {
                 Error::input(
                     v.file.clone(),
@@ -282,6 +296,9 @@ fn run_trial_reflecting(
         step_l_over_u: opts.step_l_over_u,
         tolerance: opts.tolerance,
         mirror,
+        // Full ahead is the self-propulsion point at the test speed: this run's, when it was
+        // solved at that speed on this same model.
+        test_speed_rps: (solved && low_only.is_none() && approach_speed_m_s == v.test_speed_m_s).then_some(rps),
     })?;
     let (time_limit, metrics, track, spiral_points) = (out.time_limit_s, out.metrics, out.track, out.spiral);
     // The track is copied only when both the result and the twin to come need it.
@@ -480,7 +497,12 @@ pub fn run_specs(
         && approach_rps.is_some_and(|n| model.is_mirror_symmetric(speed_m_s, n));
     let timed = |spec: &TrialSpec, twin: Option<&Track>, keep_raw: bool| {
         let started = opts.time_trials.then(std::time::Instant::now);
-        let run = run_trial_reflecting(&model, spec, speed_m_s, propeller_rps, opts, twin, keep_raw);
+        let rps = match (propeller_rps, approach_rps) {
+            (Some(n), _) => ApproachRps::Given(n),
+            (None, Some(n)) => ApproachRps::Solved(n),
+            (None, None) => ApproachRps::Solve,
+        };
+        let run = run_trial_reflecting(&model, spec, speed_m_s, rps, opts, twin, keep_raw);
         run.map(|(mut r, raw)| {
             r.elapsed_s = started.map(|t| t.elapsed().as_secs_f64());
             (r, raw)

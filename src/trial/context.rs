@@ -28,6 +28,10 @@ pub struct Context<'a> {
     pub step_l_over_u: f64,
     /// Dormand–Prince's tolerance for the MMG runs, `None` for RK4 throughout.
     pub tolerance: Option<f64>,
+    /// The self-propulsion revolutions at the vessel's test speed on `model` \[1/s\], when the
+    /// caller has solved them already (`rps` when the run approaches at the test speed at its
+    /// self-propulsion point); `None` leaves them to be solved where a telegraph needs them.
+    pub test_speed_rps: Option<f64>,
     /// The track of this trial to the other side, on a mirror-symmetric model
     /// ([`ShipModel::is_mirror_symmetric`]): a turning circle or zig-zag reflects it in place of
     /// integrating (the kinds that cannot ignore it).
@@ -101,6 +105,12 @@ impl Context<'_> {
         }
     }
 
+    /// The telegraph of this run's vessel ([`Telegraphs::of`]), full ahead from
+    /// [`Context::test_speed_rps`] when it is known.
+    pub fn telegraphs(&self) -> Result<Telegraphs<'_>, Error> {
+        Telegraphs::of(self.model, self.test_speed_rps)
+    }
+
     /// The ship in the low-speed regime, scaled at this run's approach.
     pub fn low_speed(&self) -> ShipModel {
         self.model.low_speed(self.approach_speed_m_s, self.rps)
@@ -170,8 +180,10 @@ pub struct Telegraphs<'a> {
 }
 
 impl<'a> Telegraphs<'a> {
-    /// The telegraph of a model's vessel; an error when it has no engine.
-    pub fn of(model: &'a ShipModel) -> Result<Telegraphs<'a>, Error> {
+    /// The telegraph of a model's vessel; an error when it has no engine. `full_ahead_rps` is
+    /// the self-propulsion point at the vessel's test speed on this `model` when the caller
+    /// has solved it already ([`Context::test_speed_rps`]); `None` solves it here.
+    pub fn of(model: &'a ShipModel, full_ahead_rps: Option<f64>) -> Result<Telegraphs<'a>, Error> {
         let v = model.vessel();
         let engine = v.engine.as_ref().ok_or_else(|| {
             Error::input(
@@ -180,13 +192,15 @@ impl<'a> Telegraphs<'a> {
                 "a stopping trial needs an [engine] section, found none",
             )
         })?;
-        let n_full = model.self_propulsion_rps(v.test_speed_m_s).ok_or_else(|| {
-            Error::input(
-                v.file.clone(),
-                "propeller[0]",
-                "no self-propulsion point at the test speed for full ahead",
-            )
-        })?;
+        let n_full = full_ahead_rps
+            .or_else(|| model.self_propulsion_rps(v.test_speed_m_s))
+            .ok_or_else(|| {
+                Error::input(
+                    v.file.clone(),
+                    "propeller[0]",
+                    "no self-propulsion point at the test speed for full ahead",
+                )
+            })?;
         Ok(Telegraphs {
             engine,
             file: &v.file,

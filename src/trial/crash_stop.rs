@@ -183,7 +183,7 @@ pub fn measure_acceleration(track: &Track, u_end: f64, length_m: f64, time_limit
 pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, crate::error::Error> {
     use super::Manoeuvre;
     use crate::vessel::Telegraph;
-    let tg = super::context::Telegraphs::of(c.model)?;
+    let tg = c.telegraphs()?;
     let low = c.low_speed();
     let l = c.length_m;
     let mut set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);

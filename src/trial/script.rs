@@ -203,7 +203,7 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
         .script
         .as_ref()
         .ok_or_else(|| crate::error::Error::input(v.file.clone(), "trial", "a script trial without its orders"))?;
-    let (program, owner, response) = script_program(c.model, script)?;
+    let (program, owner, response) = script_program(c, script)?;
     let moves = script.moves_engines();
     let low = moves.then(|| c.low_speed());
     let run_model = low.as_ref().unwrap_or(c.model);
@@ -222,7 +222,7 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
 /// its trigger. Returns the program, the script order each program order came from, and the
 /// engine's response.
 fn script_program(
-    model: &crate::physics::ShipModel,
+    c: &super::context::Context,
     script: &Script,
 ) -> Result<(crate::sim::program::Program, Vec<usize>, crate::sim::EngineResponse), crate::error::Error> {
     let mut program = crate::sim::program::Program::new();
@@ -232,7 +232,7 @@ fn script_program(
         .orders
         .iter()
         .any(|o| o.engine.is_some())
-        .then(|| super::context::Telegraphs::of(model))
+        .then(|| c.telegraphs())
         .transpose()?;
     let response = tg
         .as_ref()

@@ -104,7 +104,7 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let super::Manoeuvre::Spin { ahead, astern } = c.spec.manoeuvre else {
         unreachable!("dispatched by kind")
     };
-    let tg = super::context::Telegraphs::of(c.model)?;
+    let tg = c.telegraphs()?;
     let (n_ahead, n_astern) = (tg.rps(ahead)?, tg.rps(astern)?);
     // From rest: the four-quadrant curve scaled at the test speed's approach, and the
     // step and time limit from the test speed's L/U.

@@ -155,6 +155,7 @@ pub fn context<'a>(
         step_l_over_u: opts.step_l_over_u,
         tolerance: opts.tolerance,
         mirror: None,
+        test_speed_rps: None,
     }
 }
 
