@@ -220,6 +220,21 @@ pub fn standard_turning_rudder_deg(max_rudder_deg: f64) -> f64 {
     35f64.min(max_rudder_deg)
 }
 
+/// A figure's name without its unit suffix, as a verdict's id carries it (`advance_L` →
+/// `advance`): every trailing `_L`, then every trailing `_deg`, as `trim_end_matches` would strip
+/// them, by `strip_suffix` (a suffix compare where `trim_end_matches` runs a substring search:
+/// measured 0.6 % of a programme's instructions).
+fn short_name(quantity: &str) -> &str {
+    let mut short = quantity;
+    while let Some(s) = short.strip_suffix("_L") {
+        short = s;
+    }
+    while let Some(s) = short.strip_suffix("_deg") {
+        short = s;
+    }
+    short
+}
+
 fn judge(
     standard: Standard,
     clause: &'static str,
@@ -238,7 +253,7 @@ fn judge(
             Some(format!("{quantity} was not measured")),
         ),
     };
-    let short = quantity.trim_end_matches("_L").trim_end_matches("_deg");
+    let short = short_name(quantity);
     Verdict {
         id: format!("{}/{clause}/{short}", standard.id_prefix()),
         standard,
@@ -448,7 +463,7 @@ pub fn not_run(
     unit: &'static str,
     reason: &str,
 ) -> Verdict {
-    let short = quantity.trim_end_matches("_L").trim_end_matches("_deg");
+    let short = short_name(quantity);
     Verdict {
         id: format!("{}/{clause}/{short}", standard.id_prefix()),
         standard,
@@ -486,6 +501,28 @@ pub fn deciding_passes(verdicts: &[Verdict]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn short_names_strip_the_unit_suffixes_as_trim_end_matches_does() {
+        for q in [
+            "advance_L",
+            "first_overshoot_deg",
+            "track_reach_L",
+            "x",
+            "_L",
+            "a_L_L",
+            "b_deg_L",
+            "c_L_deg",
+            "",
+            "_deg_deg",
+        ] {
+            assert_eq!(
+                short_name(q),
+                q.trim_end_matches("_L").trim_end_matches("_deg"),
+                "{q:?}"
+            );
+        }
+    }
 
     #[test]
     fn status_names_are_their_serialisation() {
