@@ -3,7 +3,8 @@
 //! ([`crate::pool::in_pool`]), results in the order of the values, so they never depend on
 //! the number of threads.
 
-use crate::evaluate::{Options, VesselResult, check_vessel};
+use crate::evaluate::{Options, VesselResult, run_specs};
+use crate::trial::{self, Side, TrialSpec};
 use crate::vessel::Vessel;
 
 /// One GM of a sweep: the figures a designer compares, from the standard programme's
@@ -36,7 +37,8 @@ pub struct GmPoint {
     pub error: Option<String>,
 }
 
-/// Run the standard programme at every GM of `values` (m), in that order.
+/// Run the standard programme's starboard trials at every GM of `values` (m), in that order
+/// (the figures of a point are those; a port run or the crash stop has none to give it).
 pub fn gm(v: &Vessel, values: &[f64], opts: &Options, jobs: usize) -> Vec<GmPoint> {
     let items: Vec<(usize, f64)> = values.iter().copied().enumerate().collect();
     crate::pool::in_pool(jobs, items, &|(i, gm)| point(v, i, gm, opts))
@@ -61,7 +63,14 @@ fn point(v: &Vessel, index: usize, gm_m: f64, opts: &Options) -> GmPoint {
         Ok(w) => w,
         Err(e) => return empty(e),
     };
-    let r: VesselResult = check_vessel(&w, index, opts);
+    // The figures below are the starboard runs': the standard programme's to starboard, its
+    // zig-zags ended at their last judged overshoot (the figures the same to the last bit).
+    let specs: Vec<TrialSpec> = trial::judged_programme(w.rudder.max_rad.to_degrees())
+        .into_iter()
+        .filter(|s| s.side == Side::Starboard)
+        .collect();
+    let calm = crate::physics::environment::Environment::default();
+    let r: VesselResult = run_specs(&w, &specs, w.test_speed_m_s, None, &calm, index, opts);
     if let Some(e) = &r.error {
         return empty(e.message.clone());
     }

@@ -1,4 +1,4 @@
-//! `seatrial gm-sweep`: the standard programme against GM.
+//! `seatrial gm-sweep`: the standard programme's starboard trials against GM.
 
 use super::*;
 

@@ -341,8 +341,9 @@ pub enum Command {
         #[arg(long, short)]
         quiet: bool,
     },
-    /// Run the standard programme of a vessel with a `[roll]` section at several GM values
-    /// (KM held, so KG moves with them) and print tactical diameter, overshoots and heel
+    /// Run the standard programme's starboard trials of a vessel with a `[roll]` section at
+    /// several GM values (KM held, so KG moves with them; the zig-zags as far as their judged
+    /// overshoots) and print tactical diameter, overshoots and heel
     /// against GM: a table, JSON and one SVG figure. The points run on the fleet's pool;
     /// results do not depend on --jobs.
     ///

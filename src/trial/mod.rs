@@ -258,6 +258,30 @@ pub fn standard_programme(max_rudder_deg: f64) -> Vec<TrialSpec> {
     out
 }
 
+/// The standard programme ([`standard_programme`]) cut to what its criteria read, for loops that
+/// read only those figures (the GM sweep): the same trials under the same names,
+/// each zig-zag ended at the heading extremum of its last judged overshoot instead of run on to
+/// its fifth execute: the 10°/10° after its third execute (the second overshoot, §5.3.3.2), the
+/// 20°/20° after its second (the first overshoot, §5.3.3.3). Up to there the runs are the same
+/// integration (no order past it is due before it), so every judged figure is the full
+/// programme's to the last bit (tested); the zig-zags' later figures (third overshoot, period,
+/// later executes, a rolling ship's largest heel over the whole run) are not measured, and a
+/// zig-zag that would have diverged after its last judged overshoot is not followed there.
+/// `check` and its uncertainty samples keep the full programme: there such a divergence makes
+/// the vessel's (or the sample's) zig-zag fail, the conservative reading for a gate.
+pub fn judged_programme(max_rudder_deg: f64) -> Vec<TrialSpec> {
+    let mut specs = standard_programme(max_rudder_deg);
+    for spec in &mut specs {
+        if let Manoeuvre::Zigzag {
+            check_rad, executes, ..
+        } = &mut spec.manoeuvre
+        {
+            *executes = zigzag::judged_executes(*check_rad);
+        }
+    }
+    specs
+}
+
 /// Run a trial: each kind of manoeuvre is executed by its own file.
 pub fn execute(c: &context::Context) -> Result<context::Outcome, Error> {
     match c.spec.manoeuvre {

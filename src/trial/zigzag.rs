@@ -53,6 +53,18 @@ pub fn plan(rudder_rad: f64, check_rad: f64, side: Side, executes: u32) -> Progr
     p
 }
 
+/// The executes a standard zig-zag of check angle `check_rad` needs for its judged figures
+/// (MSC.137(76) §5.3.2–5.3.3): three for the 10°/10° (its second overshoot follows the third
+/// execute), two for the 20°/20° and any other (its first overshoot follows the second; the
+/// initial turning distance comes before it).
+pub fn judged_executes(check_rad: f64) -> u32 {
+    if (check_rad.to_degrees() - 10.0).abs() < 1e-6 {
+        3
+    } else {
+        2
+    }
+}
+
 /// Whether a zig-zag of `executes` executes runs on to the heading extremum after its last
 /// execute: when an overshoot is measured there (the last execute is the 2nd, 3rd or 4th) or
 /// the ship rolls ([`super::heel::zigzag`] reads the largest heel from the whole track, and the

@@ -314,3 +314,77 @@ fn a_planar_zigzag_ends_at_its_last_execute_with_the_same_figures() {
         "a rolling ship runs on to the extremum"
     );
 }
+
+/// The programme cut to what its criteria read (`trial::judged_programme`, the GM sweep's):
+/// every verdict is the full programme's to the last bit (the same ids, statuses and values),
+/// on every bundled vessel and example-fleet ship; its 10°/10° zig-zags stop after the third
+/// execute and its 20°/20° after the second, so their later figures are absent, and the
+/// figures both measure are equal (but a rolling ship's largest heel, the whole run's: the cut
+/// run's is no larger).
+#[test]
+fn the_judged_programme_gives_the_full_programmes_verdicts() {
+    use seatrial::evaluate::run_specs;
+    use seatrial::physics::environment::Environment;
+    let mut files: Vec<_> = ["trials/vessels", "trials/fleet"]
+        .iter()
+        .flat_map(|d| std::fs::read_dir(d).unwrap().map(|e| e.unwrap().path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    files.sort();
+    let mut judged_figures = 0;
+    let mut ships = 0;
+    for f in &files {
+        // Loads-only files and the like are not vessels.
+        let Ok(v) = Vessel::load(f) else { continue };
+        let opts = Options {
+            keep_tracks: false,
+            ..Options::default()
+        };
+        let max_rudder_deg = v.rudder.max_rad.to_degrees();
+        let run = |specs: &[TrialSpec]| run_specs(&v, specs, v.test_speed_m_s, None, &Environment::default(), 0, &opts);
+        let full = run(&seatrial::trial::standard_programme(max_rudder_deg));
+        let cut = run(&seatrial::trial::judged_programme(max_rudder_deg));
+        assert!(full.error.is_none() && cut.error.is_none(), "{}", f.display());
+        assert_eq!(full.criteria.len(), cut.criteria.len(), "{}", f.display());
+        for (a, b) in full.criteria.iter().zip(&cut.criteria) {
+            assert_eq!(
+                (&a.id, &a.trial, a.status),
+                (&b.id, &b.trial, b.status),
+                "{}",
+                f.display()
+            );
+            assert_eq!(
+                a.value.map(f64::to_bits),
+                b.value.map(f64::to_bits),
+                "{} {} {}",
+                f.display(),
+                a.id,
+                a.trial
+            );
+            judged_figures += usize::from(a.value.is_some());
+        }
+        for (a, b) in full.trials.iter().zip(&cut.trials) {
+            assert_eq!(a.spec.name, b.spec.name);
+            for (name, m) in b.metrics.iter() {
+                if name.starts_with("largest_heel") {
+                    // A rolling ship's largest heel is the whole run's: the cut run is the full
+                    // run's beginning, so its largest heel is no larger.
+                    if name == "largest_heel_deg" {
+                        let (x, y) = (b.metrics.value(name).unwrap(), a.metrics.value(name).unwrap());
+                        assert!(x <= y, "{} {}: {x} > {y}", f.display(), a.spec.name);
+                    }
+                    continue;
+                }
+                assert_eq!(a.metrics.get(name), Some(m), "{} {} {name}", f.display(), a.spec.name);
+            }
+            if a.spec.name.starts_with("zigzag") && full.error.is_none() {
+                assert!(a.metrics.value("period_s").is_some(), "{} {}", f.display(), a.spec.name);
+                assert!(b.metrics.get("period_s").is_none(), "{} {}", f.display(), b.spec.name);
+            }
+        }
+        ships += 1;
+    }
+    println!("{ships} ships, {judged_figures} judged figures equal");
+    assert!(ships >= 25, "{ships} ships");
+    assert!(judged_figures >= 25 * 8, "{judged_figures} judged figures compared");
+}
