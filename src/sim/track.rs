@@ -163,6 +163,23 @@ impl Track {
         s
     }
 
+    /// The path lengths from the first sample, summed once for several reaches along one track
+    /// ([`PathFromStart::at`] gives [`Track::path_length`]`(0, i, tau)` to the last bit).
+    pub fn path_from_start(&self) -> PathFromStart<'_> {
+        let segments = self.samples.len().saturating_sub(1);
+        let mut cumulative = Vec::with_capacity(segments + 1);
+        let mut s = 0.0;
+        cumulative.push(s);
+        for k in 0..segments {
+            s += self.segment_path(k, self.samples[k + 1].t - self.samples[k].t);
+            cumulative.push(s);
+        }
+        PathFromStart {
+            track: self,
+            cumulative,
+        }
+    }
+
     fn segment_path(&self, k: usize, h: f64) -> f64 {
         if h <= 0.0 {
             return 0.0;
@@ -347,5 +364,30 @@ impl Track {
     /// input, so this panics only on an empty `Track` built by hand.
     pub fn last(&self) -> &Sample {
         self.samples.last().expect("a track has at least its initial sample")
+    }
+}
+
+/// A track's path lengths from its first sample to each sample, for measuring several reaches
+/// in one pass ([`Track::path_from_start`]).
+#[derive(Debug)]
+pub struct PathFromStart<'t> {
+    track: &'t Track,
+    /// Path length \[m\] from sample 0 to sample k, summed in order, at index k.
+    cumulative: Vec<f64>,
+}
+
+impl PathFromStart<'_> {
+    /// Path length \[m\] from the first sample to segment `i` at local time `tau`: the same sums
+    /// in the same order as [`Track::path_length`]`(0, i, tau)`, so equal to it to the last bit
+    /// (past the last segment, the whole track's, as there).
+    pub fn at(&self, i: usize, tau: f64) -> f64 {
+        let segments = self.cumulative.len() - 1;
+        if segments == 0 {
+            return self.track.path_length(0, i, tau);
+        }
+        if i >= segments {
+            return self.cumulative[segments];
+        }
+        self.cumulative[i] + self.track.segment_path(i, tau)
     }
 }

@@ -64,6 +64,7 @@ pub fn measure(track: &Track, length_m: f64, time_limit_s: f64) -> Metrics {
         "heading_change_deg",
     ];
     let u0 = start.u;
+    let path = track.path_from_start();
     for (frac, t_name, reach_name) in [
         (0.5, "time_to_half_speed_s", "reach_to_half_speed_L"),
         (COASTING_END_FRACTION, "time_to_fifth_speed_s", "reach_to_fifth_speed_L"),
@@ -71,7 +72,7 @@ pub fn measure(track: &Track, length_m: f64, time_limit_s: f64) -> Metrics {
         match track.first_crossing(0, Component::U, -1.0, -frac * u0) {
             Some((i, tau)) => {
                 m.set(t_name, track.samples[i].t + tau);
-                m.set(reach_name, track.path_length(0, i, tau) / l);
+                m.set(reach_name, path.at(i, tau) / l);
             }
             None => {
                 let why = format!("the surge speed did not fall to {frac} of the approach within {time_limit_s:.1} s");
@@ -99,7 +100,7 @@ pub fn measure(track: &Track, length_m: f64, time_limit_s: f64) -> Metrics {
     };
     let t_stop = track.samples[i].t + tau;
     let s = track.state_at(i, tau);
-    let reach = track.path_length(0, i, tau);
+    let reach = path.at(i, tau);
     let (xi, eta) = original_frame(&start, &s);
     let max_eta = track.samples[..=i]
         .iter()

@@ -531,3 +531,28 @@ fn near_instant_reversal_gives_finite_figures() {
     }
     assert!(get(&instant, "track_reach_L") < get(&normal, "track_reach_L"));
 }
+
+/// The reaches summed once along a track (`Track::path_from_start`) are the reaches summed from
+/// the start each time (`Track::path_length(0, i, tau)`), to the last bit: at every segment's
+/// start, inside it and at its end, and past the last segment.
+#[test]
+fn reaches_summed_once_are_the_reaches_summed_each_time() {
+    let (_, track) = crash(&kvlcc2());
+    let n = track.samples.len();
+    assert!(n > 50, "{n} samples");
+    let path = track.path_from_start();
+    for i in 0..n + 2 {
+        let h = track
+            .samples
+            .get(i + 1)
+            .map_or(1.0, |b| b.t - track.samples[i.min(n - 1)].t);
+        for tau in [0.0, 0.37 * h, h] {
+            assert_eq!(
+                path.at(i, tau).to_bits(),
+                track.path_length(0, i, tau).to_bits(),
+                "segment {i} at {tau}"
+            );
+        }
+    }
+    assert!(path.at(n, 0.0) > 1.0, "the whole track's path");
+}
