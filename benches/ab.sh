@@ -5,7 +5,8 @@
 #   bash benches/ab.sh [REV]
 #
 # Prints, for each build: 2000 KVLCC2 35° turning circles in one trial file (--no-tracks),
-# 202 tracks written by one `run`, `check` of 10 000 synthetic vessels on 2 threads with
+# 202 tracks written by one `run`, a GM sweep of the rolling ro-pax ferry at 200 GMs on one
+# thread, `check` of 10 000 synthetic vessels on 2 threads with
 # the JSON written, the same with --junit (time and peak resident memory), and the peak
 # resident memory of a 20 000-vessel check with --junit --json (one run: it should stay flat);
 # and, when valgrind is installed, the instructions executed by a 300-vessel check on one thread
@@ -33,6 +34,7 @@ cp trials/vessels/kvlcc2.toml "$work/v.toml"
   echo 'vessel = "v.toml"'
   for i in $(seq 1 101); do printf '[[trial]]\nkind = "turning"\nrudder_deg = %s\nname = "t%03d"\n' $((10 + i % 25)) "$i"; done
 } > "$work/tracks.toml"
+gms=$(awk 'BEGIN { for (i = 0; i < 200; i++) printf "%s%.2f", (i ? "," : ""), 0.5 + 0.02 * i }')
 measure() { # label, command…: best of 3 wall times, and the peak RSS of the last run
   local label="$1"; shift
   local best=""
@@ -50,6 +52,7 @@ for which in "$rev:$work/old-target/release/seatrial" "this checkout:target/rele
   echo "$name"
   (cd "$work" && measure "2000 turning circles (per circle: ÷ 2000)" "$b" run circles.toml --no-tracks -q) || true
   (cd "$work" && rm -rf out && measure "202 tracks written by one run" "$b" run tracks.toml --out out -q) || true
+  measure "gm-sweep, ro-pax ferry, 200 GMs, --jobs 1" "$b" gm-sweep trials/vessels/ropax-ferry-roll.toml --gm-m "$gms" --jobs 1 --format json || true
   measure "check 10 000 vessels, --jobs 2, JSON" "$b" check "$work/fleet" --jobs 2 -q --json "$work/r.json" || true
   measure "the same with --junit" "$b" check "$work/fleet" --jobs 2 -q --json "$work/r.json" --junit "$work/r.xml" || true
   t=$( ( /usr/bin/time -f "%e %M" "$b" check "$work/fleet20k" --jobs 2 -q --json "$work/r.json" --junit "$work/r.xml" >/dev/null 2>"$work/err" ); tail -1 "$work/err") || true
