@@ -224,6 +224,13 @@ impl DriveSpec {
     }
 }
 
+/// A windmilling shaft whose inflow will reach its brake-air threshold within this time \[s\]
+/// (at the inflow's present rate) goes on to air start now: the end of windmilling is located
+/// by cutting the step where the linear inflow reaches the threshold and taking the inflow
+/// actually reached, again until it is there; a remainder this short is not worth a step (its
+/// error in the stop's reach is of the order of 1e-6 s × the speed, micrometres).
+const WINDMILL_END_TOLERANCE_S: f64 = 1e-6;
+
 /// Where a fuelled engine's revolutions come from; they kink where this changes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Regime {
@@ -362,7 +369,9 @@ impl Drive {
             inflow_at_threshold,
         } = self.phase
             && target != 0.0
-            && inflow_m_s <= inflow_at_threshold
+            && (inflow_m_s <= inflow_at_threshold
+                || (inflow_rate_m_s2 < 0.0
+                    && (inflow_at_threshold - inflow_m_s) / inflow_rate_m_s2 < WINDMILL_END_TOLERANCE_S))
         {
             self.start_air(target);
         }
@@ -542,7 +551,10 @@ impl Drive {
         match &mut self.phase {
             Phase::Fuelled => self.command.advance(dt),
             Phase::Windmilling { target, .. } => {
-                if at_kink && *target != 0.0 {
+                // With the inflow reached to follow ([`Drive::advance_to_inflow`]), the end of
+                // windmilling is decided on it by the next step's [`Drive::prepare`]: the kink
+                // was located on the step's linear inflow, whose error moves it by O(h²).
+                if at_kink && solve && *target != 0.0 {
                     let target = *target;
                     self.start_air(target);
                 }
@@ -810,6 +822,39 @@ mod tests {
         e.prepare(5.3, rate);
         assert!((e.time_to_order() - t_air).abs() < 1e-9);
         assert!(d.fuelled() && d.value < -0.39);
+    }
+
+    #[test]
+    fn windmilling_ends_where_the_inflow_reached_meets_the_threshold() {
+        // The inflow falls along a parabola, so each step's linear extrapolation reaches the
+        // threshold before the inflow does: air start must wait for the inflow reached.
+        let s = spec(Some(0.39));
+        let v_b = s.windmill_inflow_at(0.39);
+        let inflow = |t: f64| 5.3 - 0.02 * t + 1e-4 * t * t;
+        let rate = |t: f64| -0.02 + 2e-4 * t;
+        // Where the parabola meets the threshold (the smaller root).
+        let (a, b, c) = (1e-4, -0.02, 5.3 - v_b);
+        let t_true = (-b - (b * b - 4.0 * a * c).sqrt()) / (2.0 * a);
+        let mut d = Drive::steady(s, 1.30);
+        d.order(-1.30);
+        let mut t = 0.0;
+        let mut t_air = None;
+        while t < 200.0 && t_air.is_none() {
+            d.prepare(inflow(t), rate(t));
+            if matches!(d.phase, Phase::AirStart { .. }) {
+                t_air = Some(t);
+                break;
+            }
+            let kink = d.time_to_order();
+            let h = if kink > 1e-9 { kink.min(1.0) } else { 1.0 };
+            d.advance_to_inflow(h, inflow(t + h));
+            t += h;
+        }
+        let t_air = t_air.expect("air start");
+        assert!(
+            (t_air - t_true).abs() < 1e-5,
+            "air start at {t_air} s, the threshold at {t_true} s"
+        );
     }
 
     #[test]
