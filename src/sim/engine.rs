@@ -535,8 +535,9 @@ impl Drive {
     fn step(&mut self, dt: f64, solve: bool) {
         let at_kink = dt >= self.time_to_order() * (1.0 - 1e-12);
         self.fresh = false;
-        // Air start's revolutions are a function of time, and the windmilling revolutions at
-        // the threshold are where air start begins: those are needed whatever follows.
+        // Air start's revolutions are a function of time: those are needed whatever follows.
+        // At windmilling's predicted end, the revolutions there start the solve at the inflow
+        // reached.
         let needed = match self.phase {
             Phase::Fuelled => solve,
             Phase::Windmilling { .. } => solve || at_kink,
@@ -550,15 +551,10 @@ impl Drive {
         self.inflow_m_s += self.inflow_rate_m_s2 * dt;
         match &mut self.phase {
             Phase::Fuelled => self.command.advance(dt),
-            Phase::Windmilling { target, .. } => {
-                // With the inflow reached to follow ([`Drive::advance_to_inflow`]), the end of
-                // windmilling is decided on it by the next step's [`Drive::prepare`]: the kink
-                // was located on the step's linear inflow, whose error moves it by O(h²).
-                if at_kink && solve && *target != 0.0 {
-                    let target = *target;
-                    self.start_air(target);
-                }
-            }
+            // The end of windmilling is decided on the inflow reached, by the next step's
+            // [`Drive::prepare`]: the kink the step was cut at was located on the step's linear
+            // inflow, whose error moves it by O(h²).
+            Phase::Windmilling { .. } => {}
             Phase::AirStart {
                 elapsed_s, to, target, ..
             } => {
