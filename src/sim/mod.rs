@@ -626,8 +626,11 @@ pub fn run<D: Dynamics + ?Sized>(
                     // Accept, or retry shorter; a step already at the time tolerance is taken.
                     if ratio <= 1.0 || h <= 1e3 * ex.eps_t {
                         controller.accept(ln_ratio);
-                        // A step cut short (by a kink or an order) says nothing against the
-                        // controller's longer proposal.
+                        // The next step is this one's times the controller's factor; after a
+                        // rejection (`planned` is the step as first tried, after every cut) it is
+                        // at least the step just accepted. A step cut short by a kink or an order
+                        // grows from its own length: after a rudder kink the proposal from before
+                        // the cut was measured to be rejected every time (README, *Performance*).
                         h_ctrl = if h < planned { h_ctrl.max(h * f) } else { h * f };
                         let out = (st.state, Some((st.deriv, st.controls)));
                         accepted = Some(st);
