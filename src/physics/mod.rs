@@ -363,6 +363,15 @@ impl ShipModel {
         }
     }
 
+    /// 0.7πD \[m\], the speed of the propeller's 0.7 R section per revolution a second, when
+    /// the thrust follows the four-quadrant curve in the advance angle β = atan2(V_A, 0.7πnD)
+    /// (the low-speed regime, a propeller without an effective astern thrust); `None` otherwise.
+    pub fn four_quadrant_pitch_speed_m(&self) -> Option<f64> {
+        let four_quadrant =
+            matches!(self.regime, Regime::LowSpeed { .. }) && self.units.iter().all(|u| u.prop.astern_thrust.is_none());
+        four_quadrant.then_some(0.7 * std::f64::consts::PI * self.diameter)
+    }
+
     /// Axial inflow V_A \[m/s\] of the propeller of `unit` (0: single or starboard, 1: port) in
     /// the low-speed model: its surge speed u − y_P r, less the wake when it has headway.
     pub fn propeller_inflow(&self, s: &State, unit: usize) -> f64 {

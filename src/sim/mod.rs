@@ -31,6 +31,21 @@ use track::{End, Fired, Sample, Track};
 /// diameter by far less than 0.001 L.
 pub const DEFAULT_STEP_L_OVER_U: f64 = 0.2;
 
+/// The crash stop and the stopping runs take RK4 steps of up to this many times the RK4 step,
+/// each shortened so that no propeller's four-quadrant advance angle moves by more than
+/// [`MAX_ADVANCE_ANGLE_STEP_RAD`] in it ([`Settings::advance_angle_step_rad`]). Their error at
+/// a fixed step was born where a shaft passes through zero and β sweeps through π/2 in a few
+/// tenths of L/U (the four-quadrant series has harmonics up to the 20th); with the angle
+/// resolved there, 1.5 × the step elsewhere is more accurate than the old fixed step in every
+/// figure but the heading change, which it matches (measured: README, *Accuracy*; at 2 × the
+/// heading change was 0.011° from the converged answer).
+pub const STOP_STEP_FACTOR: f64 = 1.5;
+
+/// The most a propeller's advance angle β = atan2(V_A, 0.7πnD) may move in one RK4 step of a
+/// stop \[rad\] (see [`STOP_STEP_FACTOR`]; chosen by measurement at 2 × the step: 0.1 and 0.05 rad gave the
+/// track reach to within 2e-5 L of 0.2 rad's).
+pub const MAX_ADVANCE_ANGLE_STEP_RAD: f64 = 0.2;
+
 /// Default local error tolerance of the Dormand–Prince scheme (in L, U, U/L and
 /// radians; see [`dopri`]). Chosen by the convergence study in `tests/integration/convergence.rs`:
 /// halving it moves no reported IMO figure by more than 0.001 L or 0.01°.
@@ -64,6 +79,11 @@ pub struct Settings {
     /// How the equations are integrated (`dt_s` is the step of RK4, the longest step of
     /// Dormand–Prince).
     pub scheme: Scheme,
+    /// On RK4, shorten a step so that no propeller's four-quadrant advance angle
+    /// β = atan2(V_A, 0.7πnD) moves by more than this \[rad\] in it (the stops; `None`: a fixed
+    /// step). Only where the thrust follows the four-quadrant curve
+    /// ([`Dynamics::four_quadrant_pitch_speed_m`]).
+    pub advance_angle_step_rad: Option<f64>,
 }
 
 /// How the equations of motion are integrated.
@@ -152,6 +172,12 @@ pub trait Dynamics {
     fn twin_shafts(&self) -> bool {
         true
     }
+    /// 0.7πD \[m\] when the thrust follows the four-quadrant curve in the advance angle
+    /// β = atan2(V_A, 0.7πnD), whose sweep then bounds a stop's step
+    /// ([`Settings::advance_angle_step_rad`]); `None` for none.
+    fn four_quadrant_pitch_speed_m(&self) -> Option<f64> {
+        None
+    }
 }
 
 impl Dynamics for ShipModel {
@@ -177,6 +203,9 @@ impl Dynamics for ShipModel {
     }
     fn twin_shafts(&self) -> bool {
         self.vessel().twin.is_some()
+    }
+    fn four_quadrant_pitch_speed_m(&self) -> Option<f64> {
+        ShipModel::four_quadrant_pitch_speed_m(self)
     }
     fn roll_coupled(&self) -> bool {
         self.rolls()
@@ -319,6 +348,26 @@ impl Actuators {
     }
 }
 
+/// The largest change over `h` of a propeller's advance angle β = atan2(V_A, w n) (w = 0.7πD),
+/// from the state now to its Euler prediction `h` ahead with the shafts' revolutions there
+/// \[rad, at most π\].
+fn advance_angle_sweep<D: Dynamics + ?Sized>(model: &D, act: &Actuators, s: &State, k: &State, h: f64, w: f64) -> f64 {
+    let ahead = s.add_scaled(k, h);
+    let units = if act.twin { 2 } else { 1 };
+    let mut largest: f64 = 0.0;
+    for (unit, shaft) in [act.engine, act.engine_port].iter().enumerate().take(units) {
+        let b0 = model.propeller_inflow(s, unit).atan2(w * shaft.value());
+        let b1 = model.propeller_inflow(&ahead, unit).atan2(w * shaft.value_after(h));
+        let d = (b1 - b0).abs();
+        largest = largest.max(if d > std::f64::consts::PI {
+            2.0 * std::f64::consts::PI - d
+        } else {
+            d
+        });
+    }
+    largest
+}
+
 /// One RK4 step of length `h` from `s` (whose derivative is `k1`), with the
 /// rudder and the engines moving as their actuators say.
 #[inline]
@@ -453,10 +502,16 @@ pub fn run<D: Dynamics + ?Sized>(
         Scheme::DormandPrince { .. } if !model.smooth() => Scheme::Rk4,
         other => other,
     };
-    // The step (RK4) or the longest step (Dormand–Prince).
+    // The step (RK4; the longest step of a low-speed run) or the longest step (Dormand–Prince).
     let dt = match scheme {
         Scheme::Rk4 => settings.dt_s,
         Scheme::DormandPrince { max_step_s, .. } => max_step_s,
+    };
+    // The bound on the advance angle's sweep a step, where the run asks for it and the thrust
+    // follows the four-quadrant curve.
+    let sweep_bound = match (scheme, settings.advance_angle_step_rad) {
+        (Scheme::Rk4, Some(max_rad)) => model.four_quadrant_pitch_speed_m().map(|w| (w, max_rad)),
+        _ => None,
     };
     let limit = settings.time_limit_s;
     if !(dt > 0.0 && limit / dt <= MAX_STEPS_PER_RUN) {
@@ -592,6 +647,19 @@ pub fn run<D: Dynamics + ?Sized>(
                 && t0 < h
             {
                 h = t0;
+            }
+        }
+        // A stop's step moves no propeller's advance angle by more than its bound (the step's
+        // end taken from the state's present rate and the shafts' revolutions there).
+        if let Some((w, max_rad)) = sweep_bound {
+            // Scaled down and looked at again: the sweep is not linear in the step (it is
+            // fastest at n = 0, where a step after the reversal starts).
+            for _ in 0..4 {
+                let sweep = advance_angle_sweep(model, &ex.act, &state, &deriv, h, w);
+                if sweep <= max_rad {
+                    break;
+                }
+                h *= max_rad / sweep;
             }
         }
         if let Some(Trigger::AtTime { t_s }) = ex.pending()

@@ -102,6 +102,7 @@ impl Context<'_> {
             approach_speed_m_s: self.approach_speed_m_s,
             engine: Default::default(),
             scheme: self.scheme(self.approach_speed_m_s),
+            advance_angle_step_rad: None,
         }
     }
 

@@ -102,10 +102,7 @@ pub fn measure(track: &Track, length_m: f64, time_limit_s: f64) -> Metrics {
     let s = track.state_at(i, tau);
     let reach = path.at(i, tau);
     let (xi, eta) = original_frame(&start, &s);
-    let max_eta = track.samples[..=i]
-        .iter()
-        .map(|x| original_frame(&start, &x.state).1.abs())
-        .fold(eta.abs(), f64::max);
+    let max_eta = largest_lateral_deviation(track, &start, i, tau).max(eta.abs());
     m.set("track_reach_m", reach);
     m.set("track_reach_L", reach / l);
     m.set("head_reach_m", xi);
@@ -119,6 +116,40 @@ pub fn measure(track: &Track, length_m: f64, time_limit_s: f64) -> Metrics {
     m.set("heading_change_deg", to_deg(s.psi - start.psi));
     m.set("lateral_offset_to_starboard_L", eta / l);
     m
+}
+
+/// Points a step is searched at for the largest lateral deviation (on the step's interpolant).
+const LATERAL_SEARCH_POINTS: usize = 64;
+
+/// The largest |η| (the lateral distance from the approach line \[m\]) up to sample `i` and
+/// `tau` into its step: the largest sample's, refined on the cubic Hermite interpolant of the
+/// position over the steps on either side of it, so that it does not depend on where the samples
+/// fall (a stop's steps are long).
+fn largest_lateral_deviation(track: &Track, start: &crate::physics::State, i: usize, tau: f64) -> f64 {
+    let eta = |s: &crate::physics::State| original_frame(start, s).1.abs();
+    let (k, mut best) = track.samples[..=i]
+        .iter()
+        .enumerate()
+        .map(|(k, x)| (k, eta(&x.state)))
+        .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+    let (sp, cp) = start.psi.sin_cos();
+    for seg in [k.checked_sub(1), Some(k)].into_iter().flatten() {
+        // Up to the stop inside its step `i`, never past it.
+        let h = if seg < i {
+            track.samples[seg + 1].t - track.samples[seg].t
+        } else if seg == i {
+            tau
+        } else {
+            continue;
+        };
+        let (x, y) = (track.segment(seg, Component::X), track.segment(seg, Component::Y));
+        for n in 1..LATERAL_SEARCH_POINTS {
+            let t = h * n as f64 / LATERAL_SEARCH_POINTS as f64;
+            let d = (-(x.value(t) - start.x) * sp + (y.value(t) - start.y) * cp).abs();
+            best = best.max(d);
+        }
+    }
+    best
 }
 
 /// The engine's figures of an astern run, from the revolutions track: when the shaft first
@@ -189,6 +220,15 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let l = c.length_m;
     let mut set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
     set.engine = tg.response;
+    // A stop (not an acceleration from rest) takes the longer step, its advance angle resolved
+    // where the shaft passes through zero (see `sim::STOP_STEP_FACTOR`).
+    if matches!(
+        c.spec.manoeuvre,
+        Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. }
+    ) {
+        set.dt_s *= crate::sim::STOP_STEP_FACTOR;
+        set.advance_angle_step_rad = Some(crate::sim::MAX_ADVANCE_ANGLE_STEP_RAD);
+    }
     let (metrics, track) = match c.spec.manoeuvre {
         Manoeuvre::CrashStop { rudder_rad } => {
             let astern = tg.rps(Telegraph::FullAstern)?;

@@ -43,6 +43,7 @@ pub fn run(
         engine: Default::default(),
         // The course-stability trials settle each phase on fixed RK4 steps.
         scheme: Default::default(),
+        advance_angle_step_rad: None,
     };
     let phase = |from: &Start, delta: f64| -> Result<Track, Error> {
         let program = Program::new().then(Trigger::AtTime { t_s: 0.0 }, Action::Rudder { angle_rad: delta });

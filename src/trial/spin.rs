@@ -122,6 +122,7 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
         approach_speed_m_s: u_test,
         engine: tg.response,
         scheme: c.scheme(u_test),
+        advance_angle_step_rad: None,
     };
     let mut stop = stop_rule(c.spec.side);
     let track = crate::sim::run(&low, &crate::sim::Start::rest(), &program, &set, &mut stop)?;

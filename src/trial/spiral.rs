@@ -89,6 +89,7 @@ pub fn run(
             engine: Default::default(),
             // The course-stability trials settle each phase on fixed RK4 steps.
             scheme: Default::default(),
+            advance_angle_step_rad: None,
         };
         let mut settle = Settle::with_tolerance(l, l_over_u, SETTLED_ACCELERATION_FINE);
         let min_t = 2.0 * l_over_u;

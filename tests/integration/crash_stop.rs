@@ -72,6 +72,7 @@ fn straight_stop(program: &Program) -> Metrics {
         approach_speed_m_s: V0,
         engine: Default::default(),
         scheme: Default::default(),
+        advance_angle_step_rad: None,
     };
     let track = sim::run(
         &model,
@@ -132,6 +133,7 @@ fn a_reversal_is_integrated_exactly_on_either_side_of_zero() {
                 ..Default::default()
             },
             scheme: Default::default(),
+            advance_angle_step_rad: None,
         };
         let model = SwitchAtZero { ahead, astern };
         let track = sim::run(
@@ -366,6 +368,7 @@ fn gathers_sternway_through_zero_speed() {
             drive: None,
         },
         scheme: Default::default(),
+        advance_angle_step_rad: None,
     };
     let p = crash_stop::plan(-n0, 0.0);
     let track = sim::run(
@@ -539,7 +542,7 @@ fn near_instant_reversal_gives_finite_figures() {
 fn reaches_summed_once_are_the_reaches_summed_each_time() {
     let (_, track) = crash(&kvlcc2());
     let n = track.samples.len();
-    assert!(n > 50, "{n} samples");
+    assert!(n > 30, "{n} samples");
     let path = track.path_from_start();
     for i in 0..n + 2 {
         let h = track
@@ -555,4 +558,47 @@ fn reaches_summed_once_are_the_reaches_summed_each_time() {
         }
     }
     assert!(path.at(n, 0.0) > 1.0, "the whole track's path");
+}
+
+/// A stop's steps are twice the RK4 step where nothing sweeps, and shortened where the shaft
+/// passes through zero so that the propeller's four-quadrant advance angle β = atan2(V_A, 0.7πnD)
+/// moves by at most `MAX_ADVANCE_ANGLE_STEP_RAD` a step (to the Euler prediction's accuracy, so
+/// a little over it is allowed): on the KVLCC2 (ramp engine) the angle sweeps about π/2 near
+/// n = 0, which the old fixed step crossed in one or two steps.
+#[test]
+fn a_stops_steps_resolve_the_advance_angle_where_the_shaft_reverses() {
+    let v = kvlcc2();
+    let r = crash_run(&v);
+    let track = r.track.as_ref().unwrap();
+    let model = ShipModel::new(&v);
+    let rps = model.self_propulsion_rps(v.test_speed_m_s).unwrap();
+    let low = model.low_speed(v.test_speed_m_s, rps);
+    let w = low.four_quadrant_pitch_speed_m().expect("a four-quadrant propeller");
+    let lu = v.length_pp_m / v.test_speed_m_s;
+    let beta = |s: &sim::track::Sample| low.propeller_inflow(&s.state, 0).atan2(w * s.propeller_rps);
+    let mut longest_step = 0.0_f64;
+    let mut sweep_steps = 0;
+    for p in track.samples.windows(2) {
+        let h = p[1].t - p[0].t;
+        let d = (beta(&p[1]) - beta(&p[0])).abs();
+        // (β passes ±π where the inflow turns astern at the end of the stop.)
+        let d = d.min(2.0 * std::f64::consts::PI - d);
+        assert!(
+            d <= 1.5 * sim::MAX_ADVANCE_ANGLE_STEP_RAD,
+            "t {:.1} s: β moved {d:.3} rad in {h:.2} s",
+            p[0].t
+        );
+        if h < 0.9 * sim::STOP_STEP_FACTOR * sim::DEFAULT_STEP_L_OVER_U * lu
+            && d > 0.5 * sim::MAX_ADVANCE_ANGLE_STEP_RAD
+        {
+            sweep_steps += 1;
+        }
+        longest_step = longest_step.max(h);
+    }
+    // The long steps are there, and the sweep was cut into several.
+    assert!(
+        (longest_step / lu - sim::STOP_STEP_FACTOR * sim::DEFAULT_STEP_L_OVER_U).abs() < 1e-9,
+        "{longest_step}"
+    );
+    assert!(sweep_steps >= 4, "{sweep_steps} short steps across the sweep");
 }

@@ -40,6 +40,7 @@ fn a_free_roll_decay_reproduces_the_extinction_coefficients_it_was_built_from() 
         approach_speed_m_s: v.test_speed_m_s,
         engine: Default::default(),
         scheme: seatrial::sim::Scheme::Rk4,
+        advance_angle_step_rad: None,
     };
     let track = common::run_for(&model, &start, &seatrial::sim::program::Program::new(), &set);
     // Running straight with the rudder amidships, no lateral force arises: the roll decays alone.

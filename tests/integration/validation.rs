@@ -277,6 +277,7 @@ fn steady_turn_is_the_limit_of_the_simulation() {
         approach_speed_m_s: MODEL_SPEED,
         engine: Default::default(),
         scheme: Default::default(),
+        advance_angle_step_rad: None,
     };
     let init = sim::Start::approach(MODEL_SPEED, n);
     let program = seatrial::trial::turning::plan(35f64.to_radians(), Side::Starboard);

@@ -86,6 +86,7 @@ pub fn settings(dt_s: f64, time_limit_s: f64, approach_speed_m_s: f64) -> seatri
         approach_speed_m_s,
         engine: Default::default(),
         scheme: Default::default(),
+        advance_angle_step_rad: None,
     }
 }
 
