@@ -656,7 +656,8 @@ pub fn run<D: Dynamics + ?Sized>(
             // fastest at n = 0, where a step after the reversal starts).
             for _ in 0..4 {
                 let sweep = advance_angle_sweep(model, &ex.act, &state, &deriv, h, w);
-                if sweep <= max_rad {
+                // (Not past the bound, or not a number: no cut.)
+                if sweep.partial_cmp(&max_rad) != Some(std::cmp::Ordering::Greater) {
                     break;
                 }
                 h *= max_rad / sweep;
