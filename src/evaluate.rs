@@ -301,12 +301,9 @@ fn run_trial_reflecting(
         test_speed_rps: (solved && low_only.is_none() && approach_speed_m_s == v.test_speed_m_s).then_some(rps),
     })?;
     let (time_limit, metrics, track, spiral_points) = (out.time_limit_s, out.metrics, out.track, out.spiral);
-    // A stop's RK4 step is the longer one of `sim::STOP_STEP_FACTOR` (shortened where its
-    // propeller's advance angle sweeps): reported as its step, and its rows are its steps.
-    let dt = match spec.manoeuvre {
-        trial::Manoeuvre::CrashStop { .. } | trial::Manoeuvre::Stopping { .. } => dt * sim::STOP_STEP_FACTOR,
-        _ => dt,
-    };
+    // The run's own (longest) RK4 step, a stop's the longer one: reported as its step, and its
+    // rows are its steps.
+    let dt = dt * spec.manoeuvre.step_rule().0;
     // The track is copied only when both the result and the twin to come need it.
     let (kept, raw) = match (opts.keep_tracks, keep_raw) {
         (true, true) => (Some(track.clone()), Some(track)),

@@ -312,6 +312,12 @@ impl Actuators {
     }
 
     /// The shafts that are solved (the port shaft of a single screw follows the first).
+    fn shafts(&self) -> impl Iterator<Item = (usize, &Shaft)> {
+        let n = if self.twin { 2 } else { 1 };
+        [(0, &self.engine), (1, &self.engine_port)].into_iter().take(n)
+    }
+
+    /// [`Actuators::shafts`], to change them.
     fn shafts_mut(&mut self) -> impl Iterator<Item = (usize, &mut Shaft)> {
         let n = if self.twin { 2 } else { 1 };
         [(0, &mut self.engine), (1, &mut self.engine_port)].into_iter().take(n)
@@ -348,17 +354,39 @@ impl Actuators {
     }
 }
 
-/// The largest change over `h` of a propeller's advance angle β = atan2(V_A, w n) (w = 0.7πD),
-/// from the state now to its Euler prediction `h` ahead with the shafts' revolutions there
+/// Each solved shaft's propeller advance angle β = atan2(V_A, w n) (w = 0.7πD) at state `s`
+/// with the revolutions `rps` gives of the shaft \[rad\] (the port entry unused on a single
+/// screw).
+fn advance_angles<D: Dynamics + ?Sized>(
+    model: &D,
+    act: &Actuators,
+    s: &State,
+    w: f64,
+    rps: impl Fn(&Shaft) -> f64,
+) -> [f64; 2] {
+    let mut beta = [0.0; 2];
+    for (unit, shaft) in act.shafts() {
+        beta[unit] = model.propeller_inflow(s, unit).atan2(w * rps(shaft));
+    }
+    beta
+}
+
+/// The largest change of a propeller's advance angle from `now` ([`advance_angles`] at the
+/// state now) to the state's Euler prediction `h` ahead with the shafts' revolutions there
 /// \[rad, at most π\].
-fn advance_angle_sweep<D: Dynamics + ?Sized>(model: &D, act: &Actuators, s: &State, k: &State, h: f64, w: f64) -> f64 {
-    let ahead = s.add_scaled(k, h);
-    let units = if act.twin { 2 } else { 1 };
+fn advance_angle_sweep<D: Dynamics + ?Sized>(
+    model: &D,
+    act: &Actuators,
+    s: &State,
+    k: &State,
+    h: f64,
+    w: f64,
+    now: &[f64; 2],
+) -> f64 {
+    let ahead = advance_angles(model, act, &s.add_scaled(k, h), w, |e| e.value_after(h));
     let mut largest: f64 = 0.0;
-    for (unit, shaft) in [act.engine, act.engine_port].iter().enumerate().take(units) {
-        let b0 = model.propeller_inflow(s, unit).atan2(w * shaft.value());
-        let b1 = model.propeller_inflow(&ahead, unit).atan2(w * shaft.value_after(h));
-        let d = (b1 - b0).abs();
+    for (unit, _) in act.shafts() {
+        let d = (ahead[unit] - now[unit]).abs();
         largest = largest.max(if d > std::f64::consts::PI {
             2.0 * std::f64::consts::PI - d
         } else {
@@ -502,7 +530,7 @@ pub fn run<D: Dynamics + ?Sized>(
         Scheme::DormandPrince { .. } if !model.smooth() => Scheme::Rk4,
         other => other,
     };
-    // The step (RK4; the longest step of a low-speed run) or the longest step (Dormand–Prince).
+    // The step (RK4) or the longest step (Dormand–Prince).
     let dt = match scheme {
         Scheme::Rk4 => settings.dt_s,
         Scheme::DormandPrince { max_step_s, .. } => max_step_s,
@@ -654,8 +682,9 @@ pub fn run<D: Dynamics + ?Sized>(
         if let Some((w, max_rad)) = sweep_bound {
             // Scaled down and looked at again: the sweep is not linear in the step (it is
             // fastest at n = 0, where a step after the reversal starts).
+            let now = advance_angles(model, &ex.act, &state, w, Shaft::value);
             for _ in 0..4 {
-                let sweep = advance_angle_sweep(model, &ex.act, &state, &deriv, h, w);
+                let sweep = advance_angle_sweep(model, &ex.act, &state, &deriv, h, w, &now);
                 // (Not past the bound, or not a number: no cut.)
                 if sweep.partial_cmp(&max_rad) != Some(std::cmp::Ordering::Greater) {
                     break;

@@ -95,14 +95,16 @@ impl Context<'_> {
     }
 
     /// The settings of a run at the approach: the trial's time limit or `default_l_over_u` L/U.
+    /// A stop takes its longer, advance-angle-bounded step ([`super::Manoeuvre::step_rule`]).
     pub fn settings(&self, default_l_over_u: f64) -> Settings {
+        let (step_factor, advance_angle_step_rad) = self.spec.manoeuvre.step_rule();
         Settings {
-            dt_s: self.dt_s(),
+            dt_s: self.dt_s() * step_factor,
             time_limit_s: self.spec.time_limit_s.unwrap_or(default_l_over_u * self.l_over_u()),
             approach_speed_m_s: self.approach_speed_m_s,
             engine: Default::default(),
             scheme: self.scheme(self.approach_speed_m_s),
-            advance_angle_step_rad: None,
+            advance_angle_step_rad,
         }
     }
 

@@ -14,7 +14,7 @@ use super::load::{
     zigzag_only,
 };
 use super::schema::SideSpec;
-use super::turning::original_frame;
+use super::turning::{frame_of, original_frame};
 use super::{Manoeuvre, Side, TrialSpec};
 use crate::sim::program::{Action, Program, Trigger};
 use crate::sim::track::{Component, Track};
@@ -126,13 +126,13 @@ const LATERAL_SEARCH_POINTS: usize = 64;
 /// position over the steps on either side of it, so that it does not depend on where the samples
 /// fall (a stop's steps are long).
 fn largest_lateral_deviation(track: &Track, start: &crate::physics::State, i: usize, tau: f64) -> f64 {
-    let eta = |s: &crate::physics::State| original_frame(start, s).1.abs();
+    let heading = start.psi.sin_cos();
+    let eta = |x: f64, y: f64| frame_of(start, heading, x, y).1.abs();
     let (k, mut best) = track.samples[..=i]
         .iter()
         .enumerate()
-        .map(|(k, x)| (k, eta(&x.state)))
+        .map(|(k, s)| (k, eta(s.state.x, s.state.y)))
         .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
-    let (sp, cp) = start.psi.sin_cos();
     for seg in [k.checked_sub(1), Some(k)].into_iter().flatten() {
         // Up to the stop inside its step `i`, never past it.
         let h = if seg < i {
@@ -145,8 +145,7 @@ fn largest_lateral_deviation(track: &Track, start: &crate::physics::State, i: us
         let (x, y) = (track.segment(seg, Component::X), track.segment(seg, Component::Y));
         for n in 1..LATERAL_SEARCH_POINTS {
             let t = h * n as f64 / LATERAL_SEARCH_POINTS as f64;
-            let d = (-(x.value(t) - start.x) * sp + (y.value(t) - start.y) * cp).abs();
-            best = best.max(d);
+            best = best.max(eta(x.value(t), y.value(t)));
         }
     }
     best
@@ -220,15 +219,6 @@ pub fn execute(c: &super::context::Context) -> Result<super::context::Outcome, c
     let l = c.length_m;
     let mut set = c.settings(DEFAULT_TIME_LIMIT_L_OVER_U);
     set.engine = tg.response;
-    // A stop (not an acceleration from rest) takes the longer step, its advance angle resolved
-    // where the shaft passes through zero (see `sim::STOP_STEP_FACTOR`).
-    if matches!(
-        c.spec.manoeuvre,
-        Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. }
-    ) {
-        set.dt_s *= crate::sim::STOP_STEP_FACTOR;
-        set.advance_angle_step_rad = Some(crate::sim::MAX_ADVANCE_ANGLE_STEP_RAD);
-    }
     let (metrics, track) = match c.spec.manoeuvre {
         Manoeuvre::CrashStop { rudder_rad } => {
             let astern = tg.rps(Telegraph::FullAstern)?;

@@ -114,6 +114,20 @@ pub enum Manoeuvre {
 }
 
 impl Manoeuvre {
+    /// How this manoeuvre's RK4 steps are taken: as a multiple of the RK4 step, and the bound on
+    /// its propeller's advance angle a step (`sim::Settings::advance_angle_step_rad`). A stop (the
+    /// crash stop, a stopping run) takes the longer step with the bound
+    /// ([`crate::sim::STOP_STEP_FACTOR`]); every other manoeuvre the RK4 step as it is.
+    pub fn step_rule(&self) -> (f64, Option<f64>) {
+        match self {
+            Manoeuvre::CrashStop { .. } | Manoeuvre::Stopping { .. } => (
+                crate::sim::STOP_STEP_FACTOR,
+                Some(crate::sim::MAX_ADVANCE_ANGLE_STEP_RAD),
+            ),
+            _ => (1.0, None),
+        }
+    }
+
     /// The `kind` string of the trial file.
     pub fn kind(&self) -> &'static str {
         match self {

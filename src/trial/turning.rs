@@ -81,9 +81,14 @@ impl crate::sim::StopRule for StopRule<'_> {
 /// Position of the midship point relative to the start, in the original-heading
 /// frame: (ξ along the original heading, η to starboard of it).
 pub fn original_frame(start: &State, s: &State) -> (f64, f64) {
-    let (sp, cp) = start.psi.sin_cos();
-    let dx = s.x - start.x;
-    let dy = s.y - start.y;
+    frame_of(start, start.psi.sin_cos(), s.x, s.y)
+}
+
+/// [`original_frame`] of the position (`x`, `y`), with the sine and cosine of the approach
+/// heading given (taken once for many points).
+pub fn frame_of(start: &State, (sp, cp): (f64, f64), x: f64, y: f64) -> (f64, f64) {
+    let dx = x - start.x;
+    let dy = y - start.y;
     (dx * cp + dy * sp, -dx * sp + dy * cp)
 }
 
