@@ -424,8 +424,11 @@ pub fn hex_digest(d: sha2::Sha256) -> String {
     let bytes = d.finalize();
     let mut s = String::with_capacity(7 + 64);
     s.push_str("sha256:");
-    for b in bytes.iter() {
-        s.push_str(&format!("{b:02x}"));
+    // Two digits a byte from a table (a `format!` a byte took 1 % of a fleet check's work).
+    const HEX: &[u8; 16] = b"0123456789abcdef";
+    for &b in bytes.iter() {
+        s.push(char::from(HEX[usize::from(b >> 4)]));
+        s.push(char::from(HEX[usize::from(b & 0x0f)]));
     }
     s
 }
@@ -433,6 +436,21 @@ pub fn hex_digest(d: sha2::Sha256) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The published SHA-256 test vectors (FIPS 180-2, appendix B.1; and of the empty message),
+    /// in lowercase hex after the prefix.
+    #[test]
+    fn hex_digest_prints_the_standard_vectors() {
+        use sha2::Digest;
+        assert_eq!(
+            hex_digest(sha2::Sha256::new()),
+            "sha256:e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"
+        );
+        assert_eq!(
+            hex_digest(sha2::Sha256::new_with_prefix(b"abc")),
+            "sha256:ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad"
+        );
+    }
 
     #[test]
     fn messages_read_as_a_person_writes() {
@@ -499,10 +517,11 @@ impl<'a> Checker<'a> {
         self.errors.push(self.src.error_at(field, message));
     }
 
-    /// Check a number is finite and within `lo`..`hi`; returns whether it is.
-    pub fn range(&mut self, field: &str, v: f64, lo: Bound, hi: Bound, unit: &str) -> bool {
+    /// Check a number is finite and within `lo`..`hi`; returns whether it is. The field's name
+    /// is made only when the value is refused (`format_args!` at the call, no allocation).
+    pub fn range(&mut self, field: impl std::fmt::Display, v: f64, lo: Bound, hi: Bound, unit: &str) -> bool {
         if !v.is_finite() {
-            self.error(field, format!("expected a finite number, found {v}"));
+            self.error(&field.to_string(), format!("expected a finite number, found {v}"));
             return false;
         }
         let lo_ok = match lo {
@@ -537,14 +556,14 @@ impl<'a> Checker<'a> {
             } else {
                 format!(" {unit}")
             };
-            self.error(field, format!("expected a value {both}{unit}, found {v}"));
+            self.error(&field.to_string(), format!("expected a value {both}{unit}, found {v}"));
             return false;
         }
         true
     }
 
     /// Check a coefficient is finite (any sign).
-    pub fn finite(&mut self, field: &str, v: f64) -> bool {
+    pub fn finite(&mut self, field: impl std::fmt::Display, v: f64) -> bool {
         self.range(field, v, Bound::None, Bound::None, "")
     }
 

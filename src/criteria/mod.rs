@@ -235,6 +235,12 @@ fn short_name(quantity: &str) -> &str {
     short
 }
 
+/// A verdict's stable id, `MSC.137/5.3.1/advance` (joined, not formatted: a verdict's `format!`
+/// took 1 % of a fleet check's work).
+fn verdict_id(standard: Standard, clause: &str, short: &str) -> String {
+    [standard.id_prefix(), clause, short].join("/")
+}
+
 fn judge(
     standard: Standard,
     clause: &'static str,
@@ -255,7 +261,7 @@ fn judge(
     };
     let short = short_name(quantity);
     Verdict {
-        id: format!("{}/{clause}/{short}", standard.id_prefix()),
+        id: verdict_id(standard, clause, short),
         standard,
         clause,
         trial: trial.name.clone(),
@@ -465,7 +471,7 @@ pub fn not_run(
 ) -> Verdict {
     let short = short_name(quantity);
     Verdict {
-        id: format!("{}/{clause}/{short}", standard.id_prefix()),
+        id: verdict_id(standard, clause, short),
         standard,
         clause,
         trial: trial.to_string(),

@@ -160,14 +160,14 @@ pub fn load(path: &Path) -> Result<LoadsFile, Error> {
     let a = &f.anchoring;
     for (i, s) in a.superstructures.iter().enumerate() {
         c.range(
-            &format!("anchoring.superstructures[{i}].width_m"),
+            format_args!("anchoring.superstructures[{i}].width_m"),
             s.width_m,
             Open(0.0),
             Open(1000.0),
             "m",
         );
         c.range(
-            &format!("anchoring.superstructures[{i}].height_m"),
+            format_args!("anchoring.superstructures[{i}].height_m"),
             s.height_m,
             Open(0.0),
             Open(200.0),

@@ -409,14 +409,14 @@ pub fn load(path: &Path) -> Result<(BendingFile, Vec<String>), Error> {
             }
             for (i, pt) in curve.iter().enumerate() {
                 c.range(
-                    &format!("hull_girder.sectional_area[{i}]"),
+                    format_args!("hull_girder.sectional_area[{i}]"),
                     pt[0],
                     Closed(0.0),
                     Closed(l),
                     &format!("m from the aft perpendicular (inside the hull's L = {l} m; the first of the pair)"),
                 );
                 c.range(
-                    &format!("hull_girder.sectional_area[{i}]"),
+                    format_args!("hull_girder.sectional_area[{i}]"),
                     pt[1],
                     Closed(0.0),
                     Open(1e5),
@@ -440,10 +440,10 @@ pub fn load(path: &Path) -> Result<(BendingFile, Vec<String>), Error> {
     }
     for (i, w) in f.weight.iter().enumerate() {
         let k = format!("weight[{i}]");
-        c.range(&format!("{k}.mass_t"), w.mass_t, Open(0.0), Open(1e8), "t");
+        c.range(format_args!("{k}.mass_t"), w.mass_t, Open(0.0), Open(1e8), "t");
         for (name, v) in [("from_m", w.from_m), ("to_m", w.to_m)] {
             c.range(
-                &format!("{k}.{name}"),
+                format_args!("{k}.{name}"),
                 v,
                 Closed(0.0),
                 Closed(l),

@@ -277,7 +277,7 @@ pub(super) fn load(cx: &mut LoadCx) -> Option<(Manoeuvre, SideSpec)> {
     let deg = cx.t.rudder_deg.unwrap_or(0.0);
     if !cx
         .c
-        .range(&format!("{}.rudder_deg", cx.k), deg, Closed(0.0), Free, "deg")
+        .range(format_args!("{}.rudder_deg", cx.k), deg, Closed(0.0), Free, "deg")
         || !within_max(cx, deg)
     {
         return None;
@@ -371,7 +371,10 @@ pub(super) fn load_stopping(cx: &mut LoadCx) -> Option<(Manoeuvre, SideSpec)> {
         return None;
     }
     for kn in speeds {
-        if !cx.c.range(&format!("{k}.speeds_kn"), kn, Open(0.0), Closed(60.0), "kn") {
+        if !cx
+            .c
+            .range(format_args!("{k}.speeds_kn"), kn, Open(0.0), Closed(60.0), "kn")
+        {
             continue;
         }
         let m = Manoeuvre::Stopping {

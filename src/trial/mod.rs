@@ -403,7 +403,7 @@ pub fn load(path: &Path) -> Result<TrialFile, Error> {
             c.error(&format!("{k}.name"), why);
         }
         if let Some(tl) = t.time_limit_s {
-            c.range(&format!("{k}.time_limit_s"), tl, Open(0.0), Closed(1e6), "s");
+            c.range(format_args!("{k}.time_limit_s"), tl, Open(0.0), Closed(1e6), "s");
         }
         // Each kind's own file loads and checks its fields (`load::loader`).
         let mut cx = load::LoadCx {

@@ -277,10 +277,10 @@ fn orders(c: &mut Checker, k: &str, t: &TrialRaw, vessel: &Vessel) -> Option<Scr
         );
         return None;
     };
-    let ok_d = c.range(&format!("{k}.duration_s"), duration, Open(0.0), Closed(1e6), "s");
+    let ok_d = c.range(format_args!("{k}.duration_s"), duration, Open(0.0), Closed(1e6), "s");
     let end = t.end_heading_change_deg.and_then(|e| {
         let ok = c.range(
-            &format!("{k}.end_heading_change_deg"),
+            format_args!("{k}.end_heading_change_deg"),
             e,
             Closed(-3600.0),
             Closed(3600.0),
@@ -329,7 +329,7 @@ fn orders(c: &mut Checker, k: &str, t: &TrialRaw, vessel: &Vessel) -> Option<Scr
         }
         let trigger = if let Some(ts) = o.at_s {
             c.range(
-                &format!("{f}.at_s"),
+                format_args!("{f}.at_s"),
                 ts,
                 Closed(0.0),
                 Closed(duration.max(0.0)),
@@ -338,7 +338,7 @@ fn orders(c: &mut Checker, k: &str, t: &TrialRaw, vessel: &Vessel) -> Option<Scr
             .then_some(crate::sim::program::Trigger::AtTime { t_s: ts })
         } else if let Some(h) = o.heading_change_deg {
             let ok = c.range(
-                &format!("{f}.heading_change_deg"),
+                format_args!("{f}.heading_change_deg"),
                 h,
                 Closed(-3600.0),
                 Closed(3600.0),
@@ -355,12 +355,12 @@ fn orders(c: &mut Checker, k: &str, t: &TrialRaw, vessel: &Vessel) -> Option<Scr
             })
         } else {
             let kn = o.surge_below_kn.unwrap_or(f64::NAN);
-            c.range(&format!("{f}.surge_below_kn"), kn, Closed(0.0), Closed(60.0), "kn")
+            c.range(format_args!("{f}.surge_below_kn"), kn, Closed(0.0), Closed(60.0), "kn")
                 .then_some(crate::sim::program::Trigger::SurgeBelow { u_m_s: kn * KNOT_M_S })
         };
         let rudder = o.rudder_deg.and_then(|d| {
             c.range(
-                &format!("{f}.rudder_deg"),
+                format_args!("{f}.rudder_deg"),
                 d,
                 Closed(-max_deg),
                 Closed(max_deg),

@@ -292,7 +292,7 @@ pub(super) fn load_like(cx: &mut LoadCx, kind: TrialKindName) -> Option<(Manoeuv
         return None;
     }
     let deg = t.rudder_deg.unwrap_or(35f64.min(cx.max_deg));
-    if !cx.c.range(&format!("{k}.rudder_deg"), deg, Open(0.0), Free, "deg") || !within_max(cx, deg) {
+    if !cx.c.range(format_args!("{k}.rudder_deg"), deg, Open(0.0), Free, "deg") || !within_max(cx, deg) {
         return None;
     }
     let rudder_rad = deg.to_radians();

@@ -228,9 +228,9 @@ pub(super) fn load(cx: &mut LoadCx) -> Option<(Manoeuvre, SideSpec)> {
         }
         return None;
     };
-    let ok_r = cx.c.range(&format!("{k}.rudder_deg"), deg, Open(0.0), Free, "deg") && within_max(cx, deg);
+    let ok_r = cx.c.range(format_args!("{k}.rudder_deg"), deg, Open(0.0), Free, "deg") && within_max(cx, deg);
     let ok_c =
-        cx.c.range(&format!("{k}.check_deg"), check, Open(0.0), Open(180.0), "deg");
+        cx.c.range(format_args!("{k}.check_deg"), check, Open(0.0), Open(180.0), "deg");
     let executes = t.executes.unwrap_or(DEFAULT_EXECUTES as i64);
     let ok_e = if (2..=20).contains(&executes) {
         true

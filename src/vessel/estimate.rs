@@ -376,8 +376,8 @@ fn seed_propeller(
     let b = pr.bollard_thrust_ratio.unwrap_or(1.10);
     let a = pr.astern_thrust_ratio.unwrap_or(0.75);
     use crate::input::Bound::{Closed, Open};
-    let ok_b = c.range(&format!("{k}.bollard_thrust_ratio"), b, Open(1.0), Closed(2.0), "");
-    let ok_a = c.range(&format!("{k}.astern_thrust_ratio"), a, Open(0.0), Closed(1.5), "");
+    let ok_b = c.range(format_args!("{k}.bollard_thrust_ratio"), b, Open(1.0), Closed(2.0), "");
+    let ok_a = c.range(format_args!("{k}.astern_thrust_ratio"), a, Open(0.0), Closed(1.5), "");
     let Some(e) = f.engine.as_ref() else {
         c.error(
             &format!("{k}.model"),
@@ -1047,7 +1047,7 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
                     .iter()
                     .all(|&(name, v, lo, hi)| {
                         c.range(
-                            &format!("{k}.{name}"),
+                            format_args!("{k}.{name}"),
                             v,
                             crate::input::Bound::Closed(lo),
                             crate::input::Bound::Closed(hi),
@@ -1072,7 +1072,7 @@ pub fn complete(f: &VesselFile, c: &mut Checker) -> Option<(VesselFile, Sources,
                     .all(|&(name, v, lo, hi)| {
                         v.is_none_or(|v| {
                             c.range(
-                                &format!("{k}.{name}"),
+                                format_args!("{k}.{name}"),
                                 v,
                                 crate::input::Bound::Closed(lo),
                                 crate::input::Bound::Closed(hi),

@@ -307,7 +307,7 @@ pub(super) fn dynamics(
     let (y_phi, n_phi) = (r.Y_phi.unwrap_or(0.0), r.N_phi.unwrap_or(0.0));
     for (name, v) in [("Y_phi", r.Y_phi), ("N_phi", r.N_phi)] {
         if let Some(v) = v
-            && !c.range(&format!("roll.{name}"), v, Open(-10.0), Open(10.0), "")
+            && !c.range(format_args!("roll.{name}"), v, Open(-10.0), Open(10.0), "")
         {
             return None;
         }

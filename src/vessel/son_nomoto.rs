@@ -87,13 +87,13 @@ pub(super) fn vessel(
                 _ => Vec::new(),
             };
             for x in values {
-                c.finite(&format!("hull.son_nomoto.{name}"), x);
+                c.finite(format_args!("hull.son_nomoto.{name}"), x);
             }
         }
     }
     c.range("hull.son_nomoto.m", k.m, Open(0.0), Bound::None, "");
     for (name, v) in [("m_x", k.m_x), ("m_y", k.m_y), ("J_x", k.J_x), ("J_z", k.J_z)] {
-        c.range(&format!("hull.son_nomoto.{name}"), v, Closed(0.0), Bound::None, "");
+        c.range(format_args!("hull.son_nomoto.{name}"), v, Closed(0.0), Bound::None, "");
     }
     c.range("hull.son_nomoto.I_x", k.I_x, Open(0.0), Bound::None, "");
     c.range("hull.son_nomoto.I_z", k.I_z, Open(0.0), Bound::None, "");

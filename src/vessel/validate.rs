@@ -203,7 +203,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         ("added_mass_y", g(h.added_mass_y)),
         ("added_inertia_z", g(h.added_inertia_z)),
     ] {
-        c.range(&format!("hull.{name}"), v, Closed(0.0), Open(10.0), "");
+        c.range(format_args!("hull.{name}"), v, Closed(0.0), Open(10.0), "");
     }
     c.range("hull.resistance", g(h.resistance), Open(0.0), Open(1.0), "");
     let coeffs = [
@@ -225,12 +225,12 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         ("N_rrr", g(h.N_rrr)),
     ];
     for (name, v) in coeffs {
-        c.range(&format!("hull.{name}"), v, Open(-100.0), Open(100.0), "");
+        c.range(format_args!("hull.{name}"), v, Open(-100.0), Open(100.0), "");
     }
     if let Some(b) = &h.beta_polynomial {
         for (name, v) in super::estimate::beta_terms(b) {
             c.range(
-                &format!("hull.beta_polynomial.{name}"),
+                format_args!("hull.beta_polynomial.{name}"),
                 g(v),
                 Open(-100.0),
                 Open(100.0),
@@ -244,37 +244,37 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     if let Some(pr) = pr {
         let k = "propeller[0]";
         c.range(
-            &format!("{k}.diameter_m"),
+            format_args!("{k}.diameter_m"),
             pr.diameter_m,
             Open(0.0),
             Open(2.0 * d),
             "m (less than twice the draught)",
         );
-        c.range(&format!("{k}.x_L"), g(pr.x_l), Closed(-0.6), Closed(0.6), "");
+        c.range(format_args!("{k}.x_L"), g(pr.x_l), Closed(-0.6), Closed(0.6), "");
         c.range(
-            &format!("{k}.thrust_deduction"),
+            format_args!("{k}.thrust_deduction"),
             g(pr.thrust_deduction),
             Closed(0.0),
             Open(1.0),
             "",
         );
         c.range(
-            &format!("{k}.wake_fraction"),
+            format_args!("{k}.wake_fraction"),
             g(pr.wake_fraction),
             Closed(0.0),
             Open(1.0),
             "",
         );
-        c.range(&format!("{k}.wake_C1"), g(pr.wake_C1), Closed(0.0), Open(100.0), "");
+        c.range(format_args!("{k}.wake_C1"), g(pr.wake_C1), Closed(0.0), Open(100.0), "");
         c.range(
-            &format!("{k}.wake_C2_plus"),
+            format_args!("{k}.wake_C2_plus"),
             g(pr.wake_C2_plus),
             Open(0.0),
             Open(10.0),
             "",
         );
         c.range(
-            &format!("{k}.wake_C2_minus"),
+            format_args!("{k}.wake_C2_minus"),
             g(pr.wake_C2_minus),
             Open(0.0),
             Open(10.0),
@@ -282,7 +282,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         );
         let kt = pr.kt.unwrap_or([f64::NAN; 3]);
         for kv in kt {
-            c.finite(&format!("{k}.kt"), kv);
+            c.finite(format_args!("{k}.kt"), kv);
         }
         if pr.wake_tau.is_some() != pr.wake_CP.is_some() {
             c.error(
@@ -292,12 +292,12 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
         }
         for (name, v) in [("wake_tau", pr.wake_tau), ("wake_CP", pr.wake_CP)] {
             if let Some(v) = v {
-                c.range(&format!("{k}.{name}"), v, Open(-10.0), Open(10.0), "");
+                c.range(format_args!("{k}.{name}"), v, Open(-10.0), Open(10.0), "");
             }
         }
         if let Some(a) = pr.astern_thrust {
             for v in a {
-                c.finite(&format!("{k}.astern_thrust"), v);
+                c.finite(format_args!("{k}.astern_thrust"), v);
             }
         }
         if kt[0].is_finite() && kt[0] <= 0.0 {
@@ -314,49 +314,55 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     if let Some(ru) = ru {
         let k = "rudder[0]";
         c.range(
-            &format!("{k}.area_m2"),
+            format_args!("{k}.area_m2"),
             ru.area_m2,
             Open(0.0),
             Open(l * d),
             "m² (less than L·d)",
         );
         c.range(
-            &format!("{k}.span_m"),
+            format_args!("{k}.span_m"),
             ru.span_m,
             Open(0.0),
             Open(2.0 * d),
             "m (less than twice the draught)",
         );
-        c.range(&format!("{k}.lift_slope"), g(ru.lift_slope), Open(0.0), Open(10.0), "");
-        c.range(&format!("{k}.x_L"), g(ru.x_l), Closed(-0.6), Closed(0.6), "");
-        c.range(&format!("{k}.t_R"), g(ru.t_R), Closed(0.0), Open(1.0), "");
-        c.range(&format!("{k}.a_H"), g(ru.a_H), Closed(0.0), Open(2.0), "");
-        c.range(&format!("{k}.x_H_L"), g(ru.x_h_l), Closed(-0.6), Closed(0.6), "");
         c.range(
-            &format!("{k}.gamma_R_minus"),
+            format_args!("{k}.lift_slope"),
+            g(ru.lift_slope),
+            Open(0.0),
+            Open(10.0),
+            "",
+        );
+        c.range(format_args!("{k}.x_L"), g(ru.x_l), Closed(-0.6), Closed(0.6), "");
+        c.range(format_args!("{k}.t_R"), g(ru.t_R), Closed(0.0), Open(1.0), "");
+        c.range(format_args!("{k}.a_H"), g(ru.a_H), Closed(0.0), Open(2.0), "");
+        c.range(format_args!("{k}.x_H_L"), g(ru.x_h_l), Closed(-0.6), Closed(0.6), "");
+        c.range(
+            format_args!("{k}.gamma_R_minus"),
             g(ru.gamma_R_minus),
             Open(0.0),
             Open(5.0),
             "",
         );
         c.range(
-            &format!("{k}.gamma_R_plus"),
+            format_args!("{k}.gamma_R_plus"),
             g(ru.gamma_R_plus),
             Open(0.0),
             Open(5.0),
             "",
         );
-        c.range(&format!("{k}.l_R_L"), g(ru.l_r_l), Closed(-2.0), Closed(2.0), "");
-        c.range(&format!("{k}.epsilon"), g(ru.epsilon), Open(0.0), Open(5.0), "");
-        c.range(&format!("{k}.kappa"), g(ru.kappa), Closed(0.0), Open(5.0), "");
-        c.range(&format!("{k}.max_deg"), ru.max_deg, Open(0.0), Closed(90.0), "deg");
+        c.range(format_args!("{k}.l_R_L"), g(ru.l_r_l), Closed(-2.0), Closed(2.0), "");
+        c.range(format_args!("{k}.epsilon"), g(ru.epsilon), Open(0.0), Open(5.0), "");
+        c.range(format_args!("{k}.kappa"), g(ru.kappa), Closed(0.0), Open(5.0), "");
+        c.range(format_args!("{k}.max_deg"), ru.max_deg, Open(0.0), Closed(90.0), "deg");
         // The slowest steering gear SOLAS admits is the auxiliary gear: 15° one side to 15° the
         // other in 60 s (SOLAS II-1/29.4.2), 0.5 °/s at full scale, × √λ on a Froude-scaled model.
         // Anything slower is not a steering gear (and makes every timed figure run away).
         let froude = scale.sqrt();
         let min_rate = SOLAS_AUXILIARY_RATE_DEG_S * froude;
         if c.range(
-            &format!("{k}.rate_deg_s"),
+            format_args!("{k}.rate_deg_s"),
             ru.rate_deg_s,
             Closed(min_rate),
             Closed(100.0),
@@ -462,7 +468,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             }
             "isherwood" => {
                 let mut need = |key: &str, v: Option<f64>, lo: Bound, hi: Bound| match v {
-                    Some(x) => c.range(&format!("windage.{key}"), x, lo, hi, "").then_some(x),
+                    Some(x) => c.range(format_args!("windage.{key}"), x, lo, hi, "").then_some(x),
                     None => {
                         c.error(
                             "windage",
@@ -551,7 +557,7 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
     };
     let mut factor = |name: &str, v: Option<f64>| match v {
         Some(v) => {
-            c.range(&format!("hull.low_speed.{name}"), v, Open(0.0), Closed(5.0), "");
+            c.range(format_args!("hull.low_speed.{name}"), v, Open(0.0), Closed(5.0), "");
             v
         }
         None => {
