@@ -327,34 +327,20 @@ pub fn vessel(f: &VesselFile, c: &mut Checker) -> Option<Vessel> {
             Open(2.0 * d),
             "m (less than twice the draught)",
         );
-        c.range(
-            format_args!("{k}.lift_slope"),
-            g(ru.lift_slope),
-            Open(0.0),
-            Open(10.0),
-            "",
-        );
-        c.range(format_args!("{k}.x_L"), g(ru.x_l), Closed(-0.6), Closed(0.6), "");
-        c.range(format_args!("{k}.t_R"), g(ru.t_R), Closed(0.0), Open(1.0), "");
-        c.range(format_args!("{k}.a_H"), g(ru.a_H), Closed(0.0), Open(2.0), "");
-        c.range(format_args!("{k}.x_H_L"), g(ru.x_h_l), Closed(-0.6), Closed(0.6), "");
-        c.range(
-            format_args!("{k}.gamma_R_minus"),
-            g(ru.gamma_R_minus),
-            Open(0.0),
-            Open(5.0),
-            "",
-        );
-        c.range(
-            format_args!("{k}.gamma_R_plus"),
-            g(ru.gamma_R_plus),
-            Open(0.0),
-            Open(5.0),
-            "",
-        );
-        c.range(format_args!("{k}.l_R_L"), g(ru.l_r_l), Closed(-2.0), Closed(2.0), "");
-        c.range(format_args!("{k}.epsilon"), g(ru.epsilon), Open(0.0), Open(5.0), "");
-        c.range(format_args!("{k}.kappa"), g(ru.kappa), Closed(0.0), Open(5.0), "");
+        for (name, v, lo, hi) in [
+            ("lift_slope", ru.lift_slope, Open(0.0), Open(10.0)),
+            ("x_L", ru.x_l, Closed(-0.6), Closed(0.6)),
+            ("t_R", ru.t_R, Closed(0.0), Open(1.0)),
+            ("a_H", ru.a_H, Closed(0.0), Open(2.0)),
+            ("x_H_L", ru.x_h_l, Closed(-0.6), Closed(0.6)),
+            ("gamma_R_minus", ru.gamma_R_minus, Open(0.0), Open(5.0)),
+            ("gamma_R_plus", ru.gamma_R_plus, Open(0.0), Open(5.0)),
+            ("l_R_L", ru.l_r_l, Closed(-2.0), Closed(2.0)),
+            ("epsilon", ru.epsilon, Open(0.0), Open(5.0)),
+            ("kappa", ru.kappa, Closed(0.0), Open(5.0)),
+        ] {
+            c.range(format_args!("{k}.{name}"), g(v), lo, hi, "");
+        }
         c.range(format_args!("{k}.max_deg"), ru.max_deg, Open(0.0), Closed(90.0), "deg");
         // The slowest steering gear SOLAS admits is the auxiliary gear: 15° one side to 15° the
         // other in 60 s (SOLAS II-1/29.4.2), 0.5 °/s at full scale, × √λ on a Froude-scaled model.
