@@ -174,7 +174,92 @@ pub fn vessel_value(v: &VesselResult) -> Result<serde_json::Value, serde_json::E
 pub fn vessel_text(v: &VesselResult, form: Option<&str>) -> Result<String, serde_json::Error> {
     let mut entry = vessel(v);
     entry.form_markdown = form;
-    serde_json::to_string_pretty(&entry)
+    let mut out = Vec::new();
+    entry.serialize(&mut serde_json::Serializer::with_formatter(&mut out, Pretty::default()))?;
+    String::from_utf8(out).map_err(<serde_json::Error as serde::ser::Error>::custom)
+}
+
+/// serde_json's `PrettyFormatter` with its default two spaces a level, byte for byte (tested),
+/// each line's break and indentation written in one piece where serde_json writes a piece a
+/// level: a fleet's entries are some 700 lines each.
+#[derive(Debug, Default)]
+struct Pretty {
+    level: usize,
+    has_value: bool,
+}
+
+/// A comma, a line break and the indentation of up to 64 levels.
+const BREAK: [u8; 130] = {
+    let mut b = [b' '; 130];
+    b[0] = b',';
+    b[1] = b'\n';
+    b
+};
+
+impl Pretty {
+    /// A line break (after a comma unless `first`) and the indentation of the current level.
+    fn new_line<W: ?Sized + std::io::Write>(&self, w: &mut W, first: bool) -> std::io::Result<()> {
+        let from = usize::from(first);
+        match BREAK.get(from..2 + 2 * self.level) {
+            Some(piece) => w.write_all(piece),
+            None => {
+                w.write_all(&BREAK[from..2])?;
+                (0..self.level).try_for_each(|_| w.write_all(b"  "))
+            }
+        }
+    }
+}
+
+impl serde_json::ser::Formatter for Pretty {
+    fn begin_array<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.level += 1;
+        self.has_value = false;
+        w.write_all(b"[")
+    }
+
+    fn end_array<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.level -= 1;
+        if self.has_value {
+            self.new_line(w, true)?;
+        }
+        w.write_all(b"]")
+    }
+
+    fn begin_array_value<W: ?Sized + std::io::Write>(&mut self, w: &mut W, first: bool) -> std::io::Result<()> {
+        self.new_line(w, first)
+    }
+
+    fn end_array_value<W: ?Sized + std::io::Write>(&mut self, _w: &mut W) -> std::io::Result<()> {
+        self.has_value = true;
+        Ok(())
+    }
+
+    fn begin_object<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.level += 1;
+        self.has_value = false;
+        w.write_all(b"{")
+    }
+
+    fn end_object<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        self.level -= 1;
+        if self.has_value {
+            self.new_line(w, true)?;
+        }
+        w.write_all(b"}")
+    }
+
+    fn begin_object_key<W: ?Sized + std::io::Write>(&mut self, w: &mut W, first: bool) -> std::io::Result<()> {
+        self.new_line(w, first)
+    }
+
+    fn begin_object_value<W: ?Sized + std::io::Write>(&mut self, w: &mut W) -> std::io::Result<()> {
+        w.write_all(b": ")
+    }
+
+    fn end_object_value<W: ?Sized + std::io::Write>(&mut self, _w: &mut W) -> std::io::Result<()> {
+        self.has_value = true;
+        Ok(())
+    }
 }
 
 /// An entry's text as it stands in the document's `vessels` array: each line indented by four
@@ -526,6 +611,36 @@ mod tests {
             "  x\n\t y",
         ] {
             assert_eq!(indented(text), indented_by_lines(text), "{text:?}");
+        }
+    }
+
+    /// [`Pretty`] prints what `serde_json::to_string_pretty` prints: empty and nested arrays and
+    /// objects, strings with escapes, and nesting past the 64 levels its one-piece breaks cover.
+    #[test]
+    fn pretty_is_serde_jsons_pretty_printer() {
+        let mut deep = serde_json::json!([1, {}]);
+        for k in 0..70 {
+            deep = if k % 2 == 0 {
+                serde_json::json!({ "k": deep, "e": [] })
+            } else {
+                serde_json::json!([deep, [], {}, [[]], "a\n\"b\""])
+            };
+        }
+        for v in [
+            serde_json::json!(null),
+            serde_json::json!([]),
+            serde_json::json!({}),
+            serde_json::json!([[], {}, [[]], [{}], {"a": []}, {"b": {}}]),
+            serde_json::json!({"x": 1.5, "y": [1, 2, {"z": null}], "s": "½\t\u{1}"}),
+            deep,
+        ] {
+            let mut out = Vec::new();
+            v.serialize(&mut serde_json::Serializer::with_formatter(&mut out, Pretty::default()))
+                .unwrap();
+            assert_eq!(
+                String::from_utf8(out).unwrap(),
+                serde_json::to_string_pretty(&v).unwrap()
+            );
         }
     }
 
