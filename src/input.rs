@@ -424,7 +424,7 @@ pub fn hex_digest(d: sha2::Sha256) -> String {
     let bytes = d.finalize();
     let mut s = String::with_capacity(7 + 64);
     s.push_str("sha256:");
-    // Two digits a byte from a table (a `format!` a byte took 1 % of a fleet check's work).
+    // Two digits a byte from a table (a `format!` a byte took 0.4 % of a fleet check's work).
     const HEX: &[u8; 16] = b"0123456789abcdef";
     for &b in bytes.iter() {
         s.push(char::from(HEX[usize::from(b >> 4)]));
